@@ -187,13 +187,39 @@ def test_bad_actions_raise_and_out_of_range_actions_are_clipped():
 
 
 def test_reward_is_the_sum_of_its_named_components():
-    env = gym.make("suspension/TractorCabin-v0", reward_weights={"effort": 0.5}, **SHORT)
+    env = gym.make("suspension/TractorCabin-v0", reward_weights={"effort": 0.5}, road="C",
+                   speed_kmh=6.5, **SHORT)
     env.reset(seed=2)
     _, reward, _, _, info = env.step(np.array([0.3], dtype=np.float32))
-    assert set(info["rewards"]) == {"comfort", "stroke", "tire", "effort"}
+    assert set(info["rewards"]) == {"comfort", "stroke", "tire", "effort", "endstop"}
     assert reward == pytest.approx(sum(info["rewards"].values()), rel=1e-12)
     assert info["rewards"]["comfort"] == pytest.approx(-(info["acc"] / 0.62) ** 2)
     assert info["rewards"]["effort"] == pytest.approx(-0.5 * (info["force"][0] / 2000.0) ** 2)
+
+
+def test_comfort_scale_follows_the_road_and_the_penalty_is_capped():
+    # ISO 8608: RMS road velocity doubles per class and grows as sqrt(speed), so the comfort
+    # scale on class E at 10 km/h is 0.62 m/s² × 4 × sqrt(10 / 6.5).
+    scale = 0.62 * 4.0 * np.sqrt(10.0 / 6.5)
+    env = gym.make("suspension/TractorCabin-v0", road="E", speed_kmh=10.0)
+    env.reset(seed=1)
+    contacts = 0
+    for _ in range(1000):  # the softest damper reaches the end-stops on this road
+        _, _, _, _, info = env.step(np.array([-1.0], dtype=np.float32))
+        expected = -min((info["acc"] / scale) ** 2, 25.0)
+        assert info["rewards"]["comfort"] == pytest.approx(expected, rel=1e-12)
+        assert info["rewards"]["endstop"] == -10.0 * float(info["endstop"])
+        contacts += bool(info["endstop"])
+    assert contacts > 0 and info["metrics"]["peak_acc"] > 5 * scale
+
+
+def test_mid_range_hardware_scores_about_minus_one_per_step_on_every_class():
+    vec = gym.make_vec("suspension/TractorCabin-v0", num_envs=2,
+                       vectorization_mode="vector_entry_point", road="random")
+    for road, speed in (("A", 5.0), ("C", 6.5), ("E", 10.0)):
+        vec.reset(seed=[3, 4], options={"road": road, "speed_kmh": speed})
+        comfort = [vec.step(np.zeros((2, 1)))[4]["rewards"]["comfort"] for _ in range(1000)]
+        assert -2.0 < np.mean(comfort) < -0.4, road
 
 
 def test_env_exposes_its_linear_model_and_parameters():
@@ -317,7 +343,8 @@ def test_randomize_rejects_unknown_categories_and_large_ranges():
 def test_iso_weighted_comfort_reward_is_the_wk_weighted_acceleration():
     from suspension_env import metrics
 
-    env = gym.make("suspension/QuarterCarSemiActive-v0", comfort_weighting="Wk", **SHORT)
+    env = gym.make("suspension/QuarterCarSemiActive-v0", comfort_weighting="Wk", road="C",
+                   speed_kmh=60.0, **SHORT)
     env.reset(seed=8)
     acc, comfort = [], []
     for _ in range(50):

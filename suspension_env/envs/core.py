@@ -59,8 +59,13 @@ Array = np.ndarray
 EVENTS = ("bump", "sine_sweep", "paved_unpaved")
 ROADS = ("random", *ROAD_CLASSES, *EVENTS)  # the accepted values of ``road``
 OBSERVATION_MODES = ("sensors", "state")
-REWARD_COMPONENTS = ("comfort", "stroke", "tire", "effort")
-DEFAULT_REWARD_WEIGHTS = {"comfort": 1.0, "stroke": 0.1, "tire": 0.1, "effort": 0.0}
+REWARD_COMPONENTS = ("comfort", "stroke", "tire", "effort", "endstop")
+DEFAULT_REWARD_WEIGHTS = {"comfort": 1.0, "stroke": 0.1, "tire": 0.1, "effort": 0.0,
+                          "endstop": 10.0}
+#: Bound of one step's comfort penalty: |acc| beyond 5 × the road's scale counts as 5 ×. An
+#: end-stop impact (tens of m/s² for one step) would otherwise outweigh a whole episode of ride,
+#: and the ``endstop`` component prices contacts instead.
+COMFORT_CAP = 25.0
 #: Substep counts must be whole: control_dt / physics_dt within this relative tolerance.
 _RATIO_TOL = 1e-9
 
@@ -231,7 +236,8 @@ class PlantDefinition(ABC):
     n_tracks, wheelbase : road tracks (1 or 2) and whether the rear axle sees the front track.
     travel_limit_m : suspension travel (± m) beyond which the end-stop acts.
     endstop_stiffness_n_m : end-stop spring rate (N/m).
-    acc_ref_m_s2, force_ref_n : reward scales (see the env docstrings).
+    acc_ref_m_s2, force_ref_n : reward scales (see the env docstrings); ``acc_ref_m_s2`` was
+        measured on class C at ``acc_ref_speed_kmh``.
     force_scale_n : N per unit action in the ``"force"`` action mode.
     n_noise, sensor_names : standard normals drawn per observation; names of the sensor readings.
     """
@@ -246,6 +252,7 @@ class PlantDefinition(ABC):
     travel_limit_m: float
     endstop_stiffness_n_m: float
     acc_ref_m_s2: float
+    acc_ref_speed_kmh: float = 60.0
     force_ref_n: float
     force_scale_n: float
     n_noise: int
@@ -337,6 +344,22 @@ class PlantDefinition(ABC):
             low, high = self.config.speed_kmh
             speed = low if low == high else float(rng.uniform(low, high))
         return Scenario(road, float(speed))
+
+    def comfort_scale(self, scenario: Scenario) -> float:
+        """The episode's comfort scale (m/s²): ``acc_ref_m_s2`` moved to the episode's road.
+
+        On an ISO 8608 class the road velocity is white with intensity ∝ G_d(n0)·v, so a linear
+        ride's RMS acceleration scales as ``2^(class − C) · √(v / v_ref)``: every episode then
+        scores about −1 per step for the mid-range hardware, whatever its road, and the return
+        measures the ride relative to its road (as the reduction ratio does) rather than the
+        road's roughness. Events keep ``acc_ref_m_s2``.
+        """
+        if scenario.road not in ROAD_CLASSES:
+            return self.acc_ref_m_s2
+        classes = list(ROAD_CLASSES)
+        octaves = classes.index(scenario.road) - classes.index("C")
+        return self.acc_ref_m_s2 * 2.0**octaves * math.sqrt(
+            scenario.speed_kmh / self.acc_ref_speed_kmh)
 
     def make_road(self, scenario: Scenario, rng: np.random.Generator) -> RoadTimeSeries:
         """Road under each wheel at the physics step for the whole episode."""
@@ -446,6 +469,7 @@ class SuspensionCore:
             params=[c.params] * num_envs)
         self._tire_k = d.tire_stiffness()
         self._static_load = d.static_tire_loads()
+        self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._comfort_filter = (None if c.comfort_weighting is None else
                                 metrics.ISOWeightingFilter(c.comfort_weighting, 1.0 / c.control_dt,
                                                            n_channels=num_envs))
@@ -471,6 +495,7 @@ class SuspensionCore:
             ep.noise[i, : c.n_steps + 1] = rngs[i].standard_normal((c.n_steps + 1, d.n_noise))
             ep.noise[i, c.n_steps + 1 :] = 0.0
             ep.scenarios[i] = scenario
+            self._comfort_scale[i] = d.comfort_scale(scenario)
             if c.randomize:
                 ep.params[i] = draw_params(c.params, c.randomize, rngs[i])
                 self.plant.set_row(i, d.make_plant(self.hardware, ep.params[i]), self.num_envs)
@@ -543,7 +568,7 @@ class SuspensionCore:
         comfort_acc = acc if self._comfort_filter is None else self._comfort_filter.step(acc)
         tire_force = sig["tire_defl"] * self._tire_k
         rewards = self._reward_components(comfort_acc, sig["stroke"], tire_force,
-                                          sig["device_force"])
+                                          sig["device_force"], contact)
         reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
         ep.acc[rows, t] = acc
         ep.stroke[rows, t] = sig["stroke"]
@@ -589,13 +614,14 @@ class SuspensionCore:
         return np.hstack([readings, self.prev_action])
 
     def _reward_components(self, comfort_acc: Array, stroke: Array, tire_force: Array,
-                           force: Array) -> dict[str, Array]:
+                           force: Array, contact: Array) -> dict[str, Array]:
         d = self.definition
         return {
-            "comfort": -((comfort_acc / d.acc_ref_m_s2) ** 2),
+            "comfort": -np.minimum((comfort_acc / self._comfort_scale) ** 2, COMFORT_CAP),
             "stroke": -np.mean((stroke / d.travel_limit_m) ** 2, axis=1),
             "tire": -np.mean((tire_force / self._static_load) ** 2, axis=1),
             "effort": -np.mean((force / d.force_ref_n) ** 2, axis=1),
+            "endstop": -contact.astype(float),
         }
 
     def episode_metrics(self, row: int) -> dict[str, float]:

@@ -120,6 +120,7 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     endstop_stiffness_n_m = tractor.TractorParams().k_rr
     #: m/s², RMS cabin acceleration of the mid-range damper on class C at 6.5 km/h (reward scale).
     acc_ref_m_s2 = 0.62
+    acc_ref_speed_kmh = 6.5
     force_ref_n = 2000.0  # N, ≈ c_max × 0.15 m/s, the largest useful mount force
     n_noise = 1
     sensor_names = ("rear_deflection_m", "rear_deflection_rate_m_s")

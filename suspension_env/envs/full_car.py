@@ -53,10 +53,12 @@ class FullCarEnv(SuspensionEnv):
     wrong shape raise ``ValueError``.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −(z̈_c / 0.80 m/s²)²`` (CG
-    heave), ``stroke = −mean((stroke / 0.10 m)²)``, ``tire = −mean((k_t · tyre deflection /
-    static load)²)``, ``effort = −mean((u / 3000 N)²)``; default weights 1, 0.1, 0.1, 0. The
-    passive car scores about −1 per step on class C at 60 km/h. Reference hardware: the
+    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −min((z̈_c /
+    a_s)², 25)`` (CG heave) with ``a_s = 0.80 m/s² · 2^(class − C) · √(v / 60 km/h)``, ``stroke =
+    −mean((stroke / 0.10 m)²)``, ``tire = −mean((k_t · tyre deflection / static load)²)``,
+    ``effort = −mean((u / 3000 N)²)``, ``endstop = −1`` per step in contact; default weights 1,
+    0.1, 0.1, 0, 10 (see ``suspension/TractorCabin-v0``). The passive car scores about −1 per
+    step. Reference hardware: the
     passive car, u = 0.
     """ + _COMMON
 
@@ -76,8 +78,8 @@ class FullCarSemiActiveEnv(SuspensionEnv):
     clipped; NaN/inf or a wrong shape raise ``ValueError``.
 
     ## Rewards
-    As ``suspension/FullCar-v0`` with ``comfort = −(z̈_c / 0.73 m/s²)²``: the mid-range dampers
-    score about −1 per step on class C at 60 km/h. Reference hardware: the passive dampers of
+    As ``suspension/FullCar-v0`` with 0.73 m/s² in ``a_s``: the mid-range dampers score
+    about −1 per step. Reference hardware: the passive dampers of
     Table 1.
     """ + _COMMON
 

@@ -52,10 +52,12 @@ class QuarterCarEnv(SuspensionEnv):
     outside [-1, 1] are clipped; NaN/inf or a wrong shape raise ``ValueError``.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −(z̈_s / 1.60 m/s²)²``,
-    ``stroke = −(stroke / 0.10 m)²``, ``tire = −(k_t · tyre deflection / static load)²``,
-    ``effort = −(u / 3000 N)²``; default weights 1, 0.1, 0.1, 0. The passive car (u = 0) scores
-    about −1 per step on class C at 60 km/h. Reference hardware: the passive car, u = 0.
+    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −min((z̈_s / a_s)², 25)``
+    with ``a_s = 1.60 m/s² · 2^(class − C) · √(v / 60 km/h)``, ``stroke = −(stroke / 0.10 m)²``,
+    ``tire = −(k_t · tyre deflection / static load)²``, ``effort = −(u / 3000 N)²``, ``endstop
+    = −1`` per step in contact; default weights 1, 0.1, 0.1, 0, 10 (see
+    ``suspension/TractorCabin-v0``). The passive car (u = 0) scores about −1 per step.
+    Reference hardware: the passive car, u = 0.
     """ + _COMMON
 
     definition_type = QuarterCarDefinition
@@ -76,8 +78,8 @@ class QuarterCarSemiActiveEnv(SuspensionEnv):
     raise ``ValueError``.
 
     ## Rewards
-    As ``suspension/QuarterCar-v0`` with ``comfort = −(z̈_s / 1.34 m/s²)²``: the mid-range
-    damper (1871 N·s/m) scores about −1 per step on class C at 60 km/h. Reference hardware: the
+    As ``suspension/QuarterCar-v0`` with 1.34 m/s² in ``a_s``: the mid-range damper
+    (1871 N·s/m) scores about −1 per step. Reference hardware: the
     passive damper b_s = 3500 N·s/m of Table 1.
     """ + _COMMON
 

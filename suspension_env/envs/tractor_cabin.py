@@ -42,11 +42,15 @@ class TractorCabinEnv(SuspensionEnv):
 
     ## Rewards
     ``r = Σ w_i r_i``, each ``r_i`` reported in ``info["rewards"]``:
-    ``comfort = −(z̈_c / 0.62 m/s²)²`` (cabin CG acceleration, eq 34; ISO 2631 Wk-weighted
+    ``comfort = −min((z̈_c / a_s)², 25)`` (cabin CG acceleration, eq 34; ISO 2631 Wk-weighted
     when ``comfort_weighting="Wk"``),
     ``stroke = −(x2 / 0.05 m)²``, ``tire = −mean((k_t · tyre deflection / static load)²)``,
-    ``effort = −(f / 2000 N)²``; default weights 1, 0.1, 0.1, 0. A mid-range constant damper
-    scores about −1 per step on class C at 6.5 km/h.
+    ``effort = −(f / 2000 N)²``, ``endstop = −1`` in a step touching an end-stop; default
+    weights 1, 0.1, 0.1, 0, 10. The comfort scale follows the episode's ISO 8608 road,
+    ``a_s = 0.62 m/s² · 2^(class − C) · √(v / 6.5 km/h)`` (0.62 m/s² on events), so a mid-range
+    constant damper scores about −1 per step on every class from 5 km/h up and the return
+    measures the ride against its road, not the road's roughness. The cap (|z̈_c| = 5 a_s)
+    keeps one end-stop impact from outweighing an episode; the ``endstop`` term prices it.
 
     ## Starting State
     Static equilibrium on the drawn road (all deflections zero; the road enters as velocity).
