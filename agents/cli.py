@@ -26,7 +26,7 @@ def _train(args: argparse.Namespace) -> None:
 
     run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps, seed=args.seed,
                              n_envs=args.n_envs, out=args.out, progress_bar=not args.no_progress,
-                             evaluations=args.evaluations, eval_episodes=args.eval_episodes)
+                             evaluations=args.evaluations, suite=args.selection_suite)
     print(f"wrote {run_dir}")
 
 
@@ -59,9 +59,10 @@ def main(argv: list[str] | None = None) -> None:
     tr.add_argument("--out", type=Path, default=Path("runs"))
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.add_argument("--evaluations", type=int, default=10,
-                    help="points of the validation curve (default 10)")
-    tr.add_argument("--eval-episodes", type=int, default=2,
-                    help="validation episodes per point (default 2)")
+                    help="times the policy is scored on the validation suite; the best is kept "
+                    "(default 10)")
+    tr.add_argument("--selection-suite", default="validation", choices=("validation", "smoke"),
+                    help="suite the policy is scored and selected on (smoke: quick checks)")
     tr.set_defaults(func=_train)
     board = sub.add_parser("leaderboard", help="rank every applicable controller of every env "
                            "on a frozen suite (Markdown, JSON, CSV, PNG)")

@@ -1,26 +1,33 @@
 """PPO/SAC training with stable-baselines3, zoo-style hyperparameters, and loading trained runs.
 
 ``train`` builds the vector env with ``make_vec_env`` (+ ``VecFrameStack`` for an observation
-history, + ``VecNormalize`` where the YAML says), evaluates on validation seeds with
-``EvalCallback``, and writes a run folder: ``model.zip``, ``vecnormalize.pkl``, ``config.yml``
-(every setting, the package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
-:class:`TrainedAgent` loads such a folder as a policy with SB3's ``predict`` on the env's own
+history, + ``VecNormalize`` where the YAML says), scores the policy during training on the env's
+frozen validation suite (the benchmark's own metrics, by an SB3 callback) and keeps the best, and
+writes a run folder: ``model.zip``, ``vecnormalize.pkl``, ``config.yml`` (every setting, the
+package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
+:meth:`TrainedAgent.load` loads such a folder as a policy with SB3's ``predict`` on the env's own
 (unstacked, unnormalised) observations, single or batched, so it enters the evaluation and the
 leaderboard like any baseline.
 """
 
 from __future__ import annotations
 
+import copy
+import pickle
 import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
 
 import suspension_env
 from suspension_env._validation import check_choice
-from suspension_env.evaluation import VALIDATION_SEED_START
+from suspension_env.evaluation import evaluate
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
@@ -38,15 +45,10 @@ def load_hyperparams(algo: str, env_id: str) -> dict[str, Any]:
 
 
 def _algorithm(algo: str) -> type:
-    from stable_baselines3 import PPO, SAC
-
     return {"ppo": PPO, "sac": SAC}[algo]
 
 
 def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> Any:
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import VecFrameStack
-
     # make_vec_env asks for render_mode="rgb_array" unless told otherwise; the envs do not render.
     env_kwargs = {"render_mode": None, **(hp.get("env_kwargs") or {})}
     venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs)
@@ -57,46 +59,86 @@ def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> Any:
 
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
-          evaluations: int = 10, eval_episodes: int = 2) -> Path:
+          evaluations: int = 10, suite: str = "validation") -> Path:
     """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/seed<seed>``.
 
-    The validation curve has ``evaluations`` points of ``eval_episodes`` episodes each.
+    ``evaluations`` times during training the current policy runs the env's frozen ``suite``
+    (validation seeds, never the test suite) through :func:`suspension_env.evaluation.evaluate`;
+    the run keeps the policy that scored best there — fewest end-stop contacts, then lowest
+    ISO 2631 a_w, the leaderboard's own order — as ``model.zip`` with its normalisation
+    statistics, and the whole curve in ``evaluations.npz``.
     """
-    from stable_baselines3.common.callbacks import EvalCallback
-    from stable_baselines3.common.vec_env import VecNormalize
-
     hp = load_hyperparams(algo, env_id)
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
     for name, value in (("timesteps", timesteps), ("n_envs", n_envs),
-                        ("evaluations", evaluations), ("eval_episodes", eval_episodes)):
+                        ("evaluations", evaluations)):
         if value < 1:
             raise ValueError(f"{name} must be an integer >= 1, got {value}")
+    check_choice("suite", suite, ("validation", "smoke"))
     run_dir = Path(out) / algo / env_id.split("/")[1] / f"seed{seed}"
     run_dir.mkdir(parents=True, exist_ok=True)
     venv = _vec_env(env_id, n_envs, seed, hp)
-    eval_env = _vec_env(env_id, 1, VALIDATION_SEED_START, hp)  # validation seeds, not test
     if hp.get("normalize"):
         venv = VecNormalize(venv, gamma=hp.get("gamma", 0.99))
-        eval_env = VecNormalize(eval_env, training=False, norm_reward=False)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
     model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=0, device="cpu", **kwargs)
-    callback = EvalCallback(eval_env, n_eval_episodes=eval_episodes, log_path=str(run_dir),
-                            eval_freq=max(timesteps // (evaluations * n_envs), 1),
-                            deterministic=True)
+    callback = _SuiteEvaluation(env_id, suite, hp, run_dir,
+                                every=max(timesteps // (evaluations * n_envs), 1))
     model.learn(total_timesteps=timesteps, callback=callback, progress_bar=progress_bar)
-    model.save(run_dir / "model.zip")
-    if hp.get("normalize"):
-        venv.save(str(run_dir / "vecnormalize.pkl"))
+    callback.evaluate_now()  # the final policy competes too
     config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
-              "n_envs": n_envs, "hyperparams": hp, "package_version": suspension_env.__version__,
+              "n_envs": n_envs, "hyperparams": hp, "selection_suite": suite,
+              "selected_at_timestep": callback.best_timestep,
+              "package_version": suspension_env.__version__,
               "command": " ".join(["suspension-bench", "train", algo, env_id,
                                    f"--timesteps {timesteps}", f"--seed {seed}",
-                                   f"--n-envs {n_envs}"]),
+                                   f"--n-envs {n_envs}", f"--evaluations {evaluations}",
+                                   f"--selection-suite {suite}"]),
               "python": sys.version.split()[0]}
     write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
     _plot_evaluations(run_dir)
     return run_dir
+
+
+class _SuiteEvaluation(BaseCallback):
+    """Every ``every`` calls, score the current policy on a frozen suite and keep the best one
+    on disk (see :func:`train`)."""
+
+    def __init__(self, env_id: str, suite: str, hp: dict[str, Any], run_dir: Path,
+                 every: int) -> None:
+        super().__init__()
+        self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
+        self.every = every
+        self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
+                                              "endstop_contacts": [], "rms_acc": []}
+        self.best_key: tuple[float, float] | None = None
+        self.best_timestep = 0
+
+    def _on_step(self) -> bool:
+        if self.n_calls % self.every == 0:
+            self.evaluate_now()
+        return True
+
+    def evaluate_now(self) -> None:
+        venv = self.model.get_env()
+        norm = venv if isinstance(venv, VecNormalize) else None
+        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)),
+                             copy.deepcopy(norm.obs_rms) if norm else None,
+                             norm.clip_obs if norm else 0.0, norm.epsilon if norm else 0.0)
+        score = evaluate(agent, self.env_id, self.suite,
+                         env_kwargs=self.hp.get("env_kwargs")).aggregate
+        self.curve["timesteps"].append(float(self.num_timesteps))
+        for key in list(self.curve)[1:]:
+            self.curve[key].append(score[key])
+        np.savez(self.run_dir / "evaluations.npz",
+                 **{k: np.array(v) for k, v in self.curve.items()})
+        key = (score["endstop_contacts"], score["a_w"])
+        if self.best_key is None or key < self.best_key:
+            self.best_key, self.best_timestep = key, self.num_timesteps
+            self.model.save(self.run_dir / "model.zip")
+            if norm is not None:
+                norm.save(str(self.run_dir / "vecnormalize.pkl"))
 
 
 def _plot_evaluations(run_dir: Path) -> None:
@@ -107,11 +149,13 @@ def _plot_evaluations(run_dir: Path) -> None:
 
     log = np.load(run_dir / "evaluations.npz")
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    mean, std = log["results"].mean(axis=1), log["results"].std(axis=1)
-    ax.plot(log["timesteps"], mean, marker="o")
-    ax.fill_between(log["timesteps"], mean - std, mean + std, alpha=0.2)
-    ax.set(xlabel="timesteps", ylabel="validation episode return",
-           title=f"{run_dir.parent.parent.name.upper()} on {run_dir.parent.name}")
+    ax.plot(log["timesteps"], log["a_w"], marker="o")
+    for t, a_w, n in zip(log["timesteps"], log["a_w"], log["endstop_contacts"], strict=True):
+        ax.annotate(f"{n:.0f}", (t, a_w), textcoords="offset points", xytext=(0, 5),
+                    fontsize=7, ha="center")
+    ax.set(xlabel="timesteps", ylabel="validation ISO 2631 a_w (m/s²)",
+           title=f"{run_dir.parent.parent.name.upper()} on {run_dir.parent.name} "
+                 "(labels: end-stop contacts)")
     fig.tight_layout()
     save_figure_atomic(fig, run_dir / "evaluations.png")
 
@@ -124,21 +168,25 @@ class TrainedAgent:
     ``VecNormalize`` observation statistics.
     """
 
-    def __init__(self, run_dir: Path) -> None:
-        run_dir = Path(run_dir)
-        self.config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
-        hp = self.config["hyperparams"]
-        self.model = _algorithm(self.config["algo"]).load(run_dir / "model.zip", device="cpu")
-        self.n_stack = int(hp.get("frame_stack", 1))
-        self.obs_rms = None
-        if hp.get("normalize"):
-            import pickle
-
-            with open(run_dir / "vecnormalize.pkl", "rb") as f:
-                normalizer = pickle.load(f)
-            self.obs_rms, self.clip_obs = normalizer.obs_rms, normalizer.clip_obs
-            self.epsilon = normalizer.epsilon
+    def __init__(self, model: Any, n_stack: int = 1, obs_rms: Any = None, clip_obs: float = 0.0,
+                 epsilon: float = 0.0, config: dict[str, Any] | None = None) -> None:
+        self.model, self.n_stack, self.config = model, n_stack, config or {}
+        self.obs_rms, self.clip_obs, self.epsilon = obs_rms, clip_obs, epsilon
         self._stack: np.ndarray | None = None
+
+    @classmethod
+    def load(cls, run_dir: Path) -> TrainedAgent:
+        """The policy of a run folder written by :func:`train`."""
+        run_dir = Path(run_dir)
+        config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
+        hp = config["hyperparams"]
+        model = _algorithm(config["algo"]).load(run_dir / "model.zip", device="cpu")
+        if not hp.get("normalize"):
+            return cls(model, int(hp.get("frame_stack", 1)), config=config)
+        with open(run_dir / "vecnormalize.pkl", "rb") as f:
+            normalizer = pickle.load(f)
+        return cls(model, int(hp.get("frame_stack", 1)), normalizer.obs_rms,
+                   normalizer.clip_obs, normalizer.epsilon, config)
 
     def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:

@@ -150,17 +150,25 @@ def seed000_speed_sweep(budget: Budget = FULL) -> list[Row]:
 #: and over its unpaved part (no passive value is given for the unpaved part).
 RUN_PUBLISHED = {"passive": 7.22, "skyhook": 4.94, "adaptive_lqg": 4.49}
 UNPAVED_PUBLISHED = {"passive": None, "skyhook": 6.63, "adaptive_lqg": 4.98}
+#: The run's road classes (paved, unpaved). The paper does not say; two calibrations:
+#: ``""`` — the env default E/F, the pair whose passive RMS (5.3 m/s²) is nearest the published
+#: 7.22 (F/G would bury every controller in end-stop contacts); ``"DE"`` — one class apart as
+#: the published skyhook's paved/unpaved RMS ratio (3.8 / 6.6) suggests, the roughest such pair
+#: on which the passive damper stays within its ±0.09 m strut travel but for a few contacts.
+RUN_CLASSES = {"": ("E", "F"), "_DE": ("D", "E")}
 
 
-def _macpherson_env(budget: Budget) -> gym.Env:
+def _macpherson_env(budget: Budget, classes: tuple[str, str] = ("E", "F")) -> gym.Env:
     n = round(budget.macpherson_s / 0.01)
     return gym.make("suspension/Macpherson-v0", road="paved_unpaved", speed_kmh=60.0,
-                    duration_s=budget.macpherson_s, action_mode="force", max_episode_steps=n)
+                    duration_s=budget.macpherson_s, action_mode="force", max_episode_steps=n,
+                    paved_unpaved_classes=classes)
 
 
-def _macpherson_run(policy: Callable[[Any], Any], budget: Budget) -> Array:
+def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
+                    classes: tuple[str, str] = ("E", "F")) -> Array:
     """acc (m/s²) of ``policy(env)`` over seed 001's run (the report's road seed)."""
-    env = _macpherson_env(budget)
+    env = _macpherson_env(budget, classes)
     obs, _ = env.reset(seed=REPORT_SEED)
     controller = policy(env)
     acc = []
@@ -170,24 +178,31 @@ def _macpherson_run(policy: Callable[[Any], Any], budget: Budget) -> Array:
     return np.asarray(acc)
 
 
-def _passive_run(budget: Budget) -> Array:
+def _passive_run(budget: Budget, classes: tuple[str, str] = ("E", "F")) -> Array:
     """acc of the passive damper c_p = 2000 N·s/m (the env's reference) over the same run."""
-    env = _macpherson_env(budget)
+    env = _macpherson_env(budget, classes)
     env.reset(seed=REPORT_SEED)
     return env.unwrapped.reference_episode()["acc"]
 
 
 def seed001_run(budget: Budget = FULL) -> list[Row]:
-    """RMS body acceleration of passive, skyhook and adaptive LQG over seed 001's run."""
-    records = {"passive": _passive_run(budget),
-               "skyhook": _macpherson_run(conventional_skyhook, budget),
-               "adaptive_lqg": _macpherson_run(AdaptiveLQG, budget)}
-    third = len(records["passive"]) // 3
+    """RMS body acceleration of passive, skyhook and adaptive LQG over seed 001's run, on each
+    calibration of :data:`RUN_CLASSES`, and each controller's ratio to passive."""
     rows = []
-    for name, acc in records.items():
-        rows.append(Row(f"seed001/rms/{name}", RUN_PUBLISHED[name], float(metrics.rms(acc))))
-        rows.append(Row(f"seed001/rms_unpaved/{name}", UNPAVED_PUBLISHED[name],
-                        float(metrics.rms(acc[third: 2 * third]))))
+    for suffix, classes in RUN_CLASSES.items():
+        records = {"passive": _passive_run(budget, classes),
+                   "skyhook": _macpherson_run(conventional_skyhook, budget, classes),
+                   "adaptive_lqg": _macpherson_run(AdaptiveLQG, budget, classes)}
+        third = len(records["passive"]) // 3
+        passive = float(metrics.rms(records["passive"]))
+        for name, acc in records.items():
+            rms = float(metrics.rms(acc))
+            rows.append(Row(f"seed001/rms{suffix}/{name}", RUN_PUBLISHED[name], rms))
+            rows.append(Row(f"seed001/rms_unpaved{suffix}/{name}", UNPAVED_PUBLISHED[name],
+                            float(metrics.rms(acc[third: 2 * third]))))
+            if name != "passive":
+                rows.append(Row(f"seed001/ratio_to_passive{suffix}/{name}",
+                                RUN_PUBLISHED[name] / RUN_PUBLISHED["passive"], rms / passive))
     return rows
 
 
@@ -326,8 +341,13 @@ def _figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
     if names:
         fig, ax = plt.subplots(figsize=(6, 3.5))
         x = np.arange(len(names))
-        ax.bar(x - 0.2, [RUN_PUBLISHED[n] for n in names], 0.4, label="published")
-        ax.bar(x + 0.2, [by_key[f"seed001/rms/{n}"].ours for n in names], 0.4, label="ours")
+        width = 0.8 / (1 + len(RUN_CLASSES))
+        ax.bar(x - 0.4 + width / 2, [RUN_PUBLISHED[n] for n in names], width, label="published")
+        for i, (suffix, classes) in enumerate(RUN_CLASSES.items(), 1):
+            if all(f"seed001/rms{suffix}/{n}" in by_key for n in names):
+                ax.bar(x - 0.4 + (i + 0.5) * width,
+                       [by_key[f"seed001/rms{suffix}/{n}"].ours for n in names], width,
+                       label=f"ours, classes {'/'.join(classes)}")
         ax.set_xticks(x, names)
         ax.set(ylabel="RMS body acceleration (m/s²)",
                title="Seed 001: paved–unpaved–paved run, 60 km/h")

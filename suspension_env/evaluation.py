@@ -188,6 +188,40 @@ def evaluate(
     return result
 
 
+def acceleration_records(
+    env_id: str,
+    scenario: Scenario,
+    policies: Mapping[str, tuple[Mapping[str, Any], Callable[[gym.vector.VectorEnv], Any]]],
+) -> dict[str, np.ndarray]:
+    """The comfort acceleration (m/s², one sample per control step) of one scenario under each
+    policy — ``{label: (env_kwargs, make_policy)}`` — and under the reference hardware
+    (label ``"reference"``), all on the same road and sensor noise."""
+    out = {}
+    for label, (env_kwargs, make_policy) in policies.items():
+        kwargs = dict(env_kwargs)
+        n_steps = _steps(scenario.duration_s, kwargs)
+        env = gym.make_vec(env_id, num_envs=1, vectorization_mode="vector_entry_point",
+                           road=scenario.road, speed_kmh=scenario.speed_kmh,
+                           duration_s=scenario.duration_s, max_episode_steps=n_steps, **kwargs)
+        agent = make_policy(env)
+        obs, _ = env.reset(seed=[scenario.seed])
+        state, start, acc = None, np.ones(1, dtype=bool), []
+        for _ in range(n_steps):
+            action, state = agent.predict(obs, state=state, episode_start=start,
+                                          deterministic=True)
+            start = np.zeros(1, dtype=bool)
+            obs, _, _, _, info = env.step(action)
+            acc.append(float(info["acc"][0]))
+        out[label] = np.array(acc)
+        env.close()
+    env = gym.make(env_id, road=scenario.road, speed_kmh=scenario.speed_kmh,
+                   duration_s=scenario.duration_s,
+                   max_episode_steps=_steps(scenario.duration_s, {}))
+    env.reset(seed=scenario.seed)
+    out["reference"] = env.unwrapped.reference_episode()["acc"]
+    return out
+
+
 #: Env arguments that change what the controlled side sees or commands, not the reference
 #: hardware's ride on a road: a reference run can be shared across them.
 _CONTROL_ONLY_KWARGS = ("observation", "action_mode", "reward_weights", "comfort_weighting",

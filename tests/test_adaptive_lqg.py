@@ -5,12 +5,12 @@ References: Table 2 of seed 001 (BS 6841 W_b), python-control feedback interconn
 frequency responses, scipy's ``freqz``, a simulated ARMA process with known parameters, ISO 8608
 roads of known roughness, and the printed eq (21) (for its right-half-plane zero).
 
-Closed-loop status (measured by hand on seed 0, not asserted, see the report): on the env's
-paved (E) → unpaved (F) → paved run at 60 km/h the passive damper gives RMS 6.38 m/s² (segments
-3.63 / 9.76 / 3.72, 51 end-stop contacts); the adaptive LQG 18.6 (3.75 / 20.7 / 24.4, 97
-contacts, 1180 infeasible commands), the LQG frozen at class C 8.02 (4.11 / 12.9 / 3.12) and a
-true-state skyhook (c_sky = 2500 N·s/m) 7.86 (3.69 / 12.6 / 3.48, 99 contacts): none beats the
-passive damper on the unpaved third, so the published ordering is not asserted.
+Closed-loop status on seed 001's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; asserted
+below on classes D/E): on D/E the passive damper gives RMS 2.37 m/s², skyhook 2.05, the adaptive
+LQG 2.10 (its frozen class-C design 2.45 on D/E, 1.91 against 1.84 on C/E: adaptation pays) — both
+controllers beat passive, but skyhook stays 2–3 % ahead of the adaptive LQG on RMS (on C/E the
+LQG is ahead on ISO 2631 a_w: 1.36 against 1.40). On the default E/F every controller reaches the
+±0.09 m end-stops and neither beats passive (5.29 / 8.28 / 11.1).
 """
 
 from __future__ import annotations
@@ -251,3 +251,30 @@ def test_controller_runs_and_sees_the_rougher_surface() -> None:
     # measured 1.9 (seed 3) against the true factor 4 (E → F): the end-stops and the CVD make
     # the plant leave the linear model the inversion (22) assumes
     assert unpaved > paved + math.log(1.5), (math.exp(paved), math.exp(unpaved))
+
+
+# ----------------------------------------------------------------------------- seed 001's run
+@pytest.fixture(scope="module")
+def run_de() -> dict[str, float]:
+    """RMS body acceleration (m/s²) over seed 001's 30 s run on classes D/E (report seed)."""
+    from baselines import reproduce
+    from baselines.classic import conventional_skyhook
+    from suspension_env import metrics
+
+    budget, classes = reproduce.FULL, ("D", "E")
+    return {"passive": metrics.rms(reproduce._passive_run(budget, classes)),
+            "skyhook": metrics.rms(reproduce._macpherson_run(conventional_skyhook, budget,
+                                                             classes)),
+            "adaptive_lqg": metrics.rms(reproduce._macpherson_run(alqg.AdaptiveLQG, budget,
+                                                                  classes))}
+
+
+def test_skyhook_and_adaptive_lqg_beat_passive_on_the_run(run_de) -> None:
+    assert run_de["passive"] > run_de["skyhook"]
+    assert run_de["passive"] > run_de["adaptive_lqg"]
+
+
+@pytest.mark.xfail(strict=True, reason="clipped LQG ≈ skyhook on a semi-active CVD: adaptive "
+                   "2.10 vs skyhook 2.05 m/s² on D/E (report)")
+def test_adaptive_lqg_beats_skyhook_on_the_run(run_de) -> None:
+    assert run_de["skyhook"] > run_de["adaptive_lqg"]

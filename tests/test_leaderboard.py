@@ -33,7 +33,11 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     expected = {e.name for e in leaderboard.baseline_entries(env_id)}
     assert expected == {n if baselines.REGISTRY[n].applies_to(env_id) else f"{n} (state)"
                         for n in baselines.available(env_id, "state")}
-    assert names == expected | {"test_leaderboard:half_force"}
+    agents = {e.name for e in leaderboard.agent_entries(env_id)}
+    assert names == expected | agents | {"test_leaderboard:half_force"}
+    kinds = {r["controller"]: r["kind"] for r in rows}
+    assert {kinds[n] for n in agents} <= {"agent"}
+    assert kinds["test_leaderboard:half_force"] == "user"
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)
@@ -46,3 +50,4 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     text = (tmp_path / "leaderboard.md").read_text()
     assert "suite `smoke`, 1 scenarios" in text and "test_leaderboard:half_force" in text
     assert (tmp_path / "QuarterCar_v0_a_w.png").stat().st_size > 1000
+    assert (tmp_path / "QuarterCar_v0_acc.png").stat().st_size > 1000

@@ -19,8 +19,10 @@ EXPECTED = [
     *(f"seed000/{t}/rms/skyhook_state" for t in ("table4", "table5", "table6")),
     *(f"seed000/{f}/{m}" for f in ("fig14/peak_reduction", "fig15/rms_reduction")
       for m in ("min", "max")),
-    *(f"seed001/{p}/{c}" for p in ("rms", "rms_unpaved")
+    *(f"seed001/{p}{s}/{c}" for p in ("rms", "rms_unpaved") for s in ("", "_DE")
       for c in ("passive", "skyhook", "adaptive_lqg")),
+    *(f"seed001/ratio_to_passive{s}/{c}" for s in ("", "_DE")
+      for c in ("skyhook", "adaptive_lqg")),
     *(f"seed002/table3/{k}" for k in ("K_q", "K_SOF1", "K_SOF2", "K_SOF3", "K_SOF5", "K_SOF6")),
     *(f"seed002/{t}/{r}/{c}" for t in ("table4", "table5")
       for r in ("passive", "LQRq", "LQSOFq3", "LQSOFfq6")

@@ -13,16 +13,17 @@ from suspension_env import evaluation
 def test_smoke_training_writes_a_loadable_run_folder(algo, tmp_path):
     cli.main(["train", algo, "suspension/QuarterCar-v0", "--timesteps", "300", "--n-envs", "2",
               "--seed", "3", "--out", str(tmp_path), "--no-progress", "--evaluations", "2",
-              "--eval-episodes", "1"])
+              "--selection-suite", "smoke"])
     run = tmp_path / algo / "QuarterCar-v0" / "seed3"
     for name in ("model.zip", "vecnormalize.pkl", "config.yml", "evaluations.npz",
                  "evaluations.png"):
         assert (run / name).exists(), name
     config = yaml.safe_load((run / "config.yml").read_text())
     assert config["seed"] == 3 and config["timesteps"] == 300 and config["package_version"]
-    agent = training.TrainedAgent(run)
+    agent = training.TrainedAgent.load(run)
     first = evaluation.evaluate(agent, "suspension/QuarterCar-v0", "smoke")
-    second = evaluation.evaluate(training.TrainedAgent(run), "suspension/QuarterCar-v0", "smoke")
+    second = evaluation.evaluate(training.TrainedAgent.load(run), "suspension/QuarterCar-v0",
+                                 "smoke")
     assert first.per_scenario == second.per_scenario
 
 
@@ -42,12 +43,12 @@ def test_shipped_agents_enter_the_leaderboard(tmp_path, monkeypatch):
 
     cli.main(["train", "ppo", "suspension/QuarterCar-v0", "--timesteps", "64", "--n-envs", "1",
               "--out", str(tmp_path), "--no-progress", "--evaluations", "1",
-              "--eval-episodes", "1"])
+              "--selection-suite", "smoke"])
     monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path)
     entries = leaderboard.agent_entries("suspension/QuarterCar-v0")
     assert [e.name for e in entries] == ["PPO (seed0)"]
     rows = leaderboard.run(["suspension/QuarterCar-v0"], "smoke", names=["passive"],
-                           progress=lambda _: None)
+                           progress=False)
     assert {r["controller"] for r in rows} == {"passive", "PPO (seed0)"}
     assert leaderboard.agent_entries("suspension/FullCar-v0") == []
 
@@ -61,9 +62,9 @@ def test_trained_agent_sees_what_sb3s_wrappers_showed_the_model(tmp_path):
 
     cli.main(["train", "ppo", "suspension/QuarterCarSemiActive-v0", "--timesteps", "256",
               "--n-envs", "1", "--out", str(tmp_path), "--no-progress", "--evaluations", "1",
-              "--eval-episodes", "1"])
+              "--selection-suite", "smoke"])
     run = tmp_path / "ppo" / "QuarterCarSemiActive-v0" / "seed0"
-    agent = training.TrainedAgent(run)
+    agent = training.TrainedAgent.load(run)
     venv = make_vec_env("suspension/QuarterCarSemiActive-v0", n_envs=1, seed=123,
                         env_kwargs={"render_mode": None, "duration_s": 0.3})
     venv = VecNormalize.load(str(run / "vecnormalize.pkl"), VecFrameStack(venv, n_stack=4))
@@ -82,3 +83,23 @@ def test_trained_agent_sees_what_sb3s_wrappers_showed_the_model(tmp_path):
         if start:
             obs_raw, _ = raw.reset()
         assert bool(done[0]) == start
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_same_seed_and_settings_give_the_same_run(algo, tmp_path):
+    import numpy as np
+
+    runs = []
+    for out in ("a", "b"):
+        cli.main(["train", algo, "suspension/QuarterCarSemiActive-v0", "--timesteps", "300",
+                  "--n-envs", "2", "--seed", "7", "--out", str(tmp_path / out), "--no-progress",
+                  "--evaluations", "2", "--selection-suite", "smoke"])
+        run = tmp_path / out / algo / "QuarterCarSemiActive-v0" / "seed7"
+        runs.append((training.TrainedAgent.load(run), np.load(run / "evaluations.npz")))
+    (first, curve_a), (second, curve_b) = runs
+    for (name, p), (_, q) in zip(first.model.policy.state_dict().items(),
+                                 second.model.policy.state_dict().items(), strict=True):
+        assert np.array_equal(p.numpy(), q.numpy()), name
+    assert np.array_equal(first.obs_rms.mean, second.obs_rms.mean)
+    for key in curve_a.files:
+        assert np.array_equal(curve_a[key], curve_b[key]), key

@@ -1,9 +1,11 @@
-# PPO hyperparameters, rl-baselines3-zoo format, keyed by env id. Starting values, not yet
-# tuned: small MLPs on a 4-step observation history (the sensor observation is partial, as
-# it is for the LQG), observations and rewards normalised (VecNormalize).
+# PPO hyperparameters, rl-baselines3-zoo format, keyed by env id. One setting for every env,
+# not tuned per env (a 2-core CPU budget): small MLPs on a 4-step observation history (the
+# sensor observation is partial, as it is for the LQG), observations and rewards normalised
+# (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort is a short-horizon
+# objective). Timesteps: 300k (the Macpherson RK4 plant is ~4x slower per step: 200k).
 
 suspension/TractorCabin-v0:
-  n_timesteps: 200000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -39,7 +41,7 @@ suspension/Macpherson-v0:
   env_kwargs: {}
 
 suspension/QuarterCar-v0:
-  n_timesteps: 200000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -57,7 +59,7 @@ suspension/QuarterCar-v0:
   env_kwargs: {}
 
 suspension/QuarterCarSemiActive-v0:
-  n_timesteps: 200000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -75,7 +77,7 @@ suspension/QuarterCarSemiActive-v0:
   env_kwargs: {}
 
 suspension/FullCar-v0:
-  n_timesteps: 200000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -93,7 +95,7 @@ suspension/FullCar-v0:
   env_kwargs: {}
 
 suspension/FullCarSemiActive-v0:
-  n_timesteps: 200000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true

@@ -1,8 +1,9 @@
-# SAC hyperparameters, rl-baselines3-zoo format, keyed by env id. Starting values, not yet
-# tuned (see ppo.yml).
+# SAC hyperparameters, rl-baselines3-zoo format, keyed by env id. One setting for every env,
+# not tuned per env (see ppo.yml). 50k timesteps: SAC's one gradient step per env step runs at
+# ~150 steps/s on this 2-core CPU.
 
 suspension/TractorCabin-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true
@@ -20,7 +21,7 @@ suspension/TractorCabin-v0:
   env_kwargs: {}
 
 suspension/Macpherson-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true
@@ -38,7 +39,7 @@ suspension/Macpherson-v0:
   env_kwargs: {}
 
 suspension/QuarterCar-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true
@@ -56,7 +57,7 @@ suspension/QuarterCar-v0:
   env_kwargs: {}
 
 suspension/QuarterCarSemiActive-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true
@@ -74,7 +75,7 @@ suspension/QuarterCarSemiActive-v0:
   env_kwargs: {}
 
 suspension/FullCar-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true
@@ -92,7 +93,7 @@ suspension/FullCar-v0:
   env_kwargs: {}
 
 suspension/FullCarSemiActive-v0:
-  n_timesteps: 100000
+  n_timesteps: 50000
   policy: MlpPolicy
   n_envs: 1
   normalize: true

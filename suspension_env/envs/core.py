@@ -88,6 +88,7 @@ class EnvConfig:
     comfort_weighting: str | None
     params: Any
     randomize: Mapping[str, float]
+    paved_unpaved_classes: tuple[str, str] = ("E", "F")
 
     @property
     def substeps(self) -> int:
@@ -156,13 +157,19 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
         raise ValueError(f"params must be a {definition.params_type.__name__}, got "
                          f"{type(params).__name__}")
     randomize = _check_randomize(v["randomize"], params)
+    classes = v["paved_unpaved_classes"]
+    if not (isinstance(classes, tuple | list) and len(classes) == 2
+            and all(c in ROAD_CLASSES for c in classes)):
+        raise ValueError("paved_unpaved_classes must be a (paved, unpaved) pair of ISO 8608 "
+                         f"classes among {list(ROAD_CLASSES)}, got {classes!r}")
     return EnvConfig(
         road=road, speed_kmh=(low, high), duration_s=float(v["duration_s"]),
         control_dt=float(v["control_dt"]), physics_dt=float(v["physics_dt"]),
         observation=v["observation"], sensor_noise=float(v["sensor_noise"]),
         actuator_lag_s=float(v["actuator_lag_s"]), actuator_delay_s=float(v["actuator_delay_s"]),
         action_mode=v["action_mode"], reward_weights=weights,
-        comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize)
+        comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
+        paved_unpaved_classes=(str(classes[0]), str(classes[1])))
 
 
 def _check_mapping(name: str, value: Any, keys: Iterable[str], values: str) -> Mapping:
@@ -272,7 +279,7 @@ class PlantDefinition(ABC):
             "observation": "sensors", "sensor_noise": 1.0, "actuator_lag_s": 0.0,
             "actuator_delay_s": 0.0, "action_mode": cls.action_modes[0],
             "reward_weights": {}, "comfort_weighting": None, "params": None,
-            "randomize": None,
+            "randomize": None, "paved_unpaved_classes": ("E", "F"),
         }
 
     @property
@@ -375,7 +382,9 @@ class PlantDefinition(ABC):
                                        wheelbase_m=self.wheelbase_m, n_tracks=self.n_tracks)
         # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode.
         behind = self.wheelbase_m or 0.0
-        x, z = paved_unpaved_paved_profile(rng, speed, (duration / 3,) * 3, start_m=-behind)
+        paved, unpaved = c.paved_unpaved_classes
+        x, z = paved_unpaved_paved_profile(rng, speed, (duration / 3,) * 3, start_m=-behind,
+                                           paved_class=paved, unpaved_class=unpaved)
         tracks = np.repeat(z[None], self.n_tracks, axis=0)  # the same surface on both tracks
         return tracks_time_series(x[0], x[1] - x[0], tracks, speed, duration, c.physics_dt,
                                   wheelbase_m=self.wheelbase_m)

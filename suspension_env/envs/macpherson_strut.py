@@ -54,7 +54,9 @@ class MacphersonEnv(SuspensionEnv):
     As ``suspension/TractorCabin-v0``; ``road="random"`` draws a class from A–D,
     ``speed_kmh`` defaults to 60, ``params`` is a
     :class:`~suspension_env.plants.macpherson.MacphersonParams`. ``road="paved_unpaved"`` is
-    seed 001's paved → unpaved → paved run (classes E, F, E) in three equal thirds of the episode.
+    seed 001's paved → unpaved → paved run in three equal thirds of the episode, on the ISO 8608
+    classes ``paved_unpaved_classes`` (default ("E", "F"): the pair whose passive RMS is nearest
+    the published 7.22 m/s², see :mod:`baselines.reproduce`).
 
     The strut travel is ±0.09 m from static; beyond it an end-stop of 100 kN/m acts.
     Reference hardware (``reference_metrics()``): the passive damper c_p = 2000 N·s/m (Sect. 6).

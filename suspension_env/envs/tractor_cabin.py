@@ -65,7 +65,8 @@ class TractorCabinEnv(SuspensionEnv):
 
     ## Arguments
     ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
-    "sine_sweep", "paved_unpaved"), ``speed_kmh`` (default drawn from (3, 10)), ``duration_s``,
+    "sine_sweep", "paved_unpaved" with ``paved_unpaved_classes`` (default ("E", "F"))),
+    ``speed_kmh`` (default drawn from (3, 10)), ``duration_s``,
     ``control_dt`` (0.01 s), ``physics_dt`` (0.001 s), ``observation``, ``sensor_noise`` (1),
     ``actuator_lag_s`` (0), ``actuator_delay_s`` (0), ``action_mode``, ``reward_weights``,
     ``comfort_weighting`` (None, "Wk", "Wd"), ``params`` (a
