@@ -136,8 +136,10 @@ def evaluate(
 ) -> EvaluationResult:
     """Score ``policy`` on the frozen ``suite`` of ``env_id``.
 
-    Scenarios sharing a road, speed and duration run together in one vector env (their seeds on
-    its rows), so the policy sees batched observations, as stable-baselines3 predicts them.
+    Scenarios of one duration run together in one vector env, each row with its own road, speed
+    and seed (reset options), so the policy sees batched observations, as stable-baselines3
+    predicts them. The env is made with ``road="random"`` and the speed range of its scenarios:
+    a controller built from it (``make_policy``) is not told the test roads.
 
     Parameters
     ----------
@@ -159,16 +161,18 @@ def evaluate(
         raise ValueError("give exactly one of policy and make_policy")
     result = EvaluationResult(env_id, suite, list(chosen.scenarios))
     metrics_of: dict[Scenario, dict[str, float]] = {}
-    groups: dict[tuple[str, float, float], list[Scenario]] = {}
+    groups: dict[float, list[Scenario]] = {}
     for s in chosen.scenarios:
-        groups.setdefault((s.road, s.speed_kmh, s.duration_s), []).append(s)
-    for (road, speed, duration), scenarios in groups.items():
+        groups.setdefault(s.duration_s, []).append(s)
+    for duration, scenarios in groups.items():
         n_steps = _steps(duration, kwargs)
+        speeds = [s.speed_kmh for s in scenarios]
         env = gym.make_vec(env_id, num_envs=len(scenarios), vectorization_mode="vector_entry_point",
-                           road=road, speed_kmh=speed, duration_s=duration,
-                           max_episode_steps=n_steps, **kwargs)
+                           road="random", speed_kmh=(min(speeds), max(speeds)),
+                           duration_s=duration, max_episode_steps=n_steps, **kwargs)
         agent = make_policy(env) if make_policy is not None else policy
-        obs, _ = env.reset(seed=[s.seed for s in scenarios])
+        obs, _ = env.reset(seed=[s.seed for s in scenarios],
+                           options={"road": [s.road for s in scenarios], "speed_kmh": speeds})
         state, start = None, np.ones(len(scenarios), dtype=bool)
         for _ in range(n_steps):
             action, state = agent.predict(obs, state=state, episode_start=start,
@@ -176,7 +180,7 @@ def evaluate(
             start = np.zeros(len(scenarios), dtype=bool)
             obs, _, _, truncated, info = env.step(action)
         if not truncated.all():
-            raise RuntimeError(f"{env_id} {road} episodes did not end after {n_steps} steps")
+            raise RuntimeError(f"{env_id} episodes did not end after {n_steps} steps")
         for i, s in enumerate(scenarios):
             m = {k: float(info["metrics"][k][i]) for k in info["metrics"]}
             ref = _reference(env_id, s, kwargs)

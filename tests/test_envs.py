@@ -366,3 +366,13 @@ def test_paved_unpaved_classes_set_the_roughness_of_seed_001s_run():
     assert rms[("E", "F")] / rms[("D", "E")] == pytest.approx(2.0, rel=1e-6)
     with pytest.raises(ValueError, match="paved_unpaved_classes must be"):
         gym.make("suspension/Macpherson-v0", paved_unpaved_classes=("E", "Z"))
+
+
+def test_vector_reset_options_may_give_each_row_its_own_road_and_speed():
+    vec = gym.make_vec("suspension/QuarterCar-v0", num_envs=2,
+                       vectorization_mode="vector_entry_point")
+    _, info = vec.reset(seed=[1, 2], options={"road": ["A", "bump"], "speed_kmh": 40.0})
+    assert list(info["road_profile"]) == ["A", "bump"]
+    assert list(info["speed_kmh"]) == [40.0, 40.0]
+    with pytest.raises(ValueError, match=r"options\['road'\] must be one value or a list of 2"):
+        vec.reset(seed=0, options={"road": ["A", "B", "C"]})

@@ -41,7 +41,8 @@ def test_evaluation_equals_single_env_episodes_and_their_reference():
     env_id = "suspension/QuarterCarSemiActive-v0"
     result = evaluation.evaluate(ConstantPolicy(0.3, 1), env_id, "validation")
     assert len(result.per_scenario) == len(result.scenarios)
-    for s, m in zip(result.scenarios[:3], result.per_scenario[:3], strict=True):
+    # every scenario (random roads at two speeds and the bump, batched by duration)
+    for s, m in zip(result.scenarios, result.per_scenario, strict=True):
         env = gym.make(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
                        max_episode_steps=round(s.duration_s / 0.01))
         env.reset(seed=s.seed)

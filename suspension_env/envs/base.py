@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -119,7 +120,7 @@ class SuspensionEnv(_Common, gym.Env):
         # A shorter registered time limit ends the episode here too, with its metrics.
         limit = getattr(self.spec, "max_episode_steps", None)
         self.core.horizon = min(self.config.n_steps, limit or self.config.n_steps)
-        obs = self.core.reset_rows(np.ones(1, dtype=bool), [self.np_random], options or {})
+        obs = self.core.reset_rows(np.ones(1, dtype=bool), [self.np_random], [options or {}])
         return obs[0].astype(np.float32), self._reset_info(0)
 
     def _reset_info(self, row: int) -> dict[str, Any]:
@@ -211,9 +212,24 @@ class SuspensionVectorEnv(_Common, VectorEnv):
             if s is not None or seed is None:
                 self._rngs[i] = seeding.np_random(s)[0]
         rows = np.ones(self.num_envs, dtype=bool)
-        obs = self.core.reset_rows(rows, self._rngs, options or {})
+        obs = self.core.reset_rows(rows, self._rngs, self._row_options(options or {}))
         self._needs_reset[:] = False
         return obs.astype(np.float32), self._reset_info(rows)
+
+    def _row_options(self, options: Mapping[str, Any]) -> list[dict[str, Any]]:
+        """Each row's reset options: a list or array value holds one entry per row."""
+        out: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for key, value in options.items():
+            if isinstance(value, list | tuple | np.ndarray):
+                if len(value) != self.num_envs:
+                    raise ValueError(f"options[{key!r}] must be one value or a list of "
+                                     f"{self.num_envs} (one per env), got {len(value)}")
+                for row, entry in zip(out, value, strict=True):
+                    row[key] = entry.item() if isinstance(entry, np.generic) else entry
+            else:
+                for row in out:
+                    row[key] = value
+        return out
 
     def _reset_info(self, rows: Array) -> dict[str, Any]:
         scenarios = self.core.ep.scenarios
@@ -231,7 +247,7 @@ class SuspensionVectorEnv(_Common, VectorEnv):
         resetting = self._needs_reset.copy()
         obs, reward, truncated, info = self.core.step(a)
         if resetting.any():
-            obs_reset = self.core.reset_rows(resetting, self._rngs, {})
+            obs_reset = self.core.reset_rows(resetting, self._rngs, [{}] * self.num_envs)
             obs[resetting] = obs_reset[resetting]
             reward[resetting] = 0.0
             truncated[resetting] = False

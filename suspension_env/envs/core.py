@@ -20,7 +20,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -485,14 +485,15 @@ class SuspensionCore:
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
-                   options: Mapping[str, Any]) -> Array:
-        """Start new episodes in ``rows`` (bool mask), drawing from each row's Generator.
+                   options: Sequence[Mapping[str, Any]]) -> Array:
+        """Start new episodes in ``rows`` (bool mask), drawing from each row's Generator;
+        ``options[i]`` are row ``i``'s reset options.
 
         Returns the first observations of all rows (N, obs_dim).
         """
         d, c, ep = self.definition, self.config, self.ep
         for i in np.flatnonzero(rows):
-            scenario = d.draw_scenario(rngs[i], options)
+            scenario = d.draw_scenario(rngs[i], options[i])
             road = d.make_road(scenario, rngs[i])
             n = road.n_steps  # physics steps of the episode; the spare step repeats the last
             ep.road_disp[i, : n + 1] = road.displacement_m.T
