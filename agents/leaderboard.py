@@ -11,6 +11,7 @@ best agent — are written atomically.
 from __future__ import annotations
 
 import csv
+import datetime
 import importlib
 import io
 import json
@@ -156,6 +157,18 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
     return "\n".join(out)
 
 
+def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
+    """One compact table of every env's ranking (the README's): a_w, its reduction against the
+    reference hardware, RMS acceleration and end-stop contacts."""
+    out = ["| env | rank | controller | kind | a_w (m/s²) | a_w reduction vs reference (%) "
+           "| RMS acc (m/s²) | end-stop contacts |", "|---|---:|---|---|---:|---:|---:|---:|"]
+    for r in rows:
+        out.append(f"| {r['env_id'].split('/')[1]} | {r['rank']} | {r['controller']} | "
+                   f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | "
+                   f"{r['rms_acc']:.3f} | {r['endstop_contacts']:.0f} |")
+    return "\n".join(out) + "\n"
+
+
 def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None = None
           ) -> list[Path]:
     """``leaderboard.md``, ``.json``, ``.csv`` and a_w bar charts in ``out_dir``."""
@@ -169,7 +182,11 @@ def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None 
     writer.writeheader()
     writer.writerows(rows)
     write_text_atomic(out_dir / "leaderboard.csv", buffer.getvalue())
-    write_text_atomic(out_dir / "leaderboard.md", "# Leaderboard\n\n" + markdown(rows))
+    suites = ", ".join(sorted({f"`{r['suite']}`" for r in rows}))
+    header = (f"# Leaderboard\n\nSuite {suites}, generated {datetime.date.today()} by "
+              "`suspension-bench leaderboard`.\n\n")
+    write_text_atomic(out_dir / "leaderboard.md", header + summary_markdown(rows) + "\n"
+                      + markdown(rows))
     return _bar_charts(rows, out_dir)
 
 
