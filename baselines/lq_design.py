@@ -440,6 +440,26 @@ def design_quarter_sof(name: str, params: QuarterCarParams | None = None,
                   QUARTER_SOF_OUTPUTS[name], res.x, res.cost, "q", res.evaluations)
 
 
+def corner_sof_state_feedback(name: str, params: FullCarParams | None = None,
+                              limits: BrysonLimits | None = None, seed: int = 1) -> Array:
+    """LQSOFq1 or q2 applied at every corner of the full car, as seed 002's Tables 4–5 run
+    them (Sect. IV): ``u_i = K_SOF [z̈_si, s_i or ṡ_i]`` with the quarter-car ``K_SOF`` designed
+    on :func:`quarter_car_of`, each corner reading its own body acceleration. The corner
+    accelerations feel every force (``D_u`` of the full car), so the loop of eq (27) is closed
+    over the four corners at once: ``V = (I − K D)⁻¹ K C`` (4, 14), ``u = V x``.
+    """
+    check_choice("name", name, ("LQSOFq1", "LQSOFq2"))
+    p = resolve_params(params, FullCarParams)
+    K = design_quarter_sof(name, quarter_car_of(p), limits, seed).gain.reshape(1, 2)
+    second = QUARTER_SOF_OUTPUTS[name][1]  # "stroke" or "stroke_rate"
+    rows = [full_car.OUTPUTS.index(f"{o}_{c}") for c in full_car.CORNERS
+            for o in ("acc", second)]
+    m = full_car.state_matrices(p)
+    if np.any(m["D_r"][rows]):
+        raise AssertionError("corner outputs must not feel the road directly")
+    return sof_state_feedback(np.kron(np.eye(4), K), m["C"][rows], m["D_u"][rows])
+
+
 def full_sof_state_feedback(name: str, free: Array, params: FullCarParams | None = None
                             ) -> Array:
     """``K_f = K_SOF C_f`` (eqs 43, 46, 50) of a full-car SOF design from its free parameters:

@@ -224,10 +224,27 @@ TABLE5_PUBLISHED = {
     "LQSOFq1": (1.41, 1.21, 0.029, 0.003, 473.0), "LQSOFq2": (1.40, 1.15, 0.030, 0.003, 555.0),
     "LQSOFq3": (1.11, 0.81, 0.025, 0.002, 839.0), "LQSOFfq6": (1.10, 0.67, 0.026, 0.002, 962.0),
 }
+class _CornerSOF:
+    """LQSOFq1/q2 at every corner of the full car (``lq_design.corner_sof_state_feedback``),
+    on the true state: the env senses no corner accelerations, the paper's CarMaker car did."""
+
+    def __init__(self, env: Any, name: str) -> None:
+        self.env = env
+        self.V = lq_design.corner_sof_state_feedback(name, env.params)
+
+    def predict(self, observation: Array) -> tuple[Array, None]:
+        x = np.asarray(observation)[: self.V.shape[1]]
+        return np.asarray(self.env.action_for_force(self.V @ x), dtype=float), None
+
+
 #: On the full car the paper's quarter-car designs act per corner (Sect. IV): LQRq as LQRfq
-#: (eq 37) and LQSOFq3 as LQSOFfq4 (eq 43). LQSOFq1/q2 need corner accelerations, which the env
-#: does not sense, and at the optimum of eq (29) they equal LQSOFq3 anyway (lq_design notes).
-FULL_CAR_FORM = {"passive": None, "LQRq": LQRfq, "LQSOFq3": LQSOFfq4, "LQSOFfq6": LQSOFfq6}
+#: (eq 37), LQSOFq1/q2 on each corner's acceleration (:class:`_CornerSOF`) and LQSOFq3 as
+#: LQSOFfq4 (eq 43).
+FULL_CAR_FORM: dict[str, Callable[[Any], Any] | None] = {
+    "passive": None, "LQRq": LQRfq,
+    "LQSOFq1": lambda env: _CornerSOF(env, "LQSOFq1"),
+    "LQSOFq2": lambda env: _CornerSOF(env, "LQSOFq2"),
+    "LQSOFq3": LQSOFfq4, "LQSOFfq6": LQSOFfq6}
 #: The bump of the reproduction (roads.events.one_minus_cos_bump defaults): 0.10 m high, 4 m
 #: long, both tracks; seed 002 shows it only in Fig. 8. Window: 4 s at 30 km/h from 5 m before
 #: the bump, so the RMS values depend on this window (the paper's includes a standing start).
@@ -245,7 +262,7 @@ def seed002_table3(budget: Budget = FULL) -> list[Row]:
     return rows
 
 
-def _bump_episode(controller: type | None) -> dict[str, Array]:
+def _bump_episode(controller: Callable[[Any], Any] | None) -> dict[str, Array]:
     env = gym.make("suspension/FullCar-v0", road="bump", speed_kmh=BUMP_SPEED_KMH,
                    duration_s=BUMP_DURATION_S, observation="state", sensor_noise=0.0).unwrapped
     obs, _ = env.reset(seed=0)

@@ -358,3 +358,23 @@ def test_full_car_sof_on_sensors_matches_state_mode_noise_free():
         passive = env.unwrapped.reference_metrics()
     assert runs["sensors"]["rms_acc"] == pytest.approx(runs["state"]["rms_acc"], rel=0.15)
     assert runs["state"]["rms_acc"] < 0.7 * passive["rms_acc"]
+
+
+@pytest.mark.parametrize("name", ["LQSOFq1", "LQSOFq2"])
+def test_corner_sof_reads_each_corners_own_acceleration(name):
+    """u = V x solves u_i = K_SOF [acc_i, s_i or ṡ_i] with the full car's corner outputs (which
+    feel every force), and the closed loop is stable."""
+    from suspension_env.plants import full_car
+
+    V = lq.corner_sof_state_feedback(name)
+    K = lq.design(name, lq.quarter_car_of()).gain.reshape(2)
+    m = full_car.state_matrices()
+    x = np.random.default_rng(0).standard_normal(14)
+    u = V @ x
+    y = m["C"] @ x + m["D_u"] @ u
+    second = "stroke" if name == "LQSOFq1" else "stroke_rate"
+    for i, c in enumerate(full_car.CORNERS):
+        acc = y[full_car.OUTPUTS.index(f"acc_{c}")]
+        other = y[full_car.OUTPUTS.index(f"{second}_{c}")]
+        assert u[i] == pytest.approx(K[0] * acc + K[1] * other, rel=1e-9)
+    assert np.all(np.linalg.eigvals(m["A"] + m["B"] @ V).real < 0)

@@ -25,7 +25,7 @@ EXPECTED = [
       for c in ("skyhook", "adaptive_lqg")),
     *(f"seed002/table3/{k}" for k in ("K_q", "K_SOF1", "K_SOF2", "K_SOF3", "K_SOF5", "K_SOF6")),
     *(f"seed002/{t}/{r}/{c}" for t in ("table4", "table5")
-      for r in ("passive", "LQRq", "LQSOFq3", "LQSOFfq6")
+      for r in ("passive", "LQRq", "LQSOFq1", "LQSOFq2", "LQSOFq3", "LQSOFfq6")
       for c in ("acc", "pitch_deg", "stroke", "tire_defl", "force")),
 ]
 
