@@ -27,7 +27,7 @@ from suspension_env.results_io import save_figure_atomic, write_text_atomic
 
 COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "reduction_rms_acc", "reduction_a_w",
            "rms_stroke", "max_stroke", "endstop_contacts", "rms_dynamic_tire_load_ratio",
-           "rms_force", "passivity_violations")
+           "rms_force", "passivity_violations", "infeasible_commands")
 
 
 KINDS = ("baseline", "agent", "user")
@@ -72,8 +72,8 @@ def _constant_setting(env_id: str) -> dict[str, float]:
     return {name: result.best}
 
 
-#: Shipped agents: ``agents/trained/<algo>/<env>/`` holding a run folder (``suspension-bench
-#: train``); none is shipped yet.
+#: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
+#: train`` (a PPO and a SAC agent per env).
 TRAINED_DIR = Path(__file__).resolve().parent / "trained"
 
 

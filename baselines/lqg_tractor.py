@@ -435,8 +435,9 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
 
     For the roads of seeds ``seed … seed + num_envs − 1`` (one class, one speed), returns per
     configuration a dict of arrays (one entry per seed) ``rms_acc``, ``peak_acc`` (m/s²),
-    ``max_stroke`` (m), ``passivity_violations`` (count) and, except for the reference,
-    ``rms_reduction`` / ``peak_reduction`` (eq 52, %, against the rubber mount on the same road):
+    ``max_stroke`` (m), ``passivity_violations`` and ``infeasible_commands`` (counts) and,
+    except for the reference, ``rms_reduction`` / ``peak_reduction`` (eq 52, %, against the
+    rubber mount on the same road):
 
     * ``"rubber"`` — the reference rear rubber mount (k_rr, c_rr, Table 2; ``reference_metrics``),
     * ``"lqg"`` — :class:`TractorLQG` (``controller_kwargs``), force mode, LVDT sensors,
@@ -462,7 +463,7 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
         "c_min": ({"action_mode": "damping"}, -1.0),
         "c_mid": ({"action_mode": "damping"}, 0.0),
     }
-    keys = ("rms_acc", "peak_acc", "max_stroke", "passivity_violations")
+    keys = ("rms_acc", "peak_acc", "max_stroke", "passivity_violations", "infeasible_commands")
     out = {"rubber": {k: np.array([m[k] for m in rubber]) for k in keys}}
     for name, (kwargs, policy) in runs.items():
         env = gym.make_vec(ENV_ID, num_envs=num_envs,

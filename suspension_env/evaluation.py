@@ -34,7 +34,7 @@ METRIC_UNITS = {
     "rms_acc": "m/s²", "peak_acc": "m/s²", "a_w": "m/s²", "vdv": "m/s^1.75",
     "reduction_rms_acc": "%", "reduction_a_w": "%", "rms_stroke": "m", "max_stroke": "m",
     "endstop_contacts": "count", "rms_dynamic_tire_load_ratio": "–", "rms_force": "N",
-    "passivity_violations": "count",
+    "passivity_violations": "count", "infeasible_commands": "count",
 }
 
 

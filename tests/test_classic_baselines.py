@@ -42,7 +42,7 @@ def _rollout(envs, controller, seeds, options=None):
         obs, _, _, truncated, info = envs.step(action)
         forces.append(info["force"])
         rates.append(info["stroke_rate"])
-        violations.append(info["passivity_violation"])
+        violations.append(info["infeasible_command"])
         if truncated.all():
             return info, np.array(forces), np.array(rates), np.array(violations)
 
@@ -322,6 +322,7 @@ def test_damping_mode_is_passive_with_no_violations(env_id, observation, name):
     info, forces, rates, violations = _rollout(envs, ctrl, [21, 22])
     assert not violations.any()
     assert info["metrics"]["passivity_violations"].sum() == 0
+    assert info["metrics"]["infeasible_commands"].sum() == 0
     assert np.all(forces * rates <= 0.0)  # f · v_rel ≤ 0 at every step, every damper
 
 

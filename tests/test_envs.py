@@ -129,7 +129,7 @@ def test_semi_active_devices_never_inject_power_under_random_actions(env_id, act
             np.testing.assert_allclose(info["force"], -info["setting"] * info["stroke_rate"],
                                        rtol=1e-9, atol=1e-9)
         if action_mode == "damping":
-            assert not np.any(info["passivity_violation"])
+            assert not np.any(info["infeasible_command"])
         assert np.all(np.isfinite(reward))
 
 

@@ -51,3 +51,12 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     assert "suite `smoke`, 1 scenarios" in text and "test_leaderboard:half_force" in text
     assert (tmp_path / "QuarterCar_v0_a_w.png").stat().st_size > 1000
     assert (tmp_path / "QuarterCar_v0_acc.png").stat().st_size > 1000
+
+
+def test_semi_active_rows_never_inject_power_whatever_they_command():
+    """The physics check (device power f · v_rel ≤ 0 on every recorded step) holds for every
+    controller, including force-mode ones whose active commands the device replaces."""
+    rows = leaderboard.run(["suspension/TractorCabin-v0"], "smoke", progress=False)
+    assert all(r["passivity_violations"] == 0 for r in rows)
+    lqg = next(r for r in rows if r["controller"] == "lqg")
+    assert lqg["infeasible_commands"] > 0  # seed 000's LQG asks for active forces (eq 31)

@@ -206,11 +206,12 @@ def test_lqg_reduces_rms_cabin_acceleration_by_35_percent(road):
             obs, _, _, _, info = venv.step(a)
             # The applied force is passive whatever the command (eq 31 inside the env).
             assert np.all(info["force"][:, 0] * info["stroke_rate"][:, 0] <= 1e-12)
-            violations += info["passivity_violation"]
+            violations += info["infeasible_command"]
         rms = info["metrics"]["rms_acc"]
         reduction = 100.0 * (rubber - rms) / rubber  # eq (52)
         assert np.all(reduction >= 35.0), (action_mode, reduction)
-        assert np.array_equal(info["metrics"]["passivity_violations"], violations)
+        assert np.array_equal(info["metrics"]["infeasible_commands"], violations)
+        assert np.all(info["metrics"]["passivity_violations"] == 0)
         if action_mode == "damping":  # eq (31) applied by the controller: nothing to project
             assert np.all(violations == 0)
         else:  # the env counts the active commands it replaced by the held coefficient

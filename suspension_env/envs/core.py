@@ -439,7 +439,8 @@ class _Episode:
     t: Array  # (N,) control step index
     contacts: Array  # (N,) end-stop contact events
     in_contact: Array  # (N,) bool
-    violations: Array  # (N,) passivity violations
+    stroke_rate: Array  # (N, T, k) stroke rate (m/s), the device's power is force × rate
+    infeasible: Array  # (N,) steps whose command would have injected power (replaced)
     scenarios: list[Scenario | None] = field(default_factory=list)
     params: list[Any] = field(default_factory=list)  # each row's (randomised) parameters
 
@@ -474,7 +475,8 @@ class SuspensionCore:
             stroke=np.zeros((num_envs, T, k)), tire_force=np.zeros((num_envs, T, w)),
             force=np.zeros((num_envs, T, k)), t=np.zeros(num_envs, dtype=int),
             contacts=np.zeros(num_envs, dtype=int), in_contact=np.zeros(num_envs, dtype=bool),
-            violations=np.zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
+            stroke_rate=np.zeros((num_envs, T, k)),
+            infeasible=np.zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
             params=[c.params] * num_envs)
         self._tire_k = d.tire_stiffness()
         self._static_load = d.static_tire_loads()
@@ -522,7 +524,7 @@ class SuspensionCore:
         ep.t[rows] = 0
         ep.contacts[rows] = 0
         ep.in_contact[rows] = False
-        ep.violations[rows] = 0
+        ep.infeasible[rows] = 0
         self.device.reset(mask=rows)
         for sensor in self.sensors.values():
             sensor.reset(mask=rows)
@@ -573,7 +575,7 @@ class SuspensionCore:
         obs_noise = ep.noise[rows, ep.t]
         ep.contacts += contact & ~ep.in_contact
         ep.in_contact = contact
-        ep.violations += np.any(out.passivity_violation, axis=1)
+        ep.infeasible += np.any(out.passivity_violation, axis=1)
         acc = sig["acc"]
         comfort_acc = acc if self._comfort_filter is None else self._comfort_filter.step(acc)
         tire_force = sig["tire_defl"] * self._tire_k
@@ -584,6 +586,7 @@ class SuspensionCore:
         ep.stroke[rows, t] = sig["stroke"]
         ep.tire_force[rows, t] = tire_force
         ep.force[rows, t] = sig["device_force"]
+        ep.stroke_rate[rows, t] = sig["stroke_rate"]
         self.prev_action = action.copy()
         obs = self._observe(sig, obs_noise, None)
         truncated = ep.t >= self.horizon
@@ -591,7 +594,7 @@ class SuspensionCore:
             "acc": acc, "stroke": sig["stroke"], "stroke_rate": sig["stroke_rate"],
             "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
-            "road": ep.road_disp[rows, ep.t * S], "passivity_violation":
+            "road": ep.road_disp[rows, ep.t * S], "infeasible_command":
             np.any(out.passivity_violation, axis=1), "endstop": contact,
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
@@ -650,6 +653,10 @@ class SuspensionCore:
             "rms_dynamic_tire_load_ratio": float(math.sqrt(np.mean((tire / self._static_load)**2))),
             "rms_force": float(math.sqrt(np.mean(self.ep.force[row, :n] ** 2))),
             "endstop_contacts": int(self.ep.contacts[row]),
-            "passivity_violations": int(self.ep.violations[row]),
+            # The device's own power f · v_rel > 0 (seed 000 eq 29): never, for semi-active
+            # hardware; commands the device had to replace are counted apart.
+            "passivity_violations": int(np.sum(metrics.passivity_violations(
+                self.ep.force[row, :n].T, self.ep.stroke_rate[row, :n].T))),
+            "infeasible_commands": int(self.ep.infeasible[row]),
             "steps": n,
         }

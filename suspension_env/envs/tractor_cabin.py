@@ -61,7 +61,10 @@ class TractorCabinEnv(SuspensionEnv):
     ``max_episode_steps``; pass ``max_episode_steps`` to ``gymnasium.make`` too when you change
     ``duration_s`` or ``control_dt``). The last step's ``info["metrics"]`` holds the episode's
     RMS, peak, ISO 2631 a_w and VDV of the cabin acceleration, RMS and max stroke, RMS dynamic
-    tyre load ratio, RMS force, end-stop contacts and passivity violations.
+    tyre load ratio, RMS force, end-stop contacts, passivity violations (steps where the
+    device's power ``f · v_rel`` was positive: zero for semi-active hardware, a physics check)
+    and infeasible commands (steps whose command would have injected power and was replaced
+    by the device's rule).
 
     ## Arguments
     ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
@@ -82,7 +85,7 @@ class TractorCabinEnv(SuspensionEnv):
     and ``force_cmd`` (the force the action asked for), ``setting`` (the coefficient the valve
     applied this step, N·s/m — what a real valve controller knows; the CVD reports its hardness,
     active actuators their force), ``road`` (road height under each wheel),
-    ``passivity_violation`` (the command would have injected power and was replaced),
+    ``infeasible_command`` (the command would have injected power and was replaced),
     ``endstop`` (contact this step) and ``rewards``.
 
     The rear mount travel is ±0.05 m; beyond it an end-stop of stiffness k_rr = 618 599 N/m acts
