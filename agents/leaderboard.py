@@ -30,9 +30,6 @@ COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "reduction_rms_acc", "reduction_
            "rms_force", "passivity_violations", "infeasible_commands")
 
 
-KINDS = ("baseline", "agent", "user")
-
-
 @dataclass(frozen=True)
 class Entry:
     """A controller as the leaderboard runs it: name, env arguments, how to build it, and

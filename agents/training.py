@@ -28,7 +28,11 @@ from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
 import suspension_env
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
-from suspension_env.results_io import save_figure_atomic, write_text_atomic
+from suspension_env.results_io import (
+    save_figure_atomic,
+    write_file_atomic,
+    write_text_atomic,
+)
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
@@ -131,14 +135,19 @@ class _SuiteEvaluation(BaseCallback):
         self.curve["timesteps"].append(float(self.num_timesteps))
         for key in list(self.curve)[1:]:
             self.curve[key].append(score[key])
-        np.savez(self.run_dir / "evaluations.npz",
-                 **{k: np.array(v) for k, v in self.curve.items()})
+        curve = {k: np.array(v) for k, v in self.curve.items()}
+
+        def save_curve(tmp: str) -> None:
+            with open(tmp, "wb") as f:
+                np.savez(f, **curve)
+
+        write_file_atomic(self.run_dir / "evaluations.npz", save_curve, ".npz")
         key = (score["endstop_contacts"], score["a_w"])
         if self.best_key is None or key < self.best_key:
             self.best_key, self.best_timestep = key, self.num_timesteps
-            self.model.save(self.run_dir / "model.zip")
+            write_file_atomic(self.run_dir / "model.zip", self.model.save, ".zip")
             if norm is not None:
-                norm.save(str(self.run_dir / "vecnormalize.pkl"))
+                write_file_atomic(self.run_dir / "vecnormalize.pkl", norm.save, ".pkl")
 
 
 def _plot_evaluations(run_dir: Path) -> None:

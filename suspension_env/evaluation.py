@@ -205,10 +205,10 @@ def acceleration_records(
         kwargs = dict(env_kwargs)
         n_steps = _steps(scenario.duration_s, kwargs)
         env = gym.make_vec(env_id, num_envs=1, vectorization_mode="vector_entry_point",
-                           road=scenario.road, speed_kmh=scenario.speed_kmh,
+                           road="random", speed_kmh=scenario.speed_kmh,
                            duration_s=scenario.duration_s, max_episode_steps=n_steps, **kwargs)
-        agent = make_policy(env)
-        obs, _ = env.reset(seed=[scenario.seed])
+        agent = make_policy(env)  # as in evaluate: not told the road
+        obs, _ = env.reset(seed=[scenario.seed], options={"road": scenario.road})
         state, start, acc = None, np.ones(1, dtype=bool), []
         for _ in range(n_steps):
             action, state = agent.predict(obs, state=state, episode_start=start,

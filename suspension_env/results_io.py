@@ -9,8 +9,9 @@ from pathlib import Path
 from typing import Any
 
 
-def _atomic(path: Path, write: Callable[[str], None], suffix: str) -> Path:
-    """Run ``write(tmp_path)`` on a temporary file beside ``path``, then rename it over ``path``."""
+def write_file_atomic(path: Path, write: Callable[[str], None], suffix: str) -> Path:
+    """Run ``write(tmp_path)`` on a temporary file (name ending in ``suffix``) beside ``path``,
+    then rename it over ``path``."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=suffix)
@@ -37,7 +38,7 @@ def write_text_atomic(path: Path, text: str) -> Path:
             f.flush()
             os.fsync(f.fileno())
 
-    return _atomic(path, write, ".tmp")
+    return write_file_atomic(path, write, ".tmp")
 
 
 def save_figure_atomic(fig: Any, path: Path, dpi: int = 120) -> Path:
@@ -45,6 +46,7 @@ def save_figure_atomic(fig: Any, path: Path, dpi: int = 120) -> Path:
     import matplotlib.pyplot as plt
 
     try:
-        return _atomic(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format="png"), ".png")
+        return write_file_atomic(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format="png"),
+                                 ".png")
     finally:
         plt.close(fig)

@@ -75,3 +75,15 @@ def test_bad_arguments_are_rejected():
                             env_kwargs={"road": "A"})
     with pytest.raises(ValueError, match="exactly one"):
         evaluation.evaluate(None, "suspension/QuarterCar-v0")
+
+
+def test_acceleration_records_replay_the_evaluated_episode_and_its_reference():
+    env_id = "suspension/QuarterCarSemiActive-v0"
+    policy = ConstantPolicy(0.3, 1)
+    result = evaluation.evaluate(policy, env_id, "smoke")
+    scenario = result.scenarios[0]
+    records = evaluation.acceleration_records(env_id, scenario, {"c": ({}, lambda env: policy)})
+    assert metrics.rms(records["c"]) == pytest.approx(result.per_scenario[0]["rms_acc"], rel=1e-12)
+    ref_rms = metrics.rms(records["reference"])
+    assert result.per_scenario[0]["reduction_rms_acc"] == pytest.approx(
+        metrics.reduction_ratio(ref_rms, result.per_scenario[0]["rms_acc"]), rel=1e-9)

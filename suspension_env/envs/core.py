@@ -88,7 +88,7 @@ class EnvConfig:
     comfort_weighting: str | None
     params: Any
     randomize: Mapping[str, float]
-    paved_unpaved_classes: tuple[str, str] = ("E", "F")
+    paved_unpaved_classes: tuple[str, str]
 
     @property
     def substeps(self) -> int:
