@@ -224,6 +224,8 @@ TABLE5_PUBLISHED = {
     "LQSOFq1": (1.41, 1.21, 0.029, 0.003, 473.0), "LQSOFq2": (1.40, 1.15, 0.030, 0.003, 555.0),
     "LQSOFq3": (1.11, 0.81, 0.025, 0.002, 839.0), "LQSOFfq6": (1.10, 0.67, 0.026, 0.002, 962.0),
 }
+
+
 class _CornerSOF:
     """LQSOFq1/q2 at every corner of the full car (``lq_design.corner_sof_state_feedback``),
     on the true state: the env senses no corner accelerations, the paper's CarMaker car did."""
