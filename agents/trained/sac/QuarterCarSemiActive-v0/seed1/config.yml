@@ -1,6 +1,6 @@
 algo: sac
 env_id: suspension/QuarterCarSemiActive-v0
-seed: 0
+seed: 1
 timesteps: 50000
 n_envs: 1
 hyperparams:
@@ -24,8 +24,8 @@ hyperparams:
     use_sde: false
   env_kwargs: {}
 selection_suite: validation
-selected_at_timestep: 45000
+selected_at_timestep: 50000
 package_version: 0.1.0
 command: suspension-bench train sac suspension/QuarterCarSemiActive-v0 --timesteps
-  50000 --seed 0 --n-envs 1 --evaluations 10 --selection-suite validation
+  50000 --seed 1 --n-envs 1 --evaluations 10 --selection-suite validation
 python: 3.11.7
