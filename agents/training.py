@@ -12,7 +12,6 @@ leaderboard like any baseline.
 
 from __future__ import annotations
 
-import copy
 import pickle
 import sys
 from pathlib import Path
@@ -127,9 +126,8 @@ class _SuiteEvaluation(BaseCallback):
     def evaluate_now(self) -> None:
         venv = self.model.get_env()
         norm = venv if isinstance(venv, VecNormalize) else None
-        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)),
-                             copy.deepcopy(norm.obs_rms) if norm else None,
-                             norm.clip_obs if norm else 0.0, norm.epsilon if norm else 0.0)
+        # Scored synchronously: the statistics cannot move while the suite runs.
+        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)), norm)
         score = evaluate(agent, self.env_id, self.suite,
                          env_kwargs=self.hp.get("env_kwargs")).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
@@ -177,10 +175,12 @@ class TrainedAgent:
     ``VecNormalize`` observation statistics.
     """
 
-    def __init__(self, model: Any, n_stack: int = 1, obs_rms: Any = None, clip_obs: float = 0.0,
-                 epsilon: float = 0.0, config: dict[str, Any] | None = None) -> None:
+    def __init__(self, model: Any, n_stack: int = 1, normalizer: VecNormalize | None = None,
+                 config: dict[str, Any] | None = None) -> None:
         self.model, self.n_stack, self.config = model, n_stack, config or {}
-        self.obs_rms, self.clip_obs, self.epsilon = obs_rms, clip_obs, epsilon
+        self.obs_rms = None if normalizer is None else normalizer.obs_rms
+        self.clip_obs = 0.0 if normalizer is None else normalizer.clip_obs
+        self.epsilon = 0.0 if normalizer is None else normalizer.epsilon
         self._stack: np.ndarray | None = None
 
     @classmethod
@@ -190,12 +190,11 @@ class TrainedAgent:
         config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
         hp = config["hyperparams"]
         model = _algorithm(config["algo"]).load(run_dir / "model.zip", device="cpu")
-        if not hp.get("normalize"):
-            return cls(model, int(hp.get("frame_stack", 1)), config=config)
-        with open(run_dir / "vecnormalize.pkl", "rb") as f:
-            normalizer = pickle.load(f)
-        return cls(model, int(hp.get("frame_stack", 1)), normalizer.obs_rms,
-                   normalizer.clip_obs, normalizer.epsilon, config)
+        normalizer = None
+        if hp.get("normalize"):
+            with open(run_dir / "vecnormalize.pkl", "rb") as f:
+                normalizer = pickle.load(f)
+        return cls(model, int(hp.get("frame_stack", 1)), normalizer, config)
 
     def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:

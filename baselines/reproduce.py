@@ -158,7 +158,7 @@ UNPAVED_PUBLISHED = {"passive": None, "skyhook": 6.63, "adaptive_lqg": 4.98}
 RUN_CLASSES = {"": ("E", "F"), "_DE": ("D", "E")}
 
 
-def _macpherson_env(budget: Budget, classes: tuple[str, str] = ("E", "F")) -> gym.Env:
+def _macpherson_env(budget: Budget, classes: tuple[str, str]) -> gym.Env:
     n = round(budget.macpherson_s / 0.01)
     return gym.make("suspension/Macpherson-v0", road="paved_unpaved", speed_kmh=60.0,
                     duration_s=budget.macpherson_s, action_mode="force", max_episode_steps=n,
@@ -166,7 +166,7 @@ def _macpherson_env(budget: Budget, classes: tuple[str, str] = ("E", "F")) -> gy
 
 
 def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
-                    classes: tuple[str, str] = ("E", "F")) -> Array:
+                    classes: tuple[str, str]) -> Array:
     """acc (m/s²) of ``policy(env)`` over seed 001's run (the report's road seed)."""
     env = _macpherson_env(budget, classes)
     obs, _ = env.reset(seed=REPORT_SEED)
@@ -178,7 +178,7 @@ def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
     return np.asarray(acc)
 
 
-def _passive_run(budget: Budget, classes: tuple[str, str] = ("E", "F")) -> Array:
+def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
     """acc of the passive damper c_p = 2000 N·s/m (the env's reference) over the same run."""
     env = _macpherson_env(budget, classes)
     env.reset(seed=REPORT_SEED)

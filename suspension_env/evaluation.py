@@ -164,32 +164,45 @@ def evaluate(
     groups: dict[float, list[Scenario]] = {}
     for s in chosen.scenarios:
         groups.setdefault(s.duration_s, []).append(s)
-    for duration, scenarios in groups.items():
-        n_steps = _steps(duration, kwargs)
-        speeds = [s.speed_kmh for s in scenarios]
-        env = gym.make_vec(env_id, num_envs=len(scenarios), vectorization_mode="vector_entry_point",
-                           road="random", speed_kmh=(min(speeds), max(speeds)),
-                           duration_s=duration, max_episode_steps=n_steps, **kwargs)
-        agent = make_policy(env) if make_policy is not None else policy
-        obs, _ = env.reset(seed=[s.seed for s in scenarios],
-                           options={"road": [s.road for s in scenarios], "speed_kmh": speeds})
-        state, start = None, np.ones(len(scenarios), dtype=bool)
-        for _ in range(n_steps):
-            action, state = agent.predict(obs, state=state, episode_start=start,
-                                          deterministic=deterministic)
-            start = np.zeros(len(scenarios), dtype=bool)
-            obs, _, _, truncated, info = env.step(action)
-        if not truncated.all():
-            raise RuntimeError(f"{env_id} episodes did not end after {n_steps} steps")
+    for scenarios in groups.values():
+        info, _ = _rollout(env_id, scenarios, kwargs,
+                           make_policy or (lambda env: policy), deterministic)
         for i, s in enumerate(scenarios):
             m = {k: float(info["metrics"][k][i]) for k in info["metrics"]}
             ref = _reference(env_id, s, kwargs)
             m["reduction_rms_acc"] = float(metrics.reduction_ratio(ref["rms_acc"], m["rms_acc"]))
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
             metrics_of[s] = m
-        env.close()
     result.per_scenario = [metrics_of[s] for s in chosen.scenarios]
     return result
+
+
+def _rollout(env_id: str, scenarios: list[Scenario], kwargs: Mapping[str, Any],
+             make_policy: Callable[[gym.vector.VectorEnv], Any], deterministic: bool
+             ) -> tuple[dict[str, Any], np.ndarray]:
+    """Run ``scenarios`` (one duration) as the rows of one vector env made with
+    ``road="random"`` and their speed range, so a controller built from it (``make_policy``) is
+    not told the test roads. Returns the last step's ``info`` and the comfort acceleration
+    (m/s², shape (steps, rows))."""
+    n_steps = _steps(scenarios[0].duration_s, kwargs)
+    speeds = [s.speed_kmh for s in scenarios]
+    env = gym.make_vec(env_id, num_envs=len(scenarios), vectorization_mode="vector_entry_point",
+                       road="random", speed_kmh=(min(speeds), max(speeds)),
+                       duration_s=scenarios[0].duration_s, max_episode_steps=n_steps, **kwargs)
+    agent = make_policy(env)
+    obs, _ = env.reset(seed=[s.seed for s in scenarios],
+                       options={"road": [s.road for s in scenarios], "speed_kmh": speeds})
+    state, start, acc = None, np.ones(len(scenarios), dtype=bool), []
+    for _ in range(n_steps):
+        action, state = agent.predict(obs, state=state, episode_start=start,
+                                      deterministic=deterministic)
+        start = np.zeros(len(scenarios), dtype=bool)
+        obs, _, _, truncated, info = env.step(action)
+        acc.append(info["acc"])
+    env.close()
+    if not truncated.all():
+        raise RuntimeError(f"{env_id} episodes did not end after {n_steps} steps")
+    return info, np.array(acc)
 
 
 def acceleration_records(
@@ -200,24 +213,8 @@ def acceleration_records(
     """The comfort acceleration (m/s², one sample per control step) of one scenario under each
     policy — ``{label: (env_kwargs, make_policy)}`` — and under the reference hardware
     (label ``"reference"``), all on the same road and sensor noise."""
-    out = {}
-    for label, (env_kwargs, make_policy) in policies.items():
-        kwargs = dict(env_kwargs)
-        n_steps = _steps(scenario.duration_s, kwargs)
-        env = gym.make_vec(env_id, num_envs=1, vectorization_mode="vector_entry_point",
-                           road="random", speed_kmh=scenario.speed_kmh,
-                           duration_s=scenario.duration_s, max_episode_steps=n_steps, **kwargs)
-        agent = make_policy(env)  # as in evaluate: not told the road
-        obs, _ = env.reset(seed=[scenario.seed], options={"road": scenario.road})
-        state, start, acc = None, np.ones(1, dtype=bool), []
-        for _ in range(n_steps):
-            action, state = agent.predict(obs, state=state, episode_start=start,
-                                          deterministic=True)
-            start = np.zeros(1, dtype=bool)
-            obs, _, _, _, info = env.step(action)
-            acc.append(float(info["acc"][0]))
-        out[label] = np.array(acc)
-        env.close()
+    out = {label: _rollout(env_id, [scenario], env_kwargs, make_policy, True)[1][:, 0]
+           for label, (env_kwargs, make_policy) in policies.items()}
     env = gym.make(env_id, road=scenario.road, speed_kmh=scenario.speed_kmh,
                    duration_s=scenario.duration_s,
                    max_episode_steps=_steps(scenario.duration_s, {}))
