@@ -23,7 +23,12 @@ from baselines import lq_design
 from baselines.adaptive_lqg import AdaptiveLQG
 from baselines.classic import Skyhook, conventional_skyhook
 from baselines.lq_controllers import LQRfq, LQSOFfq4, LQSOFfq6
-from baselines.lqg_tractor import TABLE3_SIGNALS, observer_accuracy, ride_comparison
+from baselines.lqg_tractor import (
+    TABLE3_SENSOR_NOISE,
+    TABLE3_SIGNALS,
+    observer_accuracy,
+    ride_comparison,
+)
 from suspension_env import metrics
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
 
@@ -83,13 +88,17 @@ SPEED_SWEEP_CLASS = "B"
 
 
 def seed000_observer(budget: Budget = FULL) -> list[Row]:
-    """Table 3 and A1–A2: accuracy (eq 50) of the LQG's estimates at 5 km/h."""
+    """Table 3 and A1–A2: accuracy (eq 50) of the LQG's estimates at 5 km/h, with the LVDT
+    noise calibrated on Table 3's rear-deflection accuracy (``TABLE3_SENSOR_NOISE``) and, as
+    ``…_default_noise``, with the env's default LVDT."""
     rows = []
     for road, table in ACCURACY_TABLE.items():
-        ours = observer_accuracy(road, REPORT_SEED, duration_s=budget.tractor_s,
-                                 action_mode="damping")
-        for signal, published in zip(TABLE3_SIGNALS, ACCURACY_PUBLISHED[road], strict=True):
-            rows.append(Row(f"seed000/{table}/{signal}", published, ours[signal]))
+        for suffix, noise in (("", TABLE3_SENSOR_NOISE), ("_default_noise", 1.0)):
+            ours = observer_accuracy(road, REPORT_SEED, duration_s=budget.tractor_s,
+                                     sensor_noise=noise)
+            for signal, published in zip(TABLE3_SIGNALS, ACCURACY_PUBLISHED[road], strict=True):
+                rows.append(Row(f"seed000/{table}{suffix}/{signal}",
+                                published if suffix == "" else None, ours[signal]))
     return rows
 
 
@@ -306,6 +315,21 @@ SECTIONS: dict[str, Callable[[Budget], list[Row]]] = {
 }
 
 
+#: Settings the papers leave open, stated in the report.
+NOTES = (
+    "seed000 Tables 3, A1, A2: LQG in damping mode (eq 31 in the controller), road model "
+    "band-limited to ISO 8608's band; LVDT noise σ = 20 µm, calibrated so that the rear "
+    "deflection's accuracy is Table 3's 99.26 % (the paper gives no noise); `_default_noise` "
+    "rows: the env's 0.1 mm LVDT.",
+    "seed000 Tables 4–6, Figs 14–15: 5 km/h (3–10 km/h) on classes A–C (B), seeds from "
+    f"{REPORT_SEED}; the speed sweep's class is not given in the paper.",
+    "seed001: the run's road classes are not given in the paper; rows without a suffix use "
+    "paved E / unpaved F, `_DE` rows paved D / unpaved E (see RUN_CLASSES).",
+    "seed002 Tables 4–5: a 1 − cos bump 0.10 m high and 4 m long on both tracks at 30 km/h "
+    "(the paper shows it only in Fig. 8), recorded for 4 s from 5 m before it.",
+)
+
+
 def _fmt(value: float | list[float] | None) -> str:
     if value is None:
         return "–"
@@ -386,5 +410,6 @@ def write_report(rows: Sequence[Row], out_dir: Path, json_path: Path | None = No
         write_text_atomic(json_path, text)
     figures = _figures(rows, out_dir)
     links = "".join(f"![{p.stem}]({p.name})\n" for p in figures)
-    write_text_atomic(out_dir / "reproduction.md",
-                     "# Reproduction of the seed papers\n\n" + markdown(rows) + "\n" + links)
+    notes = "".join(f"- {n}\n" for n in NOTES)
+    write_text_atomic(out_dir / "reproduction.md", "# Reproduction of the seed papers\n\n"
+                      + notes + "\n" + markdown(rows) + "\n" + links)

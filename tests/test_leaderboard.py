@@ -58,5 +58,6 @@ def test_semi_active_rows_never_inject_power_whatever_they_command():
     controller, including force-mode ones whose active commands the device replaces."""
     rows = leaderboard.run(["suspension/TractorCabin-v0"], "smoke", progress=False)
     assert all(r["passivity_violations"] == 0 for r in rows)
-    lqg = next(r for r in rows if r["controller"] == "lqg")
-    assert lqg["infeasible_commands"] > 0  # seed 000's LQG asks for active forces (eq 31)
+    by_name = {r["controller"]: r for r in rows}
+    assert by_name["lqr (state)"]["infeasible_commands"] > 0  # force mode: active commands
+    assert by_name["lqg"]["infeasible_commands"] == 0  # damping mode: eq (31) in the controller

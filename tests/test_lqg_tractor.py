@@ -13,10 +13,13 @@ import numpy as np
 import pytest
 import scipy.integrate
 import scipy.linalg
+import scipy.signal
 
 import suspension_env  # noqa: F401 - registers the envs
 from baselines.lqg_tractor import (
     DEFAULT_WEIGHTS,
+    ROAD_FILTER_ORDER,
+    TABLE3_SENSOR_NOISE,
     TABLE3_SIGNALS,
     LQRWeights,
     TractorLQG,
@@ -26,6 +29,7 @@ from baselines.lqg_tractor import (
     discretize_with_noise,
     lqr_cost_matrices,
     observer_accuracy,
+    road_velocity_filter,
     road_velocity_intensity,
 )
 from suspension_env.plants.tractor import OUTPUTS, TractorParams, linear_model
@@ -97,6 +101,22 @@ def test_road_velocity_intensity_matches_the_iso8608_generator():
     assert np.var(velocity) == pytest.approx(expected, rel=0.02)
 
 
+def test_band_limited_road_model_is_butterworth_with_the_roads_variance():
+    """The filter's road velocity: scipy's Butterworth response, and the variance of the env's
+    band-limited road (closed form above) to within the filter's noise bandwidth (+0.65 %)."""
+    f = road_velocity_filter(V_MPS)
+    corner = 2.0 * np.pi * ISO8608_BAND_CPM[1] * V_MPS
+    num, den = scipy.signal.butter(ROAD_FILTER_ORDER, corner, analog=True)
+    w = np.logspace(-1, 3, 60)
+    _, h = scipy.signal.freqs(num, den, w)
+    assert np.allclose(f(1j * w).ravel(), h, rtol=1e-9, atol=1e-12)
+    W = road_velocity_intensity("B", V_MPS)
+    A, B, C = np.asarray(f.A), np.asarray(f.B), np.asarray(f.C)
+    X = scipy.linalg.solve_continuous_lyapunov(A, -W * B @ B.T)
+    low, high = ISO8608_BAND_CPM
+    assert (C @ X @ C.T).item() == pytest.approx(2.0 * W * V_MPS * (high - low), rel=0.012)
+
+
 def test_discretisation_against_python_control_and_quadrature(model):
     A, B = np.asarray(model.A), np.asarray(model.B)
     W = road_velocity_intensity("A", V_MPS) * np.eye(2)
@@ -121,7 +141,7 @@ def test_kalman_filter_solves_the_dare_and_tends_to_eq_43(model):
     assert np.all(np.abs(np.linalg.eigvals(obs.Ad - obs.L @ obs.C)) < 1)
     # Continuous limit: eq (43) with V_n = R_d·dt (discrete samples of variance σ² every dt).
     A, B = np.asarray(model.A), np.asarray(model.B)
-    fine = design_observer(model, 1e-3, "A", V_MPS, 1e-4)
+    fine = design_observer(model, 1e-3, "A", V_MPS, 1e-4, road_model="white")
     _, Y, _ = control.lqe(A, B[:, 1:3], fine.C, fine.W * np.eye(2),
                           np.array([[fine.Rd * 1e-3]]))
     assert np.allclose(np.sqrt(np.diag(fine.P)), np.sqrt(np.diag(Y)), rtol=0.05)
@@ -139,6 +159,8 @@ def test_controller_arguments_are_validated():
         TractorLQG(env, gain=3.0)
     with pytest.raises(ValueError, match="observer_input"):
         TractorLQG(env, observer_input="true")
+    with pytest.raises(ValueError, match=r"road_model must be one of \['band_limited', 'white'\]"):
+        TractorLQG(env, road_model="pink")
     with pytest.raises(ValueError, match="observation='state'"):
         TractorLQR(env)
     with pytest.raises(ValueError, match="does not apply"):
@@ -230,32 +252,43 @@ def test_full_state_lqr_reduces_rms_cabin_acceleration():
     assert np.all(100.0 * (rubber - info["metrics"]["rms_acc"]) / rubber >= 35.0)
 
 
+def _accuracy(noise, road_model="band_limited", mode="damping", seeds=(0, 1)):
+    return [observer_accuracy("A", s, duration_s=20.0, action_mode=mode, sensor_noise=noise,
+                              road_model=road_model) for s in seeds]
+
+
 @pytest.fixture(scope="module")
-def accuracy_class_a():
-    """Table 3 figures, class A at 5 km/h, 20 s, seeds 0 and 1, both action modes."""
-    return {mode: [observer_accuracy("A", s, duration_s=20.0, action_mode=mode) for s in (0, 1)]
-            for mode in ("force", "damping")}
+def table3_accuracy():
+    """Table 3's setting: class A, 5 km/h, 20 s, seeds 0 and 1, LVDT noise calibrated."""
+    return _accuracy(TABLE3_SENSOR_NOISE)
 
 
-def test_observer_rear_deflection_accuracy(accuracy_class_a):
-    """Table 3: 99.26 % published; ≥ 95 % required (the 0.1 mm LVDT noise bounds it)."""
-    for results in accuracy_class_a.values():
-        for acc in results:
-            assert set(acc) == set(TABLE3_SIGNALS)
-            assert acc["rear_deflection"] >= 95.0
+def test_table3_noise_calibration_reproduces_the_rear_deflection_accuracy(table3_accuracy):
+    """The calibrated LVDT noise gives Table 3's 99.26 % for the measured state."""
+    for acc in table3_accuracy:
+        assert set(acc) == set(TABLE3_SIGNALS)
+        assert acc["rear_deflection"] == pytest.approx(99.26, abs=0.3)
 
 
-def test_observer_accuracy_with_known_coefficient(accuracy_class_a):
-    """Damping mode (the controller knows its coefficient): what one LVDT allows here."""
-    for acc in accuracy_class_a["damping"]:
-        assert acc["rear_relative_velocity"] >= 75.0  # Table 3: 99.54 %
-        assert acc["cabin_vertical_velocity"] >= 55.0  # Table 3: 83.31 %
-        assert acc["cabin_vertical_acceleration"] >= 40.0  # Table 3: 79.87 %
+def test_observer_cabin_accuracy_on_table3_setting(table3_accuracy):
+    """Acceptance: ≥ 60 % for the cabin vertical acceleration (Table 3: 79.87 %)."""
+    for acc in table3_accuracy:
+        assert acc["rear_relative_velocity"] >= 90.0  # Table 3: 99.54 %
+        assert acc["cabin_vertical_velocity"] >= 70.0  # Table 3: 83.31 %
+        assert acc["cabin_vertical_acceleration"] >= 60.0  # Table 3: 79.87 %
 
 
-@pytest.mark.xfail(strict=True, reason="one rear LVDT cannot separate the front and rear road "
-                   "inputs driving the 2.5–4 Hz body modes: ≈ 50 % even noiseless (report)")
-def test_observer_cabin_acceleration_accuracy_reaches_60_percent(accuracy_class_a):
-    for results in accuracy_class_a.values():
-        for acc in results:
-            assert acc["cabin_vertical_acceleration"] >= 60.0
+def test_band_limited_road_model_beats_eq_37_white_road():
+    """At the env's default LVDT noise (0.1 mm) the ISO band in the road model pays."""
+    white, band = _accuracy(1.0, "white"), _accuracy(1.0)
+    for w, b in zip(white, band, strict=True):
+        assert b["rear_deflection"] >= 95.0 and w["rear_deflection"] >= 95.0
+        assert b["cabin_vertical_acceleration"] > w["cabin_vertical_acceleration"] + 2.0
+        assert b["cabin_vertical_acceleration"] >= 50.0
+
+
+def test_force_mode_observer_tracks_the_measured_deflection():
+    """Force mode: the env applies eq (31) at the true stroke rate, so the observer's force is
+    a guess (module docstring); the measured deflection is still estimated to ≥ 95 %."""
+    for acc in _accuracy(1.0, mode="force"):
+        assert acc["rear_deflection"] >= 95.0

@@ -49,7 +49,7 @@ def test_every_listed_key_is_written_with_finite_ours(report):
 def test_markdown_and_figures_are_written(report):
     out, data = report
     text = (out / "reproduction.md").read_text()
-    assert "seed000/table4/rms/semi_active" in text
+    assert "seed000/table4/rms/semi_active" in text and "99.26 %" in text  # NOTES
     assert (out / "seed000_reduction_vs_speed.png").stat().st_size > 1000
     assert (out / "seed001_rms.png").stat().st_size > 1000
     assert json.loads((out / "reproduction.json").read_text()) == data
