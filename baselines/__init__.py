@@ -11,13 +11,15 @@ from __future__ import annotations
 import inspect
 from typing import Any
 
+from baselines.adaptive_lqg import AdaptiveLQG
 from baselines.base import Controller
 from baselines.classic import CONTROLLERS as _CLASSIC
 from baselines.lq_controllers import LQ_CONTROLLERS as _LQ
 from baselines.lqg_tractor import TractorLQG, TractorLQR
 
 REGISTRY: dict[str, type[Controller]] = {
-    **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR}
+    **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR,
+    AdaptiveLQG.name: AdaptiveLQG}
 
 
 def available(env_id: str, observation: str = "sensors", action_mode: str | None = None

@@ -490,18 +490,20 @@ class AdaptiveLQG(Controller):
     at ``fixed_gd_n0_m3``), ``fixed_gd_n0_m3`` (m³, default :data:`INITIAL_ROUGHNESS_M3`).
     """
 
-    name = "adaptive_lqg"
-    needs_state = False
-    action_modes = ("force",)
+    name: ClassVar[str] = "adaptive_lqg"
+    env_ids: ClassVar[tuple[str, ...]] = ("suspension/Macpherson-v0",)
+    needs_state: ClassVar[bool] = False
+    action_modes: ClassVar[tuple[str, ...]] = ("force",)
+
+    @classmethod
+    def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
+        return observation == "sensors"  # the road estimator reads the accelerometer
 
     def __init__(self, env: Any, *, rho: float = RHO_M_S2_PER_N,
                  force_error_std_n: float = FORCE_ERROR_STD_N, adaptive: bool = True,
                  fixed_gd_n0_m3: float = INITIAL_ROUGHNESS_M3) -> None:
         super().__init__(env)
         config = self.env.config
-        if config.observation != "sensors":
-            raise ValueError(f"{self.name} reads the accelerometer: make the env with "
-                             f"observation='sensors' (got {config.observation!r})")
         for key, value in (("rho", rho), ("force_error_std_n", force_error_std_n),
                            ("fixed_gd_n0_m3", fixed_gd_n0_m3)):
             if isinstance(value, bool) or not isinstance(value, int | float) or not (

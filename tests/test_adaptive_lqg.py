@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 import scipy.signal
 
+import baselines
 import suspension_env  # noqa: F401 - registers the envs
 from baselines import adaptive_lqg as alqg
 from suspension_env.plants import macpherson
@@ -219,8 +220,12 @@ def _env(**kw):
 def test_controller_rejects_wrong_env_and_arguments() -> None:
     with pytest.raises(ValueError, match="action_mode"):
         alqg.AdaptiveLQG(gym.make("suspension/Macpherson-v0"))
-    with pytest.raises(ValueError, match="sensors"):
+    with pytest.raises(ValueError, match="observation='state'"):
         alqg.AdaptiveLQG(_env(observation="state"))
+    with pytest.raises(ValueError, match="does not apply to suspension/TractorCabin-v0"):
+        alqg.AdaptiveLQG(gym.make("suspension/TractorCabin-v0", action_mode="force"))
+    assert "adaptive_lqg" in baselines.available("suspension/Macpherson-v0")
+    assert "adaptive_lqg" not in baselines.available("suspension/Macpherson-v0", "state")
     with pytest.raises(TypeError):
         alqg.AdaptiveLQG(_env(), gain=3.0)  # type: ignore[call-arg]
     with pytest.raises(ValueError, match="rho"):
