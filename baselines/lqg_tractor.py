@@ -33,8 +33,8 @@ dτ``. The gain comes from ``control.dlqe(A_d, I, C, Q_d, R_d)`` with ``C = [0 1
   literally. Why the band matters: a white ż_r reaches the cabin acceleration directly through
   the tyre damping and the stiff front mount, so the white model expects an unpredictable,
   broadband part of z̈_c that the band-limited road does not have. Measured (class A, 5 km/h,
-  20 s, seeds 0–1, damping mode, default noise): cabin-acceleration accuracy 51–52 % white,
-  57 % band-limited; at Table 3's calibrated noise (:data:`TABLE3_SENSOR_NOISE`) 64–67 %.
+  20 s, seeds 0–1, damping mode, default noise): cabin-acceleration accuracy 52–53 % white,
+  64 % band-limited; at Table 3's calibrated noise (:data:`TABLE3_SENSOR_NOISE`) 79 %.
 * Front and rear are taken as independent: the rear track is the front one ``L_wb / v`` later
   (eq 33, 2.0 s at 5 km/h), and a delayed band-limited noise is nearly uncorrelated with itself
   at equal times. (A filter that carries the delay — 200 buffered road samples at 5 km/h — was
@@ -63,15 +63,14 @@ itself (what an active actuator would apply) — wrong whenever eq (31) interven
 comparison. Neither is exact in force mode: the env decides passivity and the held coefficient
 of eq (31) at the *true* stroke rate, which the controller never sees, so its copy of ``c_pre``
 drifts from the env's and the observer is fed a wrong force. Measured (class A, 5 km/h, 20 s,
-seeds 0–1, default noise): cabin acceleration accuracy 34–45 %, cabin velocity 6–10 % (the
-band-limited road model trusts its prediction more, so a wrong force drifts further: 40–49 %
-and 41–60 % with the white one).
+seeds 0–1, default noise): cabin acceleration accuracy 59–61 %, cabin velocity 46–62 %.
 
 In ``action_mode="damping"`` the controller applies eq (31) itself, on ``v̂_rel``, and sends
 the coefficient (``action_for_coefficient``) — how a real valve controller works: the
 coefficient is then known exactly and ``û_k = −c_k v̂_rel`` is wrong only by the velocity
-estimate error. Same runs: 57 % and 72–74 %. Damping mode is therefore the registry's first
-(the leaderboard's) mode; force mode stays supported.
+estimate error. Same runs: 64 % and 62–63 %; on the validation suite a_w 0.611 m/s² without
+end-stop contacts against force mode's 0.642 with 3. Damping mode is therefore the registry's
+first (the leaderboard's) mode; force mode stays supported.
 
 Actuator lag and delay (``actuator_lag_s``, ``actuator_delay_s``) are not modelled, as in the
 paper (its Conclusions, point 2).
@@ -125,17 +124,17 @@ MIN_NOISE_STD_M = 1.0e-6
 DEFAULT_DESIGN_CLASS = "C"
 #: LVDT noise scale (× 0.1 mm) of the Table 3 reproduction. Seed 000 states no sensor noise, but
 #: its rear-deflection accuracy (99.26 %, Table 3), the accuracy of the *measured* state, pins the
-#: noise-to-signal ratio: 0.2 (σ = 20 µm, 0.01 % of a ±100 mm LVDT's range) gives 99.26 %, the
-#: mean over class-A seeds 0–5 at 5 km/h (0.15: 99.40 %, 0.21: 99.17 %). The env's default,
-#: 0.1 mm, is a coarser sensor (96–97 %).
-TABLE3_SENSOR_NOISE = 0.2
+#: noise-to-signal ratio: 0.075 (σ = 7.5 µm, 0.004 % of a ±100 mm LVDT's range) gives 99.26 %,
+#: the mean over class-A seeds 0–5 at 5 km/h with the default weights (0.08: 99.21 %, 0.1:
+#: 99.04 %). The env's default, 0.1 mm, is a coarser sensor (93 %).
+TABLE3_SENSOR_NOISE = 0.075
 #: Road models of the Kalman filter (module docstring): ISO 8608's band or eq (37) literally.
 ROAD_MODELS = ("band_limited", "white")
 #: Order of the Butterworth low-pass that band-limits the modelled road velocity (even). The
 #: env's roads stop dead at the band edge (sums of sinusoids), and the accuracy of the cabin
 #: acceleration estimate rises with the order (class A, 5 km/h, seeds 0–5, LVDT noise of
-#: :data:`TABLE3_SENSOR_NOISE`: order 2: 55–61 %, 4: 60–64.5 %, 6: 61–66 %, 8: 61–68 %); 8 it
-#: is, 16 road states in all. Its noise bandwidth is 1.0065 times the corner.
+#: :data:`TABLE3_SENSOR_NOISE`: order 2: 70–75 %, 4: 73–77 %, 8: 75–79 %); 8 it is, 16 road
+#: states in all. Its noise bandwidth is 1.0065 times the corner.
 ROAD_FILTER_ORDER = 8
 
 
@@ -164,14 +163,18 @@ class LQRWeights:
 
 #: Default weights (seed 000 prints none): ``q10 = 1`` (the cabin acceleration, the paper's
 #: objective, Sect. 2.2), ``r = 0.01`` (a force of 10 N costs as much as 1 m/s² of cabin
-#: acceleration), ``q1…q9 = 0``. Why: on ``TractorCabin-v0`` at 5 km/h (classes A–C, 4 seeds,
-#: 20 s, full-state LQR) the RMS reduction against the rubber mount rises monotonically with
-#: ``r`` towards the softest damper's 74.7 % (``r`` = 0: 24 %, 1e-4: 64 %, 1e-3: 70 %, 1e-2:
-#: 73.6 %, 0.1: 74.6 %) because eq (31) turns a vanishing force command into ``c_min``; every
-#: nonzero ``q4`` (skyhook-like, 1e2–1e4) or ``q9`` (Appendix A's Q2, 1e2–1e3) tried lowered
-#: it. ``r = 0.01`` is the smallest decade within 1.5 points of that limit while the law still
-#: feeds back the state (|G| ≈ 1.6 kN/m on x1).
-DEFAULT_WEIGHTS = LQRWeights(q10=1.0, r=0.01)
+#: acceleration), ``q2 = 5e6`` N²/m² on the rear mount deflection (1 mm costs as much as
+#: 2.2 m/s²), the other ``q_i = 0``. Why ``r``: at 5 km/h on classes A–C (4 seeds, 20 s,
+#: full-state LQR, ``q2 = 0``) the RMS reduction against the rubber mount rises monotonically
+#: with ``r`` towards the softest damper's 74.7 % (``r`` = 0: 24 %, 1e-4: 64 %, 1e-3: 70 %,
+#: 1e-2: 73.6 %, 0.1: 74.6 %) because eq (31) turns a vanishing force command into ``c_min``;
+#: every nonzero ``q4`` (skyhook-like, 1e2–1e4) or ``q9`` (Appendix A's Q2, 1e2–1e3) lowered it.
+#: Why ``q2``: that soft law rides into the ±50 mm stops on rough roads (validation suite,
+#: classes A–E at 5–10 km/h: a_w 1.64 m/s², 82 contacts). On the grid 1, 2, 3, 5, 10 × 10⁶ the
+#: validation suite gives 0.58 / 15, 0.50 / 5, 0.53 / 3, 0.61 / 0, 0.80 / 0 (a_w m/s², contacts);
+#: 5e6 is the smallest without contacts (the leaderboard's order). It costs the gentle roads
+#: little: at 5 km/h on A–C the reduction is 53–56 % (Tables 4–6 publish 41–47 %).
+DEFAULT_WEIGHTS = LQRWeights(q=(0.0, 5.0e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), q10=1.0, r=0.01)
 
 
 # ------------------------------------------------------------------------------ design functions

@@ -31,6 +31,7 @@ from baselines.lqg_tractor import (
 )
 from suspension_env import metrics
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
+from suspension_env.sensors import LVDT_NOISE_STD_M
 
 Array = np.ndarray
 
@@ -318,9 +319,10 @@ SECTIONS: dict[str, Callable[[Budget], list[Row]]] = {
 #: Settings the papers leave open, stated in the report.
 NOTES = (
     "seed000 Tables 3, A1, A2: LQG in damping mode (eq 31 in the controller), road model "
-    "band-limited to ISO 8608's band; LVDT noise σ = 20 µm, calibrated so that the rear "
+    "band-limited to ISO 8608's band; LVDT noise "
+    f"σ = {TABLE3_SENSOR_NOISE * LVDT_NOISE_STD_M * 1e6:g} µm, calibrated so that the rear "
     "deflection's accuracy is Table 3's 99.26 % (the paper gives no noise); `_default_noise` "
-    "rows: the env's 0.1 mm LVDT.",
+    f"rows: the env's {LVDT_NOISE_STD_M * 1e3:g} mm LVDT.",
     "seed000 Tables 4–6, Figs 14–15: 5 km/h (3–10 km/h) on classes A–C (B), seeds from "
     f"{REPORT_SEED}; the speed sweep's class is not given in the paper.",
     "seed001: the run's road classes are not given in the paper; rows without a suffix use "

@@ -274,21 +274,21 @@ def test_observer_cabin_accuracy_on_table3_setting(table3_accuracy):
     """Acceptance: ≥ 60 % for the cabin vertical acceleration (Table 3: 79.87 %)."""
     for acc in table3_accuracy:
         assert acc["rear_relative_velocity"] >= 90.0  # Table 3: 99.54 %
-        assert acc["cabin_vertical_velocity"] >= 70.0  # Table 3: 83.31 %
-        assert acc["cabin_vertical_acceleration"] >= 60.0  # Table 3: 79.87 %
+        assert acc["cabin_vertical_velocity"] >= 65.0  # Table 3: 83.31 %
+        assert acc["cabin_vertical_acceleration"] >= 70.0  # Table 3: 79.87 %; acceptance 60 %
 
 
 def test_band_limited_road_model_beats_eq_37_white_road():
     """At the env's default LVDT noise (0.1 mm) the ISO band in the road model pays."""
     white, band = _accuracy(1.0, "white"), _accuracy(1.0)
     for w, b in zip(white, band, strict=True):
-        assert b["rear_deflection"] >= 95.0 and w["rear_deflection"] >= 95.0
-        assert b["cabin_vertical_acceleration"] > w["cabin_vertical_acceleration"] + 2.0
-        assert b["cabin_vertical_acceleration"] >= 50.0
+        assert b["rear_deflection"] >= 90.0 and w["rear_deflection"] >= 90.0
+        assert b["cabin_vertical_acceleration"] > w["cabin_vertical_acceleration"] + 5.0
+        assert b["cabin_vertical_acceleration"] >= 60.0
 
 
 def test_force_mode_observer_tracks_the_measured_deflection():
     """Force mode: the env applies eq (31) at the true stroke rate, so the observer's force is
-    a guess (module docstring); the measured deflection is still estimated to ≥ 95 %."""
+    a guess (module docstring); the measured deflection is still estimated to ≥ 90 %."""
     for acc in _accuracy(1.0, mode="force"):
-        assert acc["rear_deflection"] >= 95.0
+        assert acc["rear_deflection"] >= 90.0
