@@ -33,14 +33,19 @@ dτ``. The gain comes from ``control.dlqe(A_d, I, C, Q_d, R_d)`` with ``C = [0 1
   literally. Why the band matters: a white ż_r reaches the cabin acceleration directly through
   the tyre damping and the stiff front mount, so the white model expects an unpredictable,
   broadband part of z̈_c that the band-limited road does not have. Measured (class A, 5 km/h,
-  20 s, seeds 0–1, damping mode, default noise): cabin-acceleration accuracy 52–53 % white,
-  64 % band-limited; at Table 3's calibrated noise (:data:`TABLE3_SENSOR_NOISE`) 79 %.
+  20 s, seeds 0–1, damping mode, default noise): cabin-acceleration accuracy 45–47 % white,
+  62–64 % band-limited; at Table 3's calibrated noise (:data:`TABLE3_SENSOR_NOISE`) 78–79 %.
 * Front and rear are taken as independent: the rear track is the front one ``L_wb / v`` later
   (eq 33, 2.0 s at 5 km/h), and a delayed band-limited noise is nearly uncorrelated with itself
   at equal times. (A filter that carries the delay — 200 buffered road samples at 5 km/h — was
   measured to add about one point of accuracy; not worth 25 times the states.)
 * ``G_d(n0)`` is the geometric mean of the design class (Table 1; default: the env's class,
   else ``"C"``, the middle of the env's random A–E); ``v`` the env's (mid-range) speed.
+* **Force error.** The force the filter predicts with, ``û = −c v̂_rel`` (below), is wrong by
+  ``c (v_rel − v̂_rel)``, and more in force mode; it enters as a white force noise of
+  :data:`FORCE_ERROR_STD_N` per step, ``Q_d += σ_f² B_d B_dᵀ``. Without it a quiet LVDT makes
+  the filter diverge: its error dynamics ``(A_d − B_d c C_v)(I − M C)`` have a spectral radius
+  of 1.03 at ``c_max`` with Table 3's quiet LVDT (below 0.99 with σ_f, for every ``c``).
 * ``R_d = σ²``, ``σ = 0.1 mm × sensor_noise`` (the env's LVDT, ``suspension_env.sensors``), with
   a floor of (1 µm)² so that a noiseless env still gives a well-posed Riccati equation.
 * The LVDT's low-pass rate (the env's second sensor channel) is **not** used: it is a fixed
@@ -63,13 +68,13 @@ itself (what an active actuator would apply) — wrong whenever eq (31) interven
 comparison. Neither is exact in force mode: the env decides passivity and the held coefficient
 of eq (31) at the *true* stroke rate, which the controller never sees, so its copy of ``c_pre``
 drifts from the env's and the observer is fed a wrong force. Measured (class A, 5 km/h, 20 s,
-seeds 0–1, default noise): cabin acceleration accuracy 59–61 %, cabin velocity 46–62 %.
+seeds 0–1, default noise): cabin acceleration accuracy 54–60 %, cabin velocity 57–62 %.
 
 In ``action_mode="damping"`` the controller applies eq (31) itself, on ``v̂_rel``, and sends
 the coefficient (``action_for_coefficient``) — how a real valve controller works: the
 coefficient is then known exactly and ``û_k = −c_k v̂_rel`` is wrong only by the velocity
-estimate error. Same runs: 64 % and 62–63 %; on the validation suite a_w 0.611 m/s² without
-end-stop contacts against force mode's 0.642 with 3. Damping mode is therefore the registry's
+estimate error. Same runs: 62–64 % and 55–56 %; on the validation suite a_w 0.615 m/s² against
+force mode's 0.629 (no end-stop contacts in either). Damping mode is therefore the registry's
 first (the leaderboard's) mode; force mode stays supported.
 
 Actuator lag and delay (``actuator_lag_s``, ``actuator_delay_s``) are not modelled, as in the
@@ -124,10 +129,15 @@ MIN_NOISE_STD_M = 1.0e-6
 DEFAULT_DESIGN_CLASS = "C"
 #: LVDT noise scale (× 0.1 mm) of the Table 3 reproduction. Seed 000 states no sensor noise, but
 #: its rear-deflection accuracy (99.26 %, Table 3), the accuracy of the *measured* state, pins the
-#: noise-to-signal ratio: 0.075 (σ = 7.5 µm, 0.004 % of a ±100 mm LVDT's range) gives 99.26 %,
-#: the mean over class-A seeds 0–5 at 5 km/h with the default weights (0.08: 99.21 %, 0.1:
-#: 99.04 %). The env's default, 0.1 mm, is a coarser sensor (93 %).
-TABLE3_SENSOR_NOISE = 0.075
+#: noise-to-signal ratio: 0.07 (σ = 7 µm, 0.0035 % of a ±100 mm LVDT's range) gives 99.27 %,
+#: the mean over class-A seeds 0–5 at 5 km/h with the default design (0.075: 99.22 %, 0.09:
+#: 99.08 %). The env's default, 0.1 mm, is a coarser sensor (92–94 %).
+TABLE3_SENSOR_NOISE = 0.07
+#: N, standard deviation of the white force error in the filter (per control step). Measured RMS
+#: of ``f − û`` at 5 km/h with the default weights: 4 N (class A, Table 3's LVDT) to 19 N (class
+#: C, the default LVDT); 10 N is the middle. (3 N and 30 N: 1–5 points less cabin-acceleration
+#: accuracy on class A or C.)
+FORCE_ERROR_STD_N = 10.0
 #: Road models of the Kalman filter (module docstring): ISO 8608's band or eq (37) literally.
 ROAD_MODELS = ("band_limited", "white")
 #: Order of the Butterworth low-pass that band-limits the modelled road velocity (even). The
@@ -303,15 +313,19 @@ def _road_augmented(model: control.StateSpace, speed_mps: float, road_model: str
 
 def design_observer(
     model: control.StateSpace, dt: float, road_class: str, speed_mps: float, noise_std_m: float,
-    road_model: str = "band_limited",
+    road_model: str = "band_limited", force_error_std_n: float = FORCE_ERROR_STD_N,
 ) -> ObserverDesign:
     """Kalman filter of eqs (37)–(43) on the rear LVDT, discretised at ``dt`` (module docstring)."""
     if road_model not in ROAD_MODELS:
         raise ValueError(f"road_model must be one of {list(ROAD_MODELS)}, got {road_model!r}")
+    if not (math.isfinite(force_error_std_n) and force_error_std_n >= 0):
+        raise ValueError(f"force_error_std_n must be a finite number >= 0, got "
+                         f"{force_error_std_n!r}")
     W = road_velocity_intensity(road_class, speed_mps)
     A, B, L_road = _road_augmented(model, speed_mps, road_model)
     n = A.shape[0]
     Ad, Bd, Qd = discretize_with_noise(A, B, L_road, W * np.eye(2), dt)
+    Qd = Qd + force_error_std_n**2 * Bd @ Bd.T
     C = np.zeros((1, n))
     C[0, :8] = np.asarray(model.C)[_DEFL]
     Rd = max(noise_std_m, MIN_NOISE_STD_M) ** 2
@@ -373,6 +387,7 @@ class TractorLQG(Controller):
         one class, else :data:`DEFAULT_DESIGN_CLASS`).
     speed_kmh : speed of the process noise (default: the env's speed, the middle of its range).
     road_model : ``"band_limited"`` (default) or ``"white"`` (module docstring).
+    force_error_std_n : the filter's force error, N (default :data:`FORCE_ERROR_STD_N`).
     observer_input : ``"implied"`` (default) or ``"commanded"`` (module docstring).
 
     Attributes after each :meth:`predict`: ``estimate`` (N, 8) the filtered state x̂_k,
@@ -391,7 +406,8 @@ class TractorLQG(Controller):
     def __init__(self, env: Any, *, q: Sequence[float] | None = None, q9: float | None = None,
                  q10: float | None = None, r: float | None = None,
                  road_class: str | None = None, speed_kmh: float | None = None,
-                 road_model: str = "band_limited", observer_input: str = "implied") -> None:
+                 road_model: str = "band_limited", force_error_std_n: float = FORCE_ERROR_STD_N,
+                 observer_input: str = "implied") -> None:
         super().__init__(env)
         config = self.env.config
         if observer_input not in ("implied", "commanded"):
@@ -412,7 +428,8 @@ class TractorLQG(Controller):
         self.G, self.P, self.closed_loop_poles = design_lqr(self.model, self.weights)
         self.observer = design_observer(self.model, self.env.control_dt, road_class,
                                         kmh_to_mps(self.speed_kmh),
-                                        LVDT_NOISE_STD_M * config.sensor_noise, road_model)
+                                        LVDT_NOISE_STD_M * config.sensor_noise, road_model,
+                                        force_error_std_n)
         self.c_rel_vel = np.asarray(self.model.C)[_REL_VEL]
         self.damper: SemiActiveDamperParams = self.env.definition.damper
         self.force_scale_n = float(self.env.definition.force_scale_n)
