@@ -181,9 +181,9 @@ class LQRWeights:
 #: every nonzero ``q4`` (skyhook-like, 1e2–1e4) or ``q9`` (Appendix A's Q2, 1e2–1e3) lowered it.
 #: Why ``q2``: that soft law rides into the ±50 mm stops on rough roads (validation suite,
 #: classes A–E at 5–10 km/h: a_w 1.64 m/s², 82 contacts). On the grid 1, 2, 3, 5, 10 × 10⁶ the
-#: validation suite gives 0.58 / 15, 0.50 / 5, 0.53 / 3, 0.61 / 0, 0.80 / 0 (a_w m/s², contacts);
-#: 5e6 is the smallest without contacts (the leaderboard's order). It costs the gentle roads
-#: little: at 5 km/h on A–C the reduction is 53–56 % (Tables 4–6 publish 41–47 %).
+#: validation suite gives 0.65 / 12, 0.50 / 5, 0.52 / 2, 0.615 / 0, 0.81 / 0 (a_w m/s²,
+#: contacts); 5e6 is the smallest without contacts (the leaderboard's order). It costs the
+#: gentle roads little: at 5 km/h on A–C the RMS reduction is 55–56 % (Tables 4–6: 41–47 %).
 DEFAULT_WEIGHTS = LQRWeights(q=(0.0, 5.0e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), q10=1.0, r=0.01)
 
 

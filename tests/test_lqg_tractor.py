@@ -35,6 +35,7 @@ from baselines.lqg_tractor import (
 from suspension_env.actuators import tractor_rear_damper
 from suspension_env.plants.tractor import OUTPUTS, TractorParams, linear_model
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, iso8608
+from suspension_env.sensors import LVDT_NOISE_STD_M
 
 ENV_ID = "suspension/TractorCabin-v0"
 SPEED_KMH = 5.0  # seed 000 Sect. 2.1.3, "the standard speed for rotary work"
@@ -153,7 +154,7 @@ def test_filter_error_dynamics_are_stable_for_every_damper_coefficient(model):
     """With the force error in Q_d the estimation error e_{k+1} = (A_d − B_d c C_v)(I − M C) e_k
     decays for every coefficient of the mount; without it a quiet LVDT makes it grow at c_max."""
     damper = tractor_rear_damper()
-    noise_m = TABLE3_SENSOR_NOISE * 1e-4
+    noise_m = TABLE3_SENSOR_NOISE * LVDT_NOISE_STD_M
 
     def radius(obs, c):
         n = obs.Ad.shape[0]
