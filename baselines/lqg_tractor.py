@@ -465,17 +465,16 @@ class TractorLQG(Controller):
             c, _, _ = semi_active_coefficient(force, v_hat, self._c_pre, self.damper)
             self._c_pre = c
             u = -c * v_hat
-            self._u_prev = u
-            self._x_prior = x_filter @ obs.Ad.T + u[:, None] * obs.Bd[:, 0]
-            return np.asarray(self.env.action_for_coefficient(c), dtype=float)[:, None]
-        action = np.asarray(self.env.action_for_force(force), dtype=float)
-        f_des = np.clip(action, -1.0, 1.0) * self.force_scale_n  # what the env will ask for
-        if self.observer_input == "implied":
-            c, _, _ = semi_active_coefficient(f_des, v_hat, self._c_pre, self.damper)
-            self._c_pre = c
-            u = -c * v_hat
+            action = np.asarray(self.env.action_for_coefficient(c), dtype=float)
         else:
-            u = f_des
+            action = np.asarray(self.env.action_for_force(force), dtype=float)
+            f_des = np.clip(action, -1.0, 1.0) * self.force_scale_n  # what the env will ask for
+            if self.observer_input == "implied":
+                c, _, _ = semi_active_coefficient(f_des, v_hat, self._c_pre, self.damper)
+                self._c_pre = c
+                u = -c * v_hat
+            else:
+                u = f_des
         self._u_prev = u
         self._x_prior = x_filter @ obs.Ad.T + u[:, None] * obs.Bd[:, 0]
         return action[:, None]
