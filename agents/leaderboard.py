@@ -1,9 +1,16 @@
 """The leaderboard: every applicable controller of every env on a frozen suite, ranked by a_w.
 
-Each row says which suite and how many scenarios produced it. Rows are ranked by ISO 2631 a_w;
-controllers with end-stop contacts are listed after those without (comfort bought by hitting the
-bump stops is not comfort). Outputs — ``leaderboard.md``, ``leaderboard.json``,
-``leaderboard.csv``, per env an a_w bar chart and the time history and PSD of the comfort
+The ranking rule (:func:`rank_rows`): a controller is *admissible* on a suite when its end-stop
+contacts, summed over the suite's scenarios, do not exceed those of the env's reference hardware
+(the car the user already has) on the same scenarios. Admissible controllers are ranked first,
+by ISO 2631 a_w (lowest first), then the inadmissible ones, also by a_w; equal a_w goes to fewer
+end-stop contacts, then to the controller's name. Road holding (the RMS dynamic tyre load ratio)
+is shown beside a_w in the tables and in the trade-off figure, but it does not constrain the
+ranking: a controller is not ranked lower for loading the tyre more than the reference does.
+
+Each row says which suite and how many scenarios produced it. Outputs — ``leaderboard.md``,
+``leaderboard.json``, ``leaderboard.csv`` and, per env, an a_w bar chart, a trade-off figure
+(a_w against RMS stroke and against road holding) and the time history and PSD of the comfort
 acceleration on one scenario for the reference hardware, the best classical controller and the
 best agent — are written atomically.
 """
@@ -15,19 +22,24 @@ import datetime
 import importlib
 import io
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 import baselines
 import suspension_env
 from suspension_env import evaluation
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
 
-COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "reduction_rms_acc", "reduction_a_w",
-           "rms_stroke", "max_stroke", "endstop_contacts", "rms_dynamic_tire_load_ratio",
-           "rms_force", "passivity_violations", "infeasible_commands")
+COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "mtvv", "crest_factor", "reduction_rms_acc",
+           "reduction_a_w", "rms_stroke", "max_stroke", "endstop_contacts",
+           "rms_dynamic_tire_load_ratio", "rms_force", "passivity_violations",
+           "infeasible_commands")
+#: The reference hardware's metrics on the same scenarios (one value per env and suite).
+REFERENCE_COLUMNS = tuple(k for k in evaluation.METRIC_UNITS if k.startswith("reference_"))
 
 
 @dataclass(frozen=True)
@@ -126,86 +138,196 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
                                      make_policy=entry.make_policy)
         rows.append({"env_id": env_id, "controller": entry.name, "kind": entry.kind,
                      "suite": suite, "scenarios": len(result.scenarios), **result.aggregate})
+    return rank_rows(rows)
+
+
+def is_admissible(row: Mapping[str, Any]) -> bool:
+    """No more end-stop contacts over the suite than the reference hardware on it."""
+    return bool(row["endstop_contacts"] <= row["reference_endstop_contacts"])
+
+
+def rank_rows(rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The module doc's rule: copies of ``rows`` with ``admissible`` and ``rank`` (1, 2, …
+    per env), each env's rows together in rank order, envs in order of first appearance."""
+    rows = list(rows)
     ranked = []
-    for env_id in env_ids:
-        env_rows = sorted((r for r in rows if r["env_id"] == env_id),
-                          key=lambda r: (r["endstop_contacts"] > 0, r["a_w"]))
+    for env_id in dict.fromkeys(r["env_id"] for r in rows):
+        env_rows = [{**r, "admissible": is_admissible(r)} for r in rows if r["env_id"] == env_id]
+        env_rows.sort(key=lambda r: (not r["admissible"], r["a_w"], r["endstop_contacts"],
+                                     r["controller"]))
         for rank, row in enumerate(env_rows, 1):
             row["rank"] = rank
         ranked += env_rows
     return ranked
 
 
+def _by_env(rows: Sequence[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
+    """``rows`` grouped by env id, in order of first appearance."""
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for r in rows:
+        groups.setdefault(r["env_id"], []).append(r)
+    return groups
+
+
+def _contacts(row: Mapping[str, Any]) -> str:
+    """End-stop contacts beside the reference hardware's, e.g. ``"3 (ref 5)"``."""
+    return f"{row['endstop_contacts']:.0f} (ref {row['reference_endstop_contacts']:.0f})"
+
+
 def markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """One table per env, in rank order."""
+    """One table per env, in rank order, under the reference hardware's values."""
     out = []
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        env_rows = [r for r in rows if r["env_id"] == env_id]
+    units = evaluation.METRIC_UNITS
+    for env_id, env_rows in _by_env(rows).items():
         first = env_rows[0]
         out.append(f"### {env_id} — suite `{first['suite']}`, {first['scenarios']} scenarios\n")
-        units = evaluation.METRIC_UNITS
-        out.append("| rank | controller | " + " | ".join(f"{c} ({units[c]})" for c in COLUMNS)
-                   + " |")
-        out.append("|---:|---|" + "---:|" * len(COLUMNS))
+        out.append(f"Reference hardware: a_w {first['reference_a_w']:.4g} m/s², RMS stroke "
+                   f"{first['reference_rms_stroke']:.4g} m, RMS dynamic tyre load ratio "
+                   f"{first['reference_rms_dynamic_tire_load_ratio']:.4g}, "
+                   f"{first['reference_endstop_contacts']:.0f} end-stop contacts.\n")
+        out.append("| rank | controller | admissible | "
+                   + " | ".join(f"{c} ({units[c]})" for c in COLUMNS) + " |")
+        out.append("|---:|---|---|" + "---:|" * len(COLUMNS))
         for r in env_rows:
-            out.append(f"| {r['rank']} | {r['controller']} | "
+            out.append(f"| {r['rank']} | {r['controller']} | {_yes_no(r['admissible'])} | "
                        + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + " |")
         out.append("")
     return "\n".join(out)
 
 
+def _yes_no(flag: bool) -> str:
+    return "yes" if flag else "no"
+
+
 def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """One compact table of every env's ranking (the README's): a_w, its reduction against the
-    reference hardware, RMS acceleration and end-stop contacts."""
+    reference hardware, RMS acceleration, road holding, end-stop contacts beside the
+    reference's, and admissibility."""
     out = ["| env | rank | controller | kind | a_w (m/s²) | a_w reduction vs reference (%) "
-           "| RMS acc (m/s²) | end-stop contacts |", "|---|---:|---|---|---:|---:|---:|---:|"]
+           "| RMS acc (m/s²) | RMS dynamic tyre load ratio | end-stop contacts | admissible |",
+           "|---|---:|---|---|---:|---:|---:|---:|---:|---|"]
     for r in rows:
         out.append(f"| {r['env_id'].split('/')[1]} | {r['rank']} | {r['controller']} | "
                    f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | "
-                   f"{r['rms_acc']:.3f} | {r['endstop_contacts']:.0f} |")
+                   f"{r['rms_acc']:.3f} | {r['rms_dynamic_tire_load_ratio']:.3f} | "
+                   f"{_contacts(r)} | {_yes_no(r['admissible'])} |")
     return "\n".join(out) + "\n"
 
 
 def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None = None
           ) -> list[Path]:
-    """``leaderboard.md``, ``.json``, ``.csv`` and a_w bar charts in ``out_dir``."""
+    """``leaderboard.md``, ``.json``, ``.csv`` and, per env, the a_w bar chart and the trade-off
+    figure in ``out_dir`` (ranked rows, :func:`rank_rows`); returns the files written."""
     text = json.dumps(list(rows), indent=1, allow_nan=False)
-    write_text_atomic(out_dir / "leaderboard.json", text)
+    written = [write_text_atomic(out_dir / "leaderboard.json", text)]
     if json_path is not None:
-        write_text_atomic(json_path, text)
+        written.append(write_text_atomic(json_path, text))
     buffer = io.StringIO()
-    fields = ["env_id", "rank", "controller", "kind", "suite", "scenarios", *COLUMNS]
+    fields = ["env_id", "rank", "controller", "kind", "suite", "scenarios", "admissible",
+              *COLUMNS, *REFERENCE_COLUMNS]
     writer = csv.DictWriter(buffer, fieldnames=fields, extrasaction="ignore")
     writer.writeheader()
     writer.writerows(rows)
-    write_text_atomic(out_dir / "leaderboard.csv", buffer.getvalue())
+    written.append(write_text_atomic(out_dir / "leaderboard.csv", buffer.getvalue()))
     suites = ", ".join(sorted({f"`{r['suite']}`" for r in rows}))
     header = (f"# Leaderboard\n\nSuite {suites}, generated {datetime.date.today()} by "
               "`suspension-bench leaderboard`.\n\n")
-    write_text_atomic(out_dir / "leaderboard.md", header + summary_markdown(rows) + "\n"
-                      + markdown(rows))
-    return _bar_charts(rows, out_dir)
+    written.append(write_text_atomic(out_dir / "leaderboard.md", header + summary_markdown(rows)
+                                     + "\n" + markdown(rows)))
+    for env_id, env_rows in _by_env(rows).items():
+        written.append(a_w_chart(env_rows, out_dir / f"{_file_stem(env_id)}_a_w.png"))
+        written.append(tradeoff_figure(env_rows, out_dir / f"{_file_stem(env_id)}_tradeoff.png"))
+    return written
 
 
-def _bar_charts(rows: Sequence[dict[str, Any]], out_dir: Path) -> list[Path]:
+def _file_stem(env_id: str) -> str:
+    return env_id.split("/")[1].replace("-", "_")
+
+
+def _pyplot() -> Any:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    written = []
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        env_rows = [r for r in rows if r["env_id"] == env_id]
-        fig, ax = plt.subplots(figsize=(7, 0.35 * len(env_rows) + 1.2))
-        colors = ["tab:red" if r["endstop_contacts"] else "tab:blue" for r in env_rows]
-        ax.barh([r["controller"] for r in env_rows], [r["a_w"] for r in env_rows], color=colors)
-        ax.invert_yaxis()
-        ax.set(xlabel="ISO 2631 a_w (m/s²); red: end-stop contacts",
-               title=f"{env_id} — {env_rows[0]['suite']} suite")
-        fig.tight_layout()
-        name = env_id.split("/")[1].replace("-", "_") + "_a_w.png"
-        written.append(save_figure_atomic(fig, out_dir / name))
-    return written
+    return plt
+
+
+ADMISSIBLE_COLOR, INADMISSIBLE_COLOR, REFERENCE_COLOR = "tab:blue", "tab:red", "black"
+
+
+def a_w_chart(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
+    """Bar chart of one env's ranked rows: a_w and end-stop contacts on each bar, inadmissible
+    bars in their own colour, the reference hardware's a_w as a dashed line."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    plt = _pyplot()
+    first = env_rows[0]
+    ref_a_w, ref_contacts = first["reference_a_w"], first["reference_endstop_contacts"]
+    fig, ax = plt.subplots(figsize=(8, 0.4 * len(env_rows) + 2.2), layout="constrained")
+    a_w = [r["a_w"] for r in env_rows]
+    bars = ax.barh([f"{r['rank']}. {r['controller']}" for r in env_rows], a_w,
+                   color=[ADMISSIBLE_COLOR if r["admissible"] else INADMISSIBLE_COLOR
+                          for r in env_rows])
+    labels = ax.bar_label(bars, [f"{r['a_w']:.3f} · {r['endstop_contacts']:.0f} contacts"
+                                 for r in env_rows], padding=3, fontsize=8, zorder=4)
+    for label in labels:  # readable where it crosses the reference line
+        label.set_bbox({"facecolor": "white", "edgecolor": "none", "alpha": 0.85, "pad": 1})
+    ax.axvline(ref_a_w, color=REFERENCE_COLOR, ls="--", lw=1.2, zorder=3)
+    ax.invert_yaxis()
+    ax.set_xlim(0, 1.4 * max(*a_w, ref_a_w))
+    ax.set(xlabel="ISO 2631 a_w (m/s²), lower is better",
+           title=f"{first['env_id']} — {first['suite']} suite, {first['scenarios']} scenarios")
+    fig.legend(handles=[
+        Patch(color=ADMISSIBLE_COLOR, label=f"admissible: at most the reference's "
+                                            f"{ref_contacts:.0f} end-stop contacts"),
+        Patch(color=INADMISSIBLE_COLOR, label="inadmissible: more end-stop contacts than the "
+                                              "reference (ranked after every admissible row)"),
+        Line2D([], [], color=REFERENCE_COLOR, ls="--",
+               label=f"reference hardware: a_w {ref_a_w:.3f} m/s², "
+                     f"{ref_contacts:.0f} contacts")], loc="outside lower center", fontsize=8)
+    return save_figure_atomic(fig, path)
+
+
+def tradeoff_figure(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
+    """a_w against RMS stroke and against the RMS dynamic tyre load ratio, one labelled point
+    per ranked row of one env, the reference hardware as a star."""
+    plt = _pyplot()
+    first = env_rows[0]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5), sharey=True, layout="constrained")
+    panels = (("rms_stroke", 1e3, "RMS suspension stroke (mm)"),
+              ("rms_dynamic_tire_load_ratio", 1.0,
+               "RMS dynamic tyre load ratio (–), road holding: lower is better"))
+    for ax, (key, scale, xlabel) in zip(axes, panels, strict=True):
+        xs = [r[key] * scale for r in env_rows] + [first[f"reference_{key}"] * scale]
+        middle = (min(xs) + max(xs)) / 2
+        for admissible, color, marker in ((True, ADMISSIBLE_COLOR, "o"),
+                                          (False, INADMISSIBLE_COLOR, "X")):
+            group = [r for r in env_rows if r["admissible"] == admissible]
+            ax.scatter([r[key] * scale for r in group], [r["a_w"] for r in group], s=45,
+                       color=color, marker=marker,
+                       label="admissible" if admissible else "inadmissible (more end-stop "
+                                                              "contacts than the reference)")
+            for r in group:  # labels point inwards, so none leaves the panel
+                right = r[key] * scale > middle
+                ax.annotate(f"{r['rank']}. {r['controller']}", (r[key] * scale, r["a_w"]),
+                            textcoords="offset points", xytext=(-5 if right else 5, 3),
+                            ha="right" if right else "left", fontsize=7)
+        ref_point = (first[f"reference_{key}"] * scale, first["reference_a_w"])
+        ax.scatter(*ref_point, s=320, marker="*", facecolors="none", linewidths=1.4,
+                   edgecolors=REFERENCE_COLOR, zorder=3, label="reference hardware")
+        ax.annotate("reference", ref_point, textcoords="offset points", xytext=(7, -11),
+                    fontsize=8, fontweight="bold")
+        ax.set(xlabel=xlabel)
+        ax.margins(x=0.08, y=0.08)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("ISO 2631 a_w (m/s²), lower is better")
+    fig.suptitle(f"{first['env_id']} — {first['suite']} suite: a_w against stroke and road "
+                 "holding (rank: admissible first, then by a_w)")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3,
+               fontsize=8)
+    return save_figure_atomic(fig, path)
 
 
 def trace_scenario(env_id: str, suite: str) -> evaluation.Scenario:
@@ -214,21 +336,62 @@ def trace_scenario(env_id: str, suite: str) -> evaluation.Scenario:
     return next((s for s in scenarios if s.road == "C"), scenarios[0])
 
 
+#: Frequency band of the PSD panel (Hz): ISO 2631-1's weighting band (0.5–80 Hz) and a little
+#: more; its y-range spans :data:`PSD_DECADES` decades below the highest PSD value in the band.
+PSD_BAND_HZ = (0.5, 100.0)
+PSD_DECADES = 5
+#: Welch segment length (s): 2000 samples at the 1 kHz physics rate, a 0.5 Hz resolution.
+WELCH_SEGMENT_S = 2.0
+
+
+def acceleration_psd(acc: np.ndarray, duration_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Welch PSD ((m/s²)²/Hz) of a record spanning ``duration_s``: frequencies (Hz) and
+    values. The record's rate is ``acc.size / duration_s`` (the physics rate)."""
+    import scipy.signal
+
+    acc = np.asarray(acc, dtype=float)
+    fs = acc.size / duration_s
+    return scipy.signal.welch(acc, fs, nperseg=min(round(WELCH_SEGMENT_S * fs), acc.size))
+
+
+def acceleration_figure(records: Mapping[str, np.ndarray], duration_s: float, title: str,
+                        path: Path) -> Path:
+    """Time history and PSD of comfort acceleration records spanning ``duration_s``; the
+    ``"reference"`` record is drawn last, black and dashed, so it shows where another lies on
+    it."""
+    plt = _pyplot()
+    fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(9, 7.5), layout="constrained")
+    low, high, peak, rates = PSD_BAND_HZ[0], PSD_BAND_HZ[1], 0.0, set()
+    labels = sorted(records, key=lambda label: label == "reference")  # stable: others first
+    for i, label in enumerate(labels):
+        acc = np.asarray(records[label], dtype=float)
+        fs = acc.size / duration_s
+        style = ({"color": REFERENCE_COLOR, "ls": "--", "lw": 1.6, "zorder": 3}
+                 if label == "reference" else {"color": f"C{i}", "lw": 0.9})
+        ax_t.plot(np.arange(acc.size) / fs, acc, label=label, **style)
+        f, psd = acceleration_psd(acc, duration_s)
+        band = (f >= PSD_BAND_HZ[0]) & (f <= min(PSD_BAND_HZ[1], fs / 2))
+        ax_f.loglog(f[band], psd[band], label=label, **style)
+        high, rates = min(high, fs / 2), rates | {f"{fs:.0f}"}
+        peak = max(peak, float(psd[band].max(initial=0.0)))
+    ax_t.set(xlabel=f"time (s), sampled at {' / '.join(sorted(rates))} Hz",
+             ylabel="acceleration (m/s²)", title=title)
+    ax_f.set(xlabel="frequency (Hz)", ylabel="Welch PSD ((m/s²)²/Hz)", xlim=(low, high))
+    if peak > 0:
+        ax_f.set_ylim(peak * 10.0 ** -PSD_DECADES, peak * 3)
+    ax_f.grid(which="both", alpha=0.3)
+    ax_t.legend(fontsize=8, loc="upper right")
+    ax_f.legend(fontsize=8, loc="lower left")
+    return save_figure_atomic(fig, path)
+
+
 def trace_figures(rows: Sequence[dict[str, Any]], names: Sequence[str] | None,
                   extra: Sequence[Entry], out_dir: Path) -> list[Path]:
     """Per env: time history and Welch PSD of the comfort acceleration on
     :func:`trace_scenario` for the reference hardware, the best-ranked baseline and the
     best-ranked agent (user policies count as agents)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-    import scipy.signal
-
     written = []
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        env_rows = [r for r in rows if r["env_id"] == env_id]
+    for env_id, env_rows in _by_env(rows).items():
         by_name = {e.name: e for e in entries(env_id, names, extra)}
         best = {}
         for kind, label in (("baseline", "best classical"), ("agent", "best agent")):
@@ -239,21 +402,10 @@ def trace_figures(rows: Sequence[dict[str, Any]], names: Sequence[str] | None,
                 best[f"{label}: {entry.name}"] = (entry.env_kwargs, entry.make_policy)
         scenario = trace_scenario(env_id, env_rows[0]["suite"])
         records = evaluation.acceleration_records(env_id, scenario, best)
-        fs = 1.0 / 0.01  # control rate of the suites (Hz)
-        fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(8, 6))
-        for label in ("reference", *best):
-            acc = records[label]
-            ax_t.plot(np.arange(acc.size) / fs, acc, lw=0.8, label=label)
-            f, psd = scipy.signal.welch(acc, fs, nperseg=min(256, acc.size))
-            ax_f.loglog(f[1:], psd[1:], lw=1.0, label=label)
-        ax_t.set(xlabel="time (s)", ylabel="acceleration (m/s²)",
-                 title=f"{env_id} — road {scenario.road}, {scenario.speed_kmh:g} km/h, "
-                       f"seed {scenario.seed} ({env_rows[0]['suite']} suite)")
-        ax_f.set(xlabel="frequency (Hz)", ylabel="PSD ((m/s²)²/Hz)")
-        ax_t.legend(fontsize=8)
-        fig.tight_layout()
-        name = env_id.split("/")[1].replace("-", "_") + "_acc.png"
-        written.append(save_figure_atomic(fig, out_dir / name))
+        title = (f"{env_id} — road {scenario.road}, {scenario.speed_kmh:g} km/h, "
+                 f"seed {scenario.seed} ({env_rows[0]['suite']} suite)")
+        written.append(acceleration_figure(records, scenario.duration_s, title,
+                                           out_dir / f"{_file_stem(env_id)}_acc.png"))
     return written
 
 
@@ -263,8 +415,7 @@ def main(env_ids: Sequence[str] | None, suite: str, names: Sequence[str] | None,
     ids = list(env_ids or suspension_env.ENV_IDS)
     extra = [user_entry(s) for s in user_specs]
     rows = run(ids, suite, names, extra)
-    write(rows, out_dir, json_path)
-    trace_figures(rows, names, extra, out_dir)
+    written = write(rows, out_dir, json_path) + trace_figures(rows, names, extra, out_dir)
     print(markdown(rows))
-    print(f"wrote {out_dir}/leaderboard.md, .json, .csv, the a_w charts and the acceleration "
-          "time histories and PSDs")
+    print("wrote (tables, a_w charts, trade-off figures, acceleration time histories and PSDs):")
+    print("\n".join(f"  {p}" for p in written))

@@ -31,10 +31,14 @@ VALIDATION_SEED_START = 50_000
 TEST_SEED_START = 10_000
 #: Metrics reported per scenario and averaged over a suite (units in :data:`METRIC_UNITS`).
 METRIC_UNITS = {
-    "rms_acc": "m/s²", "peak_acc": "m/s²", "a_w": "m/s²", "vdv": "m/s^1.75",
+    "rms_acc": "m/s²", "peak_acc": "m/s²", "a_w": "m/s²", "vdv": "m/s^1.75", "mtvv": "m/s²",
+    "crest_factor": "–",
     "reduction_rms_acc": "%", "reduction_a_w": "%", "rms_stroke": "m", "max_stroke": "m",
     "endstop_contacts": "count", "rms_dynamic_tire_load_ratio": "–", "rms_force": "N",
     "passivity_violations": "count", "infeasible_commands": "count",
+    # ``reference_<metric>``: the reference hardware's <metric> on the same scenario.
+    "reference_a_w": "m/s²", "reference_rms_stroke": "m",
+    "reference_rms_dynamic_tire_load_ratio": "–", "reference_endstop_contacts": "count",
 }
 
 
@@ -103,7 +107,8 @@ def get_suite(env_id: str, suite: str = "test") -> Suite:
 
 @dataclass
 class EvaluationResult:
-    """Metrics of one policy on one suite: per scenario (in suite order) and their mean."""
+    """Metrics of one policy on one suite: per scenario (in suite order) and their mean; the
+    ``reference_*`` entries are the reference hardware's on the same scenario."""
 
     env_id: str
     suite: str
@@ -172,6 +177,8 @@ def evaluate(
             ref = _reference(env_id, s, kwargs)
             m["reduction_rms_acc"] = float(metrics.reduction_ratio(ref["rms_acc"], m["rms_acc"]))
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
+            m.update({key: float(ref[key.removeprefix("reference_")])
+                      for key in METRIC_UNITS if key.startswith("reference_")})
             metrics_of[s] = m
     result.per_scenario = [metrics_of[s] for s in chosen.scenarios]
     return result
@@ -182,8 +189,8 @@ def _rollout(env_id: str, scenarios: list[Scenario], kwargs: Mapping[str, Any],
              ) -> tuple[dict[str, Any], np.ndarray]:
     """Run ``scenarios`` (one duration) as the rows of one vector env made with
     ``road="random"`` and their speed range, so a controller built from it (``make_policy``) is
-    not told the test roads. Returns the last step's ``info`` and the comfort acceleration
-    (m/s², shape (steps, rows))."""
+    not told the test roads. Returns the last step's ``info`` and the comfort acceleration at
+    every physics substep (m/s², shape (steps · substeps, rows))."""
     n_steps = _steps(scenarios[0].duration_s, kwargs)
     speeds = [s.speed_kmh for s in scenarios]
     env = gym.make_vec(env_id, num_envs=len(scenarios), vectorization_mode="vector_entry_point",
@@ -198,11 +205,11 @@ def _rollout(env_id: str, scenarios: list[Scenario], kwargs: Mapping[str, Any],
                                       deterministic=deterministic)
         start = np.zeros(len(scenarios), dtype=bool)
         obs, _, _, truncated, info = env.step(action)
-        acc.append(info["acc"])
+        acc.append(info["acc_substeps"].T)
     env.close()
     if not truncated.all():
         raise RuntimeError(f"{env_id} episodes did not end after {n_steps} steps")
-    return info, np.array(acc)
+    return info, np.concatenate(acc)
 
 
 def acceleration_records(
@@ -210,9 +217,11 @@ def acceleration_records(
     scenario: Scenario,
     policies: Mapping[str, tuple[Mapping[str, Any], Callable[[gym.vector.VectorEnv], Any]]],
 ) -> dict[str, np.ndarray]:
-    """The comfort acceleration (m/s², one sample per control step) of one scenario under each
+    """The comfort acceleration (m/s²) at every physics substep of one scenario under each
     policy — ``{label: (env_kwargs, make_policy)}`` — and under the reference hardware
-    (label ``"reference"``), all on the same road and sensor noise."""
+    (label ``"reference"``), all on the same road and sensor noise. Each record spans the
+    scenario's ``duration_s``, so its sampling rate is ``record.size / duration_s``
+    (1 kHz at the default ``physics_dt``)."""
     out = {label: _rollout(env_id, [scenario], env_kwargs, make_policy, True)[1][:, 0]
            for label, (env_kwargs, make_policy) in policies.items()}
     env = gym.make(env_id, road=scenario.road, speed_kmh=scenario.speed_kmh,

@@ -266,6 +266,7 @@ class ISOWeightingFilter:
         self._b = [tuple(float(c) for c in row[:3]) for row in self.sos]
         self._a = [tuple(float(c) for c in row[4:]) for row in self.sos]
         self._z = np.zeros((len(self.sos), 2, self.n_channels))
+        self._sos_writable = self.sos.copy()  # scipy's sosfilt rejects read-only buffers
 
     def reset(self, mask: ArrayLike | None = None) -> None:
         """Zero the filter state (rest initial condition, as ``sosfilt`` without ``zi``) of the
@@ -299,6 +300,28 @@ class ISOWeightingFilter:
             y = b0 * x_in + z[0]
             z[0] = b1 * x_in - a1 * y + z[1]
             z[1] = b2 * x_in - a2 * y
+        return y
+
+    def filter(self, x: ArrayLike) -> Array:
+        """Weight a block of consecutive samples per channel, continuing from the state.
+
+        Parameters
+        ----------
+        x : array_like, shape (n_channels, n_samples)
+            Unweighted acceleration (m/s²), oldest sample first.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n_channels, n_samples)
+            Frequency-weighted acceleration (m/s²): what :meth:`step` returns sample by sample
+            (the same recursion, run by ``scipy.signal.sosfilt``).
+        """
+        y = np.asarray(x, dtype=float)
+        if y.ndim != 2 or y.shape[0] != self.n_channels:
+            raise ValueError(f"x must have shape ({self.n_channels}, n_samples), got {y.shape}")
+        # sosfilt keeps the state as (sections, channels, 2); this class as (sections, 2, ch).
+        y, zf = scipy.signal.sosfilt(self._sos_writable, y, axis=1, zi=np.swapaxes(self._z, 1, 2))
+        self._z[...] = np.swapaxes(zf, 1, 2)
         return y
 
 
@@ -547,8 +570,12 @@ def mean_injected_power(force_n: ArrayLike, relative_velocity_m_s: ArrayLike) ->
     return _out(np.mean(np.maximum(-p, 0.0), axis=-1))
 
 
+#: Power (W) below which a sample counts as injected energy: absorbs round-off at ``v ≈ 0``.
+PASSIVITY_TOL_W = 1e-9
+
+
 def passivity_violations(
-    force_n: ArrayLike, relative_velocity_m_s: ArrayLike, *, tol_w: float = 1e-9
+    force_n: ArrayLike, relative_velocity_m_s: ArrayLike, *, tol_w: float = PASSIVITY_TOL_W
 ) -> int | Array:
     """Number of samples with ``P < −tol_w`` (energy injected, seed 000 eqs 29–31).
 

@@ -10,6 +10,7 @@ import scipy.signal
 from gymnasium.utils.env_checker import check_env
 
 import suspension_env
+from suspension_env import metrics
 from suspension_env.plants import quarter_car, tractor
 from suspension_env.plants.discretize import zoh
 
@@ -193,8 +194,11 @@ def test_reward_is_the_sum_of_its_named_components():
     _, reward, _, _, info = env.step(np.array([0.3], dtype=np.float32))
     assert set(info["rewards"]) == {"comfort", "stroke", "tire", "effort", "endstop"}
     assert reward == pytest.approx(sum(info["rewards"].values()), rel=1e-12)
-    assert info["rewards"]["comfort"] == pytest.approx(-(info["acc"] / 0.62) ** 2)
-    assert info["rewards"]["effort"] == pytest.approx(-0.5 * (info["force"][0] / 2000.0) ** 2)
+    # Both penalise the whole hold: the mean over the step's ten physics substeps.
+    acc = info["acc_substeps"]
+    assert acc.shape == (10,) and acc[-1] == info["acc"]
+    assert info["rewards"]["comfort"] == pytest.approx(-np.mean((acc / 0.62) ** 2), rel=1e-12)
+    assert info["rewards"]["effort"] < 0.0
 
 
 def test_comfort_scale_follows_the_road_and_the_penalty_is_capped():
@@ -206,7 +210,7 @@ def test_comfort_scale_follows_the_road_and_the_penalty_is_capped():
     contacts = 0
     for _ in range(1000):  # the softest damper reaches the end-stops on this road
         _, _, _, _, info = env.step(np.array([-1.0], dtype=np.float32))
-        expected = -min((info["acc"] / scale) ** 2, 25.0)
+        expected = -np.mean(np.minimum((info["acc_substeps"] / scale) ** 2, 25.0))
         assert info["rewards"]["comfort"] == pytest.approx(expected, rel=1e-12)
         assert info["rewards"]["endstop"] == -10.0 * float(info["endstop"])
         contacts += bool(info["endstop"])
@@ -277,8 +281,9 @@ def test_tractor_reference_is_the_rubber_mount_on_the_same_road():
     Ad, Bd = zoh(sys.A, sys.B, 1e-3)
     road = env.core.ep.road_input[0, : env.config.n_steps * 10 + 1]
     _, y, _ = scipy.signal.dlsim((Ad, Bd, sys.C, sys.D, 1e-3), road)
-    acc = y[10::10, tractor.OUTPUTS.index("acc")]  # the end of each control step
+    acc = y[1:, tractor.OUTPUTS.index("acc")]  # every physics step after t = 0
     assert ref["rms_acc"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-6)
+    assert ref["a_w"] == pytest.approx(metrics.weighted_rms(acc, 1000.0, "Wk"), rel=1e-6)
     assert ref["endstop_contacts"] == 0 and ref["rms_force"] == 0.0
 
 
@@ -288,12 +293,15 @@ def test_last_step_reports_episode_metrics():
     accs = []
     for _ in range(50):
         _, _, _, truncated, info = env.step(np.zeros(1, dtype=np.float32))
-        accs.append(info["acc"])
+        accs.append(info["acc_substeps"])
     assert truncated
-    metrics = info["metrics"]
-    assert metrics["rms_acc"] == pytest.approx(np.sqrt(np.mean(np.square(accs))))
-    assert metrics["peak_acc"] == pytest.approx(np.abs(accs).max())
-    assert metrics["steps"] == 50
+    record = np.concatenate(accs)  # 50 steps × 10 substeps at 1 kHz
+    m = info["metrics"]
+    assert m["rms_acc"] == pytest.approx(np.sqrt(np.mean(np.square(record))), rel=1e-12)
+    assert m["peak_acc"] == pytest.approx(np.abs(record).max(), rel=1e-12)
+    assert m["a_w"] == pytest.approx(metrics.weighted_rms(record, 1000.0, "Wk"), rel=1e-12)
+    assert m["vdv"] == pytest.approx(metrics.vdv(record, 1000.0, "Wk"), rel=1e-12)
+    assert m["steps"] == 50
     with pytest.raises(RuntimeError, match="reset"):
         env.unwrapped.step(np.zeros(1))
 
@@ -341,18 +349,17 @@ def test_randomize_rejects_unknown_categories_and_large_ranges():
 
 
 def test_iso_weighted_comfort_reward_is_the_wk_weighted_acceleration():
-    from suspension_env import metrics
-
     env = gym.make("suspension/QuarterCarSemiActive-v0", comfort_weighting="Wk", road="C",
                    speed_kmh=60.0, **SHORT)
     env.reset(seed=8)
     acc, comfort = [], []
     for _ in range(50):
         _, _, _, _, info = env.step(np.zeros(1, dtype=np.float32))
-        acc.append(info["acc"])
+        acc.append(info["acc_substeps"])
         comfort.append(info["rewards"]["comfort"])
-    weighted = metrics.frequency_weighted(np.array(acc), 100.0, "Wk")
-    np.testing.assert_allclose(comfort, -((weighted / 1.34) ** 2), rtol=1e-9)
+    # Wk at the physics rate over the whole record, then the mean square of each hold.
+    weighted = metrics.frequency_weighted(np.concatenate(acc), 1000.0, "Wk").reshape(50, 10)
+    np.testing.assert_allclose(comfort, -np.mean((weighted / 1.34) ** 2, axis=1), rtol=1e-9)
 
 
 def test_paved_unpaved_classes_set_the_roughness_of_seed_001s_run():

@@ -67,6 +67,12 @@ class _Common:
         """Control period (s)."""
         return self.config.control_dt
 
+    @property
+    def physics_dt(self) -> float:
+        """Physics substep (s): the sampling period of ``info["acc_substeps"]`` and of the
+        acceleration record every metric is computed from."""
+        return self.config.physics_dt
+
     def action_for_force(self, force_n: Any) -> Array:
         """The action (unclipped) asking for ``force_n`` (N per actuator); force mode only."""
         if self.config.action_mode != "force":
@@ -153,8 +159,8 @@ class SuspensionEnv(_Common, gym.Env):
 
     def reference_episode(self) -> dict[str, Any]:
         """The reference hardware's whole episode on the current road (see
-        :meth:`reference_metrics`): per-step ``acc`` (T,), ``stroke`` and ``force`` (T, k),
-        ``tire_force`` (T, W) and the episode's ``metrics``."""
+        :meth:`reference_metrics`): the comfort acceleration ``acc`` at every physics substep
+        (T·S,), sampled at ``1 / physics_dt``, and the episode's ``metrics``."""
         if self.core.ep.scenarios[0] is None:
             raise RuntimeError("call reset() before reference_metrics()")
         ref = SuspensionCore(self.definition, 1, hardware="reference")
@@ -169,9 +175,8 @@ class SuspensionEnv(_Common, gym.Env):
         n = self.core.horizon
         for _ in range(n):
             ref.step(neutral)
-        record = {name: getattr(ref.ep, name)[0, :n].copy()
-                  for name in ("acc", "stroke", "force", "tire_force")}
-        return {**record, "metrics": ref.episode_metrics(0)}
+        return {"acc": ref.ep.acc[0, : n * self.config.substeps].copy(),
+                "metrics": ref.episode_metrics(0)}
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):

@@ -58,6 +58,11 @@ class BatchedPlant(ABC):
     def signals(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
         """Named outputs at state ``x`` with inputs ``force`` and ``road``."""
 
+    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
+        """:meth:`signals` at ``S`` instants at once: arrays (S, N, …) in and out."""
+        parts = [self.signals(x[j], force[j], road[j]) for j in range(x.shape[0])]
+        return {name: np.stack([p[name] for p in parts]) for name in parts[0]}
+
     @abstractmethod
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         """``(stroke, stroke_rate)`` at the actuators, each (N, n_actuators)."""
@@ -143,6 +148,16 @@ class LinearBatchedPlant(BatchedPlant):
         return {name: (y[:, s.start] if name in self._scalar else y[:, s])
                 for name, s in self._slices.items()}
 
+    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
+        S, N = x.shape[:2]
+        z = np.concatenate([x, force, road], axis=2)
+        if self._output_matrix.ndim == 3:  # one matrix per row (domain randomisation)
+            y = np.einsum("snc,nrc->snr", z, self._output_matrix)
+        else:  # one product over all S·N rows: each row rounds as in a many-row product
+            y = batched_rows_product(z.reshape(S * N, -1), self._output_matrix).reshape(S, N, -1)
+        return {name: (y[..., s.start] if name in self._scalar else y[..., s])
+                for name, s in self._slices.items()}
+
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         y = batched_rows_product(np.hstack([x, road]), self._kinematics_matrix)
         return y[:, : self.n_actuators], y[:, self.n_actuators :]
@@ -210,6 +225,14 @@ class MacphersonBatchedPlant(BatchedPlant):
         y = macpherson.outputs(self.params, x, force[:, 0], road[:, 0])
         return {"acc": y["acc"], "stroke": y["stroke"][:, None],
                 "stroke_rate": y["strut_vel"][:, None], "tire_defl": y["tire_defl"][:, None]}
+
+    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
+        if self._rows is not None:
+            return super().signals_over(x, force, road)
+        S, N = x.shape[:2]
+        sig = self.signals(x.reshape(S * N, -1), force.reshape(S * N, -1),
+                           road.reshape(S * N, -1))
+        return {name: v.reshape(S, N, *v.shape[1:]) for name, v in sig.items()}
 
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         if self._rows is not None:

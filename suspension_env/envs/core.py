@@ -426,23 +426,52 @@ def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
 
 @dataclass
 class _Episode:
-    """Per-row episode data, preallocated for the batch."""
+    """Per-row episode data, preallocated for the batch.
+
+    The comfort acceleration is kept at the physics rate (every substep): the ride metrics and
+    the comfort reward are computed from it, never from one sample per control step (a held
+    force's intersample motion would alias into Wk's 4–8 Hz band). Every other signal a metric
+    needs enters running sums and maxima over the same substep instants.
+    """
 
     # T is the episode's control steps plus one spare, S the substeps per control step.
     road_input: Array  # (N, T·S, W) plant road input per substep
     road_disp: Array  # (N, T·S + 1, W) road displacement (m)
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
-    acc: Array  # (N, T) recorded comfort acceleration (m/s²)
-    stroke: Array  # (N, T, k)
-    tire_force: Array  # (N, T, W) dynamic tyre force (N)
-    force: Array  # (N, T, k)
+    acc: Array  # (N, T·S) comfort acceleration at the end of every physics substep (m/s²)
+    sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
+    max_stroke: Array  # (N,) max |stroke| (m)
+    sum_tire_ratio_sq: Array  # (N,) Σ (dynamic tyre load / static load)² over substeps, wheels
+    sum_force_sq: Array  # (N,) Σ device force² over substeps and actuators (N²)
+    passivity_violations: Array  # (N,) substeps at which some device injected power
     t: Array  # (N,) control step index
     contacts: Array  # (N,) end-stop contact events
     in_contact: Array  # (N,) bool
-    stroke_rate: Array  # (N, T, k) stroke rate (m/s), the device's power is force × rate
     infeasible: Array  # (N,) steps whose command would have injected power (replaced)
     scenarios: list[Scenario | None] = field(default_factory=list)
     params: list[Any] = field(default_factory=list)  # each row's (randomised) parameters
+
+    def clear_sums(self, rows: Array) -> None:
+        """Zero the running sums and counters of ``rows`` (a new episode)."""
+        for name in ("sum_stroke_sq", "max_stroke", "sum_tire_ratio_sq", "sum_force_sq",
+                     "passivity_violations", "t", "contacts", "infeasible"):
+            getattr(self, name)[rows] = 0
+        self.in_contact[rows] = False
+
+
+def _row_sums(x: Array) -> Array:
+    """Σ over every axis but the row axis 1 of a (S, N, …) substep block, as (N,).
+
+    The block is made row-major first, so each row is summed over its own contiguous values in
+    the same order whatever ``N`` (the single and the vector env stay bit-identical).
+    """
+    n = x.shape[1]
+    return np.ascontiguousarray(np.swapaxes(x, 0, 1)).reshape(n, -1).sum(axis=1)
+
+
+def _row_max(x: Array) -> Array:
+    """max over every axis but the row axis 1 of a (S, N, …) substep block, as (N,)."""
+    return np.swapaxes(x, 0, 1).reshape(x.shape[1], -1).max(axis=1)
 
 
 class SuspensionCore:
@@ -469,20 +498,23 @@ class SuspensionCore:
         # One spare control step: a finished row of a batch may be stepped once more (its result
         # is discarded by the next-step autoreset), so every index stays in range.
         T += 1
+        zeros = np.zeros
         self.ep = _Episode(
-            road_input=np.zeros((num_envs, T * S, w)), road_disp=np.zeros((num_envs, T * S + 1, w)),
-            noise=np.zeros((num_envs, T + 1, d.n_noise)), acc=np.zeros((num_envs, T)),
-            stroke=np.zeros((num_envs, T, k)), tire_force=np.zeros((num_envs, T, w)),
-            force=np.zeros((num_envs, T, k)), t=np.zeros(num_envs, dtype=int),
-            contacts=np.zeros(num_envs, dtype=int), in_contact=np.zeros(num_envs, dtype=bool),
-            stroke_rate=np.zeros((num_envs, T, k)),
-            infeasible=np.zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
+            road_input=zeros((num_envs, T * S, w)), road_disp=zeros((num_envs, T * S + 1, w)),
+            noise=zeros((num_envs, T + 1, d.n_noise)), acc=zeros((num_envs, T * S)),
+            sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
+            sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
+            passivity_violations=zeros(num_envs, dtype=int), t=zeros(num_envs, dtype=int),
+            contacts=zeros(num_envs, dtype=int), in_contact=zeros(num_envs, dtype=bool),
+            infeasible=zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
             params=[c.params] * num_envs)
         self._tire_k = d.tire_stiffness()
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
+        self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
+        # The reward's weighting runs at the physics rate, over the same substeps as the metrics.
         self._comfort_filter = (None if c.comfort_weighting is None else
-                                metrics.ISOWeightingFilter(c.comfort_weighting, 1.0 / c.control_dt,
+                                metrics.ISOWeightingFilter(c.comfort_weighting, 1.0 / c.physics_dt,
                                                            n_channels=num_envs))
 
     # ------------------------------------------------------------------------------ reset
@@ -521,10 +553,7 @@ class SuspensionCore:
         self.x[rows] = self.plant.initial_state(ep.road_disp[rows, 0])
         self._v_prev[rows] = self.plant.kinematics(self.x, road)[1][rows]
         self.prev_action[rows] = d.neutral_action()
-        ep.t[rows] = 0
-        ep.contacts[rows] = 0
-        ep.in_contact[rows] = False
-        ep.infeasible[rows] = 0
+        ep.clear_sums(rows)
         self.device.reset(mask=rows)
         for sensor in self.sensors.values():
             sensor.reset(mask=rows)
@@ -555,6 +584,7 @@ class SuspensionCore:
         limit, k_stop = d.travel_limit_m, d.endstop_stiffness_n_m
         peak = np.zeros_like(stroke)
         x, v_prev = self.x, self._v_prev
+        xs, strokes, rates = [], [], []
         for j in range(S):
             # The plant holds the force over the substep; evaluating it at the substep's
             # midpoint (stroke advanced by v·dt/2, rate extrapolated from the last substep)
@@ -565,34 +595,53 @@ class SuspensionCore:
                 mid, limit, k_stop)
             v_prev = v_rel
             x, stroke, v_rel = plant.step_and_kinematics(x, force, road[:, j], road[:, j + 1])
+            xs.append(x)
+            strokes.append(stroke)
+            rates.append(v_rel)
         self.x, self._v_prev = x, v_prev
         contact = np.any(peak > limit, axis=1)
         if not np.all(np.isfinite(self.x)):
             raise FloatingPointError("the plant state diverged (non-finite); reduce physics_dt")
         t = ep.t
         ep.t = t + 1
-        sig = self._signals_at(self.x, self._road_at(ep.t))
+        # Signals at the end of every substep (S, N, …); the last is the control instant.
+        sub = self._signals_over(np.stack(xs), np.stack(strokes), np.stack(rates), road[:, 1:])
+        sig = {name: value[-1] for name, value in sub.items()}
         obs_noise = ep.noise[rows, ep.t]
         ep.contacts += contact & ~ep.in_contact
         ep.in_contact = contact
         ep.infeasible += np.any(out.passivity_violation, axis=1)
-        acc = sig["acc"]
-        comfort_acc = acc if self._comfort_filter is None else self._comfort_filter.step(acc)
-        tire_force = sig["tire_defl"] * self._tire_k
-        rewards = self._reward_components(comfort_acc, sig["stroke"], tire_force,
-                                          sig["device_force"], contact)
+        # (N, S), row-major: the step's physics-rate comfort acceleration.
+        acc = np.ascontiguousarray(sub["acc"].T)
+        ep.acc[rows[:, None], t[:, None] * S + np.arange(S)] = acc
+        stroke_sq = _row_sums(sub["stroke"] ** 2)
+        tire_sq = _row_sums((sub["tire_defl"] * self._tire_ratio) ** 2)
+        force_sq = _row_sums(sub["device_force"] ** 2)
+        ep.sum_stroke_sq += stroke_sq
+        ep.max_stroke = np.maximum(ep.max_stroke, _row_max(np.abs(sub["stroke"])))
+        ep.sum_tire_ratio_sq += tire_sq
+        ep.sum_force_sq += force_sq
+        ep.passivity_violations += np.any(
+            metrics.power(sub["device_force"], sub["stroke_rate"]) < -metrics.PASSIVITY_TOL_W,
+            axis=2).sum(axis=0)
+        comfort_acc = acc if self._comfort_filter is None else self._comfort_filter.filter(acc)
+        k, w = self.n_actuators, self.plant.n_wheels
+        rewards = {
+            # Mean over the step's substeps of the squared (capped) comfort acceleration.
+            "comfort": -np.minimum((comfort_acc / self._comfort_scale[:, None]) ** 2,
+                                   COMFORT_CAP).sum(axis=1) / S,
+            "stroke": -stroke_sq / (S * k * d.travel_limit_m ** 2),
+            "tire": -tire_sq / (S * w),
+            "effort": -force_sq / (S * k * d.force_ref_n ** 2),
+            "endstop": -contact.astype(float),
+        }
         reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
-        ep.acc[rows, t] = acc
-        ep.stroke[rows, t] = sig["stroke"]
-        ep.tire_force[rows, t] = tire_force
-        ep.force[rows, t] = sig["device_force"]
-        ep.stroke_rate[rows, t] = sig["stroke_rate"]
         self.prev_action = action.copy()
         obs = self._observe(sig, obs_noise, None)
         truncated = ep.t >= self.horizon
         info = {
-            "acc": acc, "stroke": sig["stroke"], "stroke_rate": sig["stroke_rate"],
-            "tire_defl": sig["tire_defl"],
+            "acc": sig["acc"], "acc_substeps": acc, "stroke": sig["stroke"],
+            "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
             "road": ep.road_disp[rows, ep.t * S], "infeasible_command":
             np.any(out.passivity_violation, axis=1), "endstop": contact,
@@ -620,43 +669,58 @@ class SuspensionCore:
         sig["device_force"] = device_force
         return sig
 
+    def _signals_over(self, x: Array, stroke: Array, stroke_rate: Array, road: Array
+                      ) -> dict[str, Array]:
+        """Signals at the end of each substep of a step, from its states ``x`` (S, N, n), the
+        strokes and rates at the actuators (S, N, k) and the road ``road`` (N, S, W), with the
+        device force at each instant's rate (the setting held over the step) and the end-stop
+        force: the same as :meth:`_signals_at` at each of those instants."""
+        device_force = np.broadcast_to(self.device.force_at(stroke_rate), stroke_rate.shape)
+        f_end = endstop_force(stroke, self.definition.travel_limit_m,
+                              self.definition.endstop_stiffness_n_m)
+        sig = self.plant.signals_over(x, device_force + f_end, np.swapaxes(road, 0, 1))
+        sig["device_force"] = device_force
+        return sig
+
     def _observe(self, sig: dict[str, Array], noise: Array, mask: Array | None = None) -> Array:
         if self.config.observation == "state":
             return np.hstack([self.x, self.prev_action])
         readings = self.definition.sensor_observation(self.sensors, sig, noise, mask)
         return np.hstack([readings, self.prev_action])
 
-    def _reward_components(self, comfort_acc: Array, stroke: Array, tire_force: Array,
-                           force: Array, contact: Array) -> dict[str, Array]:
-        d = self.definition
-        return {
-            "comfort": -np.minimum((comfort_acc / self._comfort_scale) ** 2, COMFORT_CAP),
-            "stroke": -np.mean((stroke / d.travel_limit_m) ** 2, axis=1),
-            "tire": -np.mean((tire_force / self._static_load) ** 2, axis=1),
-            "effort": -np.mean((force / d.force_ref_n) ** 2, axis=1),
-            "endstop": -contact.astype(float),
-        }
-
     def episode_metrics(self, row: int) -> dict[str, float]:
-        """Ride metrics of the finished (or current) episode of ``row``."""
-        n = int(self.ep.t[row])
-        fs = 1.0 / self.config.control_dt
-        acc = self.ep.acc[row, :n]
-        stroke = self.ep.stroke[row, :n]
-        tire = self.ep.tire_force[row, :n]
+        """Ride metrics of the finished (or current) episode of ``row``, all over the
+        physics-rate record (every substep, ``fs = 1 / physics_dt``).
+
+        Comfort (``rms_acc``, ``peak_acc``, ISO 2631-1 ``a_w``, ``vdv``, ``mtvv``,
+        ``crest_factor``) comes from the acceleration at every substep, with Wk applied at the
+        physics rate; strokes, tyre loads and forces are RMS and maxima over the same instants.
+        """
+        ep, c = self.ep, self.config
+        n = int(ep.t[row])
+        m = n * c.substeps  # physics-rate samples
+        fs = 1.0 / c.physics_dt
+        acc = ep.acc[row, :m]
+        a_wk = metrics.frequency_weighted(acc, fs, "Wk")
+        a_w = float(metrics.rms(a_wk))
+        k, w = self.n_actuators, self.plant.n_wheels
         return {
             "rms_acc": float(metrics.rms(acc)), "peak_acc": float(metrics.peak(acc)),
-            "a_w": float(metrics.weighted_rms(acc, fs, "Wk")),
-            "vdv": float(metrics.vdv(acc, fs, "Wk")),
-            "rms_stroke": float(math.sqrt(np.mean(stroke**2))),
-            "max_stroke": float(np.abs(stroke).max()),
-            "rms_dynamic_tire_load_ratio": float(math.sqrt(np.mean((tire / self._static_load)**2))),
-            "rms_force": float(math.sqrt(np.mean(self.ep.force[row, :n] ** 2))),
-            "endstop_contacts": int(self.ep.contacts[row]),
-            # The device's own power f · v_rel > 0 (seed 000 eq 29): never, for semi-active
-            # hardware; commands the device had to replace are counted apart.
-            "passivity_violations": int(np.sum(metrics.passivity_violations(
-                self.ep.force[row, :n].T, self.ep.stroke_rate[row, :n].T))),
-            "infeasible_commands": int(self.ep.infeasible[row]),
+            "a_w": a_w,
+            "vdv": float(metrics.vdv(a_wk, fs, None)),
+            # ISO 2631-1's 1 s running r.m.s.; an episode shorter than 1 s uses its length.
+            "mtvv": float(metrics.mtvv(a_wk, fs, None,
+                                       integration_time_s=min(1.0, m / fs))),
+            "crest_factor": float(metrics.peak(a_wk)) / a_w if a_w > 0 else 0.0,
+            "rms_stroke": math.sqrt(ep.sum_stroke_sq[row] / (m * k)),
+            "max_stroke": float(ep.max_stroke[row]),
+            "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_tire_ratio_sq[row] / (m * w)),
+            "rms_force": math.sqrt(ep.sum_force_sq[row] / (m * k)),
+            "endstop_contacts": int(ep.contacts[row]),
+            # The device's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps:
+            # never, for semi-active hardware; commands the device had to replace are counted
+            # apart, in control steps.
+            "passivity_violations": int(ep.passivity_violations[row]),
+            "infeasible_commands": int(ep.infeasible[row]),
             "steps": n,
         }
