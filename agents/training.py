@@ -25,6 +25,7 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
 
 import suspension_env
+from agents.leaderboard import is_admissible
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
 from suspension_env.results_io import (
@@ -67,8 +68,9 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
 
     ``evaluations`` times during training the current policy runs the env's frozen ``suite``
     (validation seeds, never the test suite) through :func:`suspension_env.evaluation.evaluate`;
-    the run keeps the policy that scored best there — fewest end-stop contacts, then lowest
-    ISO 2631 a_w, the leaderboard's own order — as ``model.zip`` with its normalisation
+    the run keeps the policy that scored best there in the leaderboard's own order — admissible
+    first (no more end-stop contacts than the reference hardware on the same scenarios), then
+    lowest ISO 2631 a_w — as ``model.zip`` with its normalisation
     statistics, and the whole curve in ``evaluations.npz``.
     """
     hp = load_hyperparams(algo, env_id)
@@ -140,7 +142,7 @@ class _SuiteEvaluation(BaseCallback):
                 np.savez(f, **curve)
 
         write_file_atomic(self.run_dir / "evaluations.npz", save_curve, ".npz")
-        key = (score["endstop_contacts"], score["a_w"])
+        key = (not is_admissible(score), score["a_w"])
         if self.best_key is None or key < self.best_key:
             self.best_key, self.best_timestep = key, self.num_timesteps
             write_file_atomic(self.run_dir / "model.zip", self.model.save, ".zip")

@@ -888,5 +888,11 @@ class ActiveActuator:
         return ActuatorOutput(force, force.copy(), np.zeros(self.shape, bool), saturated)
 
     def force_at(self, v_rel: ArrayLike) -> FloatArray:
-        """Force (N) of the last step: an active force does not depend on the stroke rate."""
-        return self._force.copy()
+        """Force (N) of the last step: an active force does not depend on the stroke rate.
+
+        Shaped like ``v_rel``, which may carry leading axes (e.g. substeps).
+        """
+        shape = np.shape(v_rel)
+        if shape == self._force.shape:
+            return self._force.copy()
+        return self._force + np.zeros(shape)  # cheaper than np.broadcast_to on small arrays

@@ -53,6 +53,7 @@ import numpy as np
 import scipy.signal
 from numpy.typing import ArrayLike
 
+from suspension_env._batching import batched_rows_product
 from suspension_env._validation import check_choice, check_nonnegative, check_positive
 
 Array = np.ndarray
@@ -266,7 +267,7 @@ class ISOWeightingFilter:
         self._b = [tuple(float(c) for c in row[:3]) for row in self.sos]
         self._a = [tuple(float(c) for c in row[4:]) for row in self.sos]
         self._z = np.zeros((len(self.sos), 2, self.n_channels))
-        self._sos_writable = self.sos.copy()  # scipy's sosfilt rejects read-only buffers
+        self._block_maps: dict[int, Array] = {}
 
     def reset(self, mask: ArrayLike | None = None) -> None:
         """Zero the filter state (rest initial condition, as ``sosfilt`` without ``zi``) of the
@@ -313,16 +314,133 @@ class ISOWeightingFilter:
         Returns
         -------
         numpy.ndarray, shape (n_channels, n_samples)
-            Frequency-weighted acceleration (m/s²): what :meth:`step` returns sample by sample
-            (the same recursion, run by ``scipy.signal.sosfilt``).
+            Frequency-weighted acceleration (m/s²): what :meth:`step` returns sample by sample,
+            to round-off. The recursion is linear in (state, block), so a block is one product
+            with the map :meth:`_block_map` builds from :meth:`step` itself.
         """
         y = np.asarray(x, dtype=float)
         if y.ndim != 2 or y.shape[0] != self.n_channels:
             raise ValueError(f"x must have shape ({self.n_channels}, n_samples), got {y.shape}")
-        # sosfilt keeps the state as (sections, channels, 2); this class as (sections, 2, ch).
-        y, zf = scipy.signal.sosfilt(self._sos_writable, y, axis=1, zi=np.swapaxes(self._z, 1, 2))
-        self._z[...] = np.swapaxes(zf, 1, 2)
-        return y
+        n = y.shape[1]
+        state = self._z.reshape(-1, self.n_channels).T
+        out = batched_rows_product(np.hstack([state, y]), self._block_map(n))
+        self._z[...] = out[:, n:].T.reshape(self._z.shape)
+        return out[:, :n]
+
+    def _block_map(self, n: int) -> Array:
+        """``M`` with ``[y, z_after] = [z_before, x] @ M.T`` for a block of ``n`` samples."""
+        if n not in self._block_maps:
+            n_state = self._z.shape[0] * 2
+            probe = ISOWeightingFilter.__new__(ISOWeightingFilter)
+            probe._b, probe._a, probe.n_channels = self._b, self._a, n_state + n
+            basis = np.eye(n_state + n)  # one column per state and per input sample
+            probe._z = basis[:n_state].reshape(self._z.shape[0], 2, n_state + n).copy()
+            y = np.array([probe.step(basis[n_state + j]) for j in range(n)])
+            self._block_maps[n] = np.vstack([y, probe._z.reshape(n_state, -1)])
+        return self._block_maps[n]
+
+
+class RunningRideMetrics:
+    """ISO 2631-1 ride metrics of ``N`` acceleration channels fed block by block.
+
+    The same figures as the whole-record functions (:func:`rms`, :func:`peak`,
+    :func:`weighted_rms`, :func:`vdv`, :func:`mtvv`, :func:`crest_factor` of the weighted
+    signal) without keeping the record: running sums, maxima, the weighting filter's state and
+    the last ``integration_time_s`` of weighted samples for the running r.m.s. A vector env of
+    1024 rows then holds 8 MB instead of one (N, T) array per episode (tested against the
+    whole-record functions to 1e-9).
+
+    Parameters
+    ----------
+    fs_hz : float
+        Sampling rate (Hz).
+    n_channels : int
+        Number of independent channels (batch size ``N``).
+    weighting : {"Wk", "Wd"}
+    integration_time_s : float
+        Running r.m.s. window of the MTVV (ISO 2631-1 clause 6.3.1: 1 s).
+    """
+
+    def __init__(self, fs_hz: float, n_channels: int, weighting: Weighting = "Wk",
+                 integration_time_s: float = 1.0) -> None:
+        check_positive("integration_time_s", integration_time_s)
+        self.filter = ISOWeightingFilter(weighting, fs_hz, n_channels)
+        self.fs_hz = float(fs_hz)
+        self.window = max(1, round(integration_time_s * fs_hz))
+        n = self.filter.n_channels
+        self._ring = np.zeros((n, self.window))  # the last `window` weighted squares
+        self._count = np.zeros(n, dtype=int)
+        self._sums = np.zeros((5, n))  # Σa², max a², Σa_w², Σa_w⁴, max a_w²
+        self._window_sum = np.zeros(n)  # Σ a_w² over the last `window` samples
+        self._max_window_sum = np.zeros(n)
+        self._rows = np.arange(n)[:, None]
+
+    def reset(self, mask: ArrayLike | None = None) -> None:
+        """Start the channels in the boolean ``mask`` (all by default) afresh."""
+        rows = slice(None) if mask is None else np.asarray(mask, dtype=bool)
+        self.filter.reset(mask)
+        self._ring[rows] = 0.0
+        self._count[rows] = 0
+        self._sums[:, rows] = 0.0
+        self._window_sum[rows] = 0.0
+        self._max_window_sum[rows] = 0.0
+
+    def update(self, acc: ArrayLike) -> Array:
+        """Add consecutive samples (n_channels, n_samples) of unweighted acceleration (m/s²);
+        returns them weighted."""
+        a = np.asarray(acc, dtype=float)
+        aw = self.filter.filter(a)
+        for start in range(0, a.shape[1], self.window):  # a block never laps the window
+            self._add(a[:, start: start + self.window], aw[:, start: start + self.window])
+        return aw
+
+    def _add(self, a: Array, aw: Array) -> None:
+        s = self._sums
+        a_sq, aw_sq = a * a, aw * aw
+        s[0] += a_sq.sum(axis=1)
+        s[1] = np.maximum(s[1], a_sq.max(axis=1))  # peaks kept squared
+        s[2] += aw_sq.sum(axis=1)
+        s[3] += (aw_sq * aw_sq).sum(axis=1)
+        s[4] = np.maximum(s[4], aw_sq.max(axis=1))
+        # Running window: each new square enters, the one a window older leaves.
+        n, count = a.shape[1], self._count
+        first = int(count[0])
+        in_step = first % self.window + n <= self.window and bool(np.all(count == first))
+        if in_step:  # the usual case: every channel at the same sample, no wrap-around
+            slots = slice(first % self.window, first % self.window + n)
+            leaving = self._ring[:, slots].copy()
+            self._ring[:, slots] = aw_sq
+        else:
+            seen = count[:, None] + np.arange(1, n + 1)
+            slots_rc = (seen - 1) % self.window
+            leaving = self._ring[self._rows, slots_rc]
+            self._ring[self._rows, slots_rc] = aw_sq
+        sums = self._window_sum[:, None] + np.cumsum(aw_sq - leaving, axis=1)
+        if in_step and first + 1 >= self.window:  # every window in the block is full
+            self._max_window_sum = np.maximum(self._max_window_sum, sums.max(axis=1))
+        elif not in_step or first + n >= self.window:  # some are
+            full = np.where(count[:, None] + np.arange(1, n + 1) >= self.window, sums, 0.0)
+            self._max_window_sum = np.maximum(self._max_window_sum, full.max(axis=1))
+        self._window_sum = sums[:, -1]
+        count += n
+
+    def values(self, channel: int) -> dict[str, float]:
+        """``rms_acc``, ``peak_acc``, ``a_w``, ``vdv``, ``mtvv`` (a record shorter than the
+        window: its whole r.m.s.) and ``crest_factor`` (peak / r.m.s. of the weighted signal;
+        0 for a silent record) of ``channel``'s samples so far."""
+        n = int(self._count[channel])
+        if n == 0:
+            raise ValueError(f"channel {channel} has no samples yet")
+        sum_sq, peak_a_sq, sum_w_sq, sum_w_4, peak_w_sq = (float(v)
+                                                           for v in self._sums[:, channel])
+        a_w = math.sqrt(sum_w_sq / n)
+        peak_a, peak_w = math.sqrt(peak_a_sq), math.sqrt(peak_w_sq)
+        window_mean = (self._max_window_sum[channel] / self.window if n >= self.window
+                       else sum_w_sq / n)
+        return {"rms_acc": math.sqrt(sum_sq / n), "peak_acc": peak_a, "a_w": a_w,
+                "vdv": (sum_w_4 / self.fs_hz) ** 0.25,
+                "mtvv": math.sqrt(max(float(window_mean), 0.0)),
+                "crest_factor": peak_w / a_w if a_w > 0 else 0.0}
 
 
 def _as_record(x: ArrayLike, name: str) -> Array:

@@ -233,3 +233,29 @@ def test_bad_inputs_raise_value_error_naming_the_parameter() -> None:
         m.weighted_rms(x, 100.0, "Wk", window=1.0)  # unknown keyword
     with pytest.raises(ValueError, match="f1_hz"):
         m.ISOWeightingParameters(0.0, 100.0, 12.5, 12.5, 0.63, None, None, None, None)
+
+
+@pytest.mark.parametrize(("fs", "block", "n"), [(1000.0, 10, 3000), (1000.0, 7, 1001),
+                                                (100.0, 1, 500), (1000.0, 10, 500)])
+def test_running_ride_metrics_equal_the_whole_record_functions(fs, block, n):
+    rng = np.random.default_rng(3)
+    x = rng.standard_normal((3, n)) * np.linspace(0.1, 3.0, n)  # growing: MTVV at the end
+    running = m.RunningRideMetrics(fs, 3)
+    # Channel 2 restarts after 40 samples: the channels fall out of step with each other.
+    running.update(x[:, :40])
+    running.reset(np.array([False, False, True]))
+    for i in range(40, n, block):
+        running.update(x[:, i: i + block])
+    for channel, record in ((1, x[1]), (2, x[2, 40:])):
+        got = running.values(channel)
+        weighted = m.frequency_weighted(record, fs)
+        expected = {
+            "rms_acc": m.rms(record), "peak_acc": m.peak(record),
+            "a_w": m.rms(weighted), "vdv": m.vdv(weighted, fs, None),
+            "mtvv": m.mtvv(weighted, fs, None,
+                                 integration_time_s=min(1.0, record.size / fs)),
+            "crest_factor": m.crest_factor(weighted)}
+        for key, value in expected.items():
+            assert got[key] == pytest.approx(value, rel=1e-9), (channel, key)
+    with pytest.raises(ValueError, match="no samples"):
+        m.RunningRideMetrics(fs, 1).values(0)

@@ -173,10 +173,8 @@ class SuspensionEnv(_Common, gym.Env):
         ref.start_rows(np.ones(1, dtype=bool))
         neutral = self.definition.neutral_action()[None]
         n = self.core.horizon
-        for _ in range(n):
-            ref.step(neutral)
-        return {"acc": ref.ep.acc[0, : n * self.config.substeps].copy(),
-                "metrics": ref.episode_metrics(0)}
+        acc = [ref.step(neutral)[3]["acc_substeps"][0] for _ in range(n)]
+        return {"acc": np.concatenate(acc), "metrics": ref.episode_metrics(0)}
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):

@@ -4,10 +4,9 @@ Two kinds share one interface (:class:`BatchedPlant`): the linear plants (tracto
 full car), stepped by their exact zero-order-hold discretisation, and the nonlinear Macpherson
 strut, stepped by RK4. Every method takes and returns arrays with a leading batch axis ``N``.
 
-Bit-for-bit batching: BLAS evaluates a one-row product with a different kernel (gemv) than a
-many-row one (gemm), and the two round differently, so a single environment would drift from
-the same environment inside a batch. :func:`batched_rows_product` therefore never hands BLAS a
-single row; every row of a gemm product is computed alike, whatever the batch size.
+Bit-for-bit batching: every product goes through
+:func:`~suspension_env._batching.batched_rows_product`, which rounds every row alike whatever
+the batch size, so a single environment equals the same environment inside a batch.
 """
 
 from __future__ import annotations
@@ -17,23 +16,11 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from suspension_env._batching import batched_rows_product
 from suspension_env.plants import macpherson
 from suspension_env.plants.discretize import rk4_step, zoh
 
 Array = np.ndarray
-
-
-def batched_rows_product(z: Array, M: Array) -> Array:
-    """``z @ M.T`` for a batch ``z`` of shape (N, c), with the same rounding for every N.
-
-    ``M`` is one matrix (r, c) shared by the rows, or one per row (N, r, c) — domain
-    randomisation — evaluated by ``einsum``'s own loops, which round every row alike too.
-    """
-    if M.ndim == 3:
-        return np.einsum("nc,nrc->nr", z, M)
-    if z.shape[0] == 1:
-        return (np.concatenate([z, z]) @ M.T)[:1]
-    return z @ M.T
 
 
 class BatchedPlant(ABC):
@@ -58,20 +45,26 @@ class BatchedPlant(ABC):
     def signals(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
         """Named outputs at state ``x`` with inputs ``force`` and ``road``."""
 
-    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
-        """:meth:`signals` at ``S`` instants at once: arrays (S, N, …) in and out."""
-        parts = [self.signals(x[j], force[j], road[j]) for j in range(x.shape[0])]
-        return {name: np.stack([p[name] for p in parts]) for name in parts[0]}
+    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
+        """:meth:`signals` at ``S`` instants of each row at once, from the ``record`` of
+        :meth:`step_and_kinematics` at each: arrays (N, S, …) in and out."""
+        x = record
+        parts = [self.signals(x[:, j], force[:, j], road[:, j]) for j in range(x.shape[1])]
+        return {name: np.stack([p[name] for p in parts], axis=1) for name in parts[0]}
 
     @abstractmethod
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         """``(stroke, stroke_rate)`` at the actuators, each (N, n_actuators)."""
 
     def step_and_kinematics(self, x: Array, force: Array, road: Array, next_road: Array
-                            ) -> tuple[Array, Array, Array]:
-        """:meth:`step`, then :meth:`kinematics` of the new state with ``next_road``."""
+                            ) -> tuple[Array, Array, Array, Array]:
+        """:meth:`step`, then :meth:`kinematics` of the new state with ``next_road``.
+
+        Returns ``(x, stroke, stroke_rate, record)``: ``record`` is what :meth:`signals_over`
+        needs of the new state (here the state itself).
+        """
         x = self.step(x, force, road)
-        return (x, *self.kinematics(x, next_road))
+        return (x, *self.kinematics(x, next_road), x)
 
     @abstractmethod
     def initial_state(self, road: Array) -> Array:
@@ -134,7 +127,12 @@ class LinearBatchedPlant(BatchedPlant):
         n = A.shape[0]
         K_x, self._K_r = self._kinematics_matrix[:, :n], self._kinematics_matrix[:, n:]
         self._road_kinematics = bool(np.any(self._K_r))
-        self._fused_matrix = np.vstack([self._step_matrix, K_x @ self._step_matrix])
+        # ... and the state part of the signal outputs, C_x M: signals_over adds the force
+        # and road feedthrough D_u u + D_r r of each instant.
+        self._output_u = self._output_matrix[:, n : n + self.n_actuators]
+        self._output_r = self._output_matrix[:, n + self.n_actuators :]
+        self._fused_matrix = np.vstack([self._step_matrix, K_x @ self._step_matrix,
+                                        self._output_matrix[:, :n] @ self._step_matrix])
         # Static equilibrium x = −A⁻¹ L r for a constant road displacement (velocity roads: 0).
         self._equilibrium = (
             -np.linalg.solve(A, L) if road_input == "displacement" else np.zeros_like(L)
@@ -148,13 +146,16 @@ class LinearBatchedPlant(BatchedPlant):
         return {name: (y[:, s.start] if name in self._scalar else y[:, s])
                 for name, s in self._slices.items()}
 
-    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
-        S, N = x.shape[:2]
-        z = np.concatenate([x, force, road], axis=2)
-        if self._output_matrix.ndim == 3:  # one matrix per row (domain randomisation)
-            y = np.einsum("snc,nrc->snr", z, self._output_matrix)
-        else:  # one product over all S·N rows: each row rounds as in a many-row product
-            y = batched_rows_product(z.reshape(S * N, -1), self._output_matrix).reshape(S, N, -1)
+    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
+        # record = C_x x at each instant (from the fused step); add D_u u + D_r r.
+        if self._output_u.ndim == 3:  # one matrix per row (domain randomisation)
+            y = (record + np.einsum("nsc,nrc->nsr", force, self._output_u)
+                 + np.einsum("nsc,nrc->nsr", road, self._output_r))
+        else:  # products over all N·S rows: each row rounds as in a many-row product
+            N, S = record.shape[:2]
+            feed = np.concatenate([force, road], axis=2).reshape(N * S, -1)
+            y = record + batched_rows_product(feed, np.hstack([self._output_u, self._output_r])
+                                              ).reshape(N, S, -1)
         return {name: (y[..., s.start] if name in self._scalar else y[..., s])
                 for name, s in self._slices.items()}
 
@@ -163,19 +164,19 @@ class LinearBatchedPlant(BatchedPlant):
         return y[:, : self.n_actuators], y[:, self.n_actuators :]
 
     def step_and_kinematics(self, x: Array, force: Array, road: Array, next_road: Array
-                            ) -> tuple[Array, Array, Array]:
+                            ) -> tuple[Array, Array, Array, Array]:
         n, k = x.shape[1], self.n_actuators
         y = batched_rows_product(np.hstack([x, force, road]), self._fused_matrix)
-        kin = y[:, n:]
+        kin = y[:, n : n + 2 * k]
         if self._road_kinematics:
             kin = kin + batched_rows_product(next_road, self._K_r)
-        return y[:, :n], kin[:, :k], kin[:, k:]
+        return y[:, :n], kin[:, :k], kin[:, k:], y[:, n + 2 * k :]
 
     def initial_state(self, road: Array) -> Array:
         return batched_rows_product(road, self._equilibrium)
 
     _MATRICES = ("_step_matrix", "_output_matrix", "_kinematics_matrix", "_equilibrium",
-                 "_fused_matrix", "_K_r")
+                 "_fused_matrix", "_K_r", "_output_u", "_output_r")
 
     def set_row(self, row: int, plant: BatchedPlant, num_envs: int) -> None:
         for name in self._MATRICES:
@@ -226,13 +227,14 @@ class MacphersonBatchedPlant(BatchedPlant):
         return {"acc": y["acc"], "stroke": y["stroke"][:, None],
                 "stroke_rate": y["strut_vel"][:, None], "tire_defl": y["tire_defl"][:, None]}
 
-    def signals_over(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
+    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
         if self._rows is not None:
-            return super().signals_over(x, force, road)
-        S, N = x.shape[:2]
-        sig = self.signals(x.reshape(S * N, -1), force.reshape(S * N, -1),
-                           road.reshape(S * N, -1))
-        return {name: v.reshape(S, N, *v.shape[1:]) for name, v in sig.items()}
+            return super().signals_over(record, force, road)
+        x = record
+        N, S = x.shape[:2]
+        sig = self.signals(x.reshape(N * S, -1), force.reshape(N * S, -1),
+                           road.reshape(N * S, -1))
+        return {name: v.reshape(N, S, *v.shape[1:]) for name, v in sig.items()}
 
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         if self._rows is not None:

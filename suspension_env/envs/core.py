@@ -428,17 +428,17 @@ def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
 class _Episode:
     """Per-row episode data, preallocated for the batch.
 
-    The comfort acceleration is kept at the physics rate (every substep): the ride metrics and
-    the comfort reward are computed from it, never from one sample per control step (a held
-    force's intersample motion would alias into Wk's 4–8 Hz band). Every other signal a metric
-    needs enters running sums and maxima over the same substep instants.
+    Every metric is over the physics-rate record (the end of every substep), never one sample
+    per control step (a held force's intersample motion would alias into Wk's 4–8 Hz band); the
+    record itself is not kept: the comfort acceleration feeds the core's
+    :class:`~suspension_env.metrics.RunningRideMetrics`, the other signals running sums and
+    maxima here.
     """
 
     # T is the episode's control steps plus one spare, S the substeps per control step.
     road_input: Array  # (N, T·S, W) plant road input per substep
     road_disp: Array  # (N, T·S + 1, W) road displacement (m)
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
-    acc: Array  # (N, T·S) comfort acceleration at the end of every physics substep (m/s²)
     sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
     max_stroke: Array  # (N,) max |stroke| (m)
     sum_tire_ratio_sq: Array  # (N,) Σ (dynamic tyre load / static load)² over substeps, wheels
@@ -460,18 +460,12 @@ class _Episode:
 
 
 def _row_sums(x: Array) -> Array:
-    """Σ over every axis but the row axis 1 of a (S, N, …) substep block, as (N,).
+    """Σ over every axis but the first of a (N, S, …) substep block, as (N,).
 
-    The block is made row-major first, so each row is summed over its own contiguous values in
-    the same order whatever ``N`` (the single and the vector env stay bit-identical).
+    Each row is summed over its own values laid out contiguously in one order, whatever ``N``,
+    so the single and the vector env stay bit-identical.
     """
-    n = x.shape[1]
-    return np.ascontiguousarray(np.swapaxes(x, 0, 1)).reshape(n, -1).sum(axis=1)
-
-
-def _row_max(x: Array) -> Array:
-    """max over every axis but the row axis 1 of a (S, N, …) substep block, as (N,)."""
-    return np.swapaxes(x, 0, 1).reshape(x.shape[1], -1).max(axis=1)
+    return x.reshape(x.shape[0], -1).sum(axis=1)
 
 
 class SuspensionCore:
@@ -501,7 +495,7 @@ class SuspensionCore:
         zeros = np.zeros
         self.ep = _Episode(
             road_input=zeros((num_envs, T * S, w)), road_disp=zeros((num_envs, T * S + 1, w)),
-            noise=zeros((num_envs, T + 1, d.n_noise)), acc=zeros((num_envs, T * S)),
+            noise=zeros((num_envs, T + 1, d.n_noise)),
             sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
             sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
             passivity_violations=zeros(num_envs, dtype=int), t=zeros(num_envs, dtype=int),
@@ -512,10 +506,11 @@ class SuspensionCore:
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
-        # The reward's weighting runs at the physics rate, over the same substeps as the metrics.
-        self._comfort_filter = (None if c.comfort_weighting is None else
-                                metrics.ISOWeightingFilter(c.comfort_weighting, 1.0 / c.physics_dt,
-                                                           n_channels=num_envs))
+        self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
+        # The reward's weighting runs at the physics rate, over the same substeps as the metrics
+        # (Wk: the ride metrics' own filter).
+        self._comfort_filter = (metrics.ISOWeightingFilter("Wd", 1.0 / c.physics_dt, num_envs)
+                                if c.comfort_weighting == "Wd" else None)
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
@@ -557,6 +552,7 @@ class SuspensionCore:
         self.device.reset(mask=rows)
         for sensor in self.sensors.values():
             sensor.reset(mask=rows)
+        self.ride.reset(mask=rows)
         if self._comfort_filter is not None:
             self._comfort_filter.reset(mask=rows)
         # The first observation: the equilibrium, read by the sensors at t = 0.
@@ -573,8 +569,13 @@ class SuspensionCore:
         rows = np.arange(self.num_envs)
         S = c.substeps
         # The episode's road under each wheel for this step's substeps and the next instant.
-        last = ep.road_input.shape[1] - 1
-        road = ep.road_input[rows[:, None], np.minimum(ep.t[:, None] * S + np.arange(S + 1), last)]
+        t0 = int(ep.t[0])
+        if (t0 + 1) * S < ep.road_input.shape[1] and np.all(ep.t == t0):
+            road = ep.road_input[:, t0 * S : (t0 + 1) * S + 1]  # rows in step: a view
+        else:
+            last = ep.road_input.shape[1] - 1
+            road = ep.road_input[rows[:, None],
+                                 np.minimum(ep.t[:, None] * S + np.arange(S + 1), last)]
         stroke, v_rel = plant.kinematics(self.x, road[:, 0])
         if self.hardware == "controlled":
             out, force_cmd = d.command(self.device, action, v_rel)
@@ -584,18 +585,21 @@ class SuspensionCore:
         limit, k_stop = d.travel_limit_m, d.endstop_stiffness_n_m
         peak = np.zeros_like(stroke)
         x, v_prev = self.x, self._v_prev
-        xs, strokes, rates = [], [], []
+        records, strokes, rates = [], [], []
         for j in range(S):
             # The plant holds the force over the substep; evaluating it at the substep's
             # midpoint (stroke advanced by v·dt/2, rate extrapolated from the last substep)
             # makes that hold second-order accurate, as the exact ZOH of the plant itself.
             mid = stroke + half_dt * v_rel
-            peak = np.maximum(peak, np.abs(mid))
-            force = self.device.force_at(1.5 * v_rel - 0.5 * v_prev) + endstop_force(
-                mid, limit, k_stop)
+            abs_mid = np.abs(mid)
+            peak = np.maximum(peak, abs_mid)
+            force = self.device.force_at(1.5 * v_rel - 0.5 * v_prev)
+            if (abs_mid > limit).any():  # inside the travel the end-stop force is exactly 0
+                force = force + endstop_force(mid, limit, k_stop)
             v_prev = v_rel
-            x, stroke, v_rel = plant.step_and_kinematics(x, force, road[:, j], road[:, j + 1])
-            xs.append(x)
+            x, stroke, v_rel, record = plant.step_and_kinematics(x, force, road[:, j],
+                                                                 road[:, j + 1])
+            records.append(record)
             strokes.append(stroke)
             rates.append(v_rel)
         self.x, self._v_prev = x, v_prev
@@ -604,27 +608,33 @@ class SuspensionCore:
             raise FloatingPointError("the plant state diverged (non-finite); reduce physics_dt")
         t = ep.t
         ep.t = t + 1
-        # Signals at the end of every substep (S, N, …); the last is the control instant.
-        sub = self._signals_over(np.stack(xs), np.stack(strokes), np.stack(rates), road[:, 1:])
-        sig = {name: value[-1] for name, value in sub.items()}
+        # Signals at the end of every substep (N, S, …); the last is the control instant.
+        sub = self._signals_over(np.stack(records, axis=1), np.stack(strokes, axis=1),
+                                 np.stack(rates, axis=1), road[:, 1:])
+        sig = {name: value[:, -1] for name, value in sub.items()}
         obs_noise = ep.noise[rows, ep.t]
         ep.contacts += contact & ~ep.in_contact
         ep.in_contact = contact
         ep.infeasible += np.any(out.passivity_violation, axis=1)
-        # (N, S), row-major: the step's physics-rate comfort acceleration.
-        acc = np.ascontiguousarray(sub["acc"].T)
-        ep.acc[rows[:, None], t[:, None] * S + np.arange(S)] = acc
+        acc = np.ascontiguousarray(sub["acc"])  # (N, S): the step's physics-rate record
+        acc_wk = self.ride.update(acc)
         stroke_sq = _row_sums(sub["stroke"] ** 2)
         tire_sq = _row_sums((sub["tire_defl"] * self._tire_ratio) ** 2)
         force_sq = _row_sums(sub["device_force"] ** 2)
         ep.sum_stroke_sq += stroke_sq
-        ep.max_stroke = np.maximum(ep.max_stroke, _row_max(np.abs(sub["stroke"])))
+        ep.max_stroke = np.maximum(ep.max_stroke,
+                                   np.abs(sub["stroke"]).reshape(self.num_envs, -1).max(axis=1))
         ep.sum_tire_ratio_sq += tire_sq
         ep.sum_force_sq += force_sq
         ep.passivity_violations += np.any(
             metrics.power(sub["device_force"], sub["stroke_rate"]) < -metrics.PASSIVITY_TOL_W,
-            axis=2).sum(axis=0)
-        comfort_acc = acc if self._comfort_filter is None else self._comfort_filter.filter(acc)
+            axis=2).sum(axis=1)
+        if c.comfort_weighting is None:
+            comfort_acc = acc
+        elif c.comfort_weighting == "Wk":
+            comfort_acc = acc_wk
+        else:
+            comfort_acc = self._comfort_filter.filter(acc)
         k, w = self.n_actuators, self.plant.n_wheels
         rewards = {
             # Mean over the step's substeps of the squared (capped) comfort acceleration.
@@ -669,16 +679,21 @@ class SuspensionCore:
         sig["device_force"] = device_force
         return sig
 
-    def _signals_over(self, x: Array, stroke: Array, stroke_rate: Array, road: Array
+    def _signals_over(self, record: Array, stroke: Array, stroke_rate: Array, road: Array
                       ) -> dict[str, Array]:
-        """Signals at the end of each substep of a step, from its states ``x`` (S, N, n), the
-        strokes and rates at the actuators (S, N, k) and the road ``road`` (N, S, W), with the
-        device force at each instant's rate (the setting held over the step) and the end-stop
-        force: the same as :meth:`_signals_at` at each of those instants."""
-        device_force = np.broadcast_to(self.device.force_at(stroke_rate), stroke_rate.shape)
-        f_end = endstop_force(stroke, self.definition.travel_limit_m,
-                              self.definition.endstop_stiffness_n_m)
-        sig = self.plant.signals_over(x, device_force + f_end, np.swapaxes(road, 0, 1))
+        """Signals at the end of each substep of a step, from the plant's ``record`` of each
+        new state (N, S, …; see ``BatchedPlant.step_and_kinematics``), the strokes and rates at
+        the actuators (N, S, k) and the road (N, S, W), with the device
+        force at each instant's rate (the setting held over the step) and the end-stop force:
+        what :meth:`_signals_at` gives at each of those instants."""
+        # The devices broadcast their per-row setting over a leading substep axis.
+        d = self.definition
+        device_force = self.device.force_at(stroke_rate.swapaxes(0, 1)).swapaxes(0, 1)
+        force = device_force
+        if (np.abs(stroke) > d.travel_limit_m).any():  # else the end-stop force is exactly 0
+            force = device_force + endstop_force(stroke, d.travel_limit_m,
+                                                 d.endstop_stiffness_n_m)
+        sig = self.plant.signals_over(record, force, road)
         sig["device_force"] = device_force
         return sig
 
@@ -699,19 +714,9 @@ class SuspensionCore:
         ep, c = self.ep, self.config
         n = int(ep.t[row])
         m = n * c.substeps  # physics-rate samples
-        fs = 1.0 / c.physics_dt
-        acc = ep.acc[row, :m]
-        a_wk = metrics.frequency_weighted(acc, fs, "Wk")
-        a_w = float(metrics.rms(a_wk))
         k, w = self.n_actuators, self.plant.n_wheels
         return {
-            "rms_acc": float(metrics.rms(acc)), "peak_acc": float(metrics.peak(acc)),
-            "a_w": a_w,
-            "vdv": float(metrics.vdv(a_wk, fs, None)),
-            # ISO 2631-1's 1 s running r.m.s.; an episode shorter than 1 s uses its length.
-            "mtvv": float(metrics.mtvv(a_wk, fs, None,
-                                       integration_time_s=min(1.0, m / fs))),
-            "crest_factor": float(metrics.peak(a_wk)) / a_w if a_w > 0 else 0.0,
+            **self.ride.values(row),
             "rms_stroke": math.sqrt(ep.sum_stroke_sq[row] / (m * k)),
             "max_stroke": float(ep.max_stroke[row]),
             "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_tire_ratio_sq[row] / (m * w)),

@@ -177,6 +177,15 @@ class MacphersonDefinition(PlantDefinition):
     n_noise = 1
     sensor_names = ("body_acc_m_s2",)
     wheelbase_m = None
+    #: Seed 001's run (paved → unpaved → paved): the paper gives neither its road classes nor a
+    #: strut travel. With the ±0.09 m travel, paved D / unpaved E keeps the passive damper off
+    #: the end-stops but for a few contacts (2–10 per 30 s run, road seeds 0–4, 10 100, 20 000);
+    #: E/F, nearer the published passive RMS, puts it on them 36–56 times per run.
+    default_paved_unpaved_classes = ("D", "E")
+
+    @classmethod
+    def defaults(cls) -> dict[str, Any]:
+        return {**super().defaults(), "paved_unpaved_classes": cls.default_paved_unpaved_classes}
 
     def make_plant(self, hardware: str, params: Any = None) -> BatchedPlant:
         return MacphersonBatchedPlant(params or self.params, self.config.physics_dt)

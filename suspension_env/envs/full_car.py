@@ -53,7 +53,8 @@ class FullCarEnv(SuspensionEnv):
     wrong shape raise ``ValueError``.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −min((z̈_c /
+    ``r = Σ w_i r_i``, each in ``info["rewards"]`` and each a mean over the step's physics
+    substeps (see ``suspension/TractorCabin-v0``): ``comfort = −min((z̈_c /
     a_s)², 25)`` (CG heave) with ``a_s = 0.80 m/s² · 2^(class − C) · √(v / 60 km/h)``, ``stroke =
     −mean((stroke / 0.10 m)²)``, ``tire = −mean((k_t · tyre deflection / static load)²)``,
     ``effort = −mean((u / 3000 N)²)``, ``endstop = −1`` per step in contact; default weights 1,

@@ -55,8 +55,12 @@ class MacphersonEnv(SuspensionEnv):
     ``speed_kmh`` defaults to 60, ``params`` is a
     :class:`~suspension_env.plants.macpherson.MacphersonParams`. ``road="paved_unpaved"`` is
     seed 001's paved → unpaved → paved run in three equal thirds of the episode, on the ISO 8608
-    classes ``paved_unpaved_classes`` (default ("E", "F"): the pair whose passive RMS is nearest
-    the published 7.22 m/s², see :mod:`baselines.reproduce`).
+    classes ``paved_unpaved_classes`` (default ("D", "E")). The paper gives neither the run's
+    classes nor a strut travel (its model has no end-stops). On D/E the passive damper stays
+    within the ±0.09 m travel but for a few end-stop contacts (2–10 per 30 s run over the road
+    seeds measured); ("E", "F"), whose passive RMS (5.3–7.9 m/s²) is nearer the published
+    7.22 m/s², puts it on the end-stops 36–56 times per run, so the comparison would be about
+    the end-stops rather than the controllers. :mod:`baselines.reproduce` reports both.
 
     The strut travel is ±0.09 m from static; beyond it an end-stop of 100 kN/m acts.
     Reference hardware (``reference_metrics()``): the passive damper c_p = 2000 N·s/m (Sect. 6).

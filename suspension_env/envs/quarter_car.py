@@ -52,7 +52,8 @@ class QuarterCarEnv(SuspensionEnv):
     outside [-1, 1] are clipped; NaN/inf or a wrong shape raise ``ValueError``.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −min((z̈_s / a_s)², 25)``
+    ``r = Σ w_i r_i``, each in ``info["rewards"]`` and each a mean over the step's physics
+    substeps (see ``suspension/TractorCabin-v0``): ``comfort = −min((z̈_s / a_s)², 25)``
     with ``a_s = 1.60 m/s² · 2^(class − C) · √(v / 60 km/h)``, ``stroke = −(stroke / 0.10 m)²``,
     ``tire = −(k_t · tyre deflection / static load)²``, ``effort = −(u / 3000 N)²``, ``endstop
     = −1`` per step in contact; default weights 1, 0.1, 0.1, 0, 10 (see

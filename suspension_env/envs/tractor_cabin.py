@@ -41,15 +41,17 @@ class TractorCabinEnv(SuspensionEnv):
     ``observation="state"``: the 8 states x1…x8 (m, m/s; eqs 23–26) and the previous action.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each ``r_i`` reported in ``info["rewards"]``:
-    ``comfort = −min((z̈_c / a_s)², 25)`` (cabin CG acceleration, eq 34; ISO 2631 Wk-weighted
-    when ``comfort_weighting="Wk"``),
-    ``stroke = −(x2 / 0.05 m)²``, ``tire = −mean((k_t · tyre deflection / static load)²)``,
-    ``effort = −(f / 2000 N)²``, ``endstop = −1`` in a step touching an end-stop; default
-    weights 1, 0.1, 0.1, 0, 10. The comfort scale follows the episode's ISO 8608 road,
-    ``a_s = 0.62 m/s² · 2^(class − C) · √(v / 6.5 km/h)`` (0.62 m/s² on events), so a mid-range
-    constant damper scores about −1 per step on every class from 5 km/h up and the return
-    measures the ride against its road, not the road's roughness. The cap (|z̈_c| = 5 a_s)
+    ``r = Σ w_i r_i``, each ``r_i`` reported in ``info["rewards"]`` and each the mean over the
+    step's ``control_dt / physics_dt`` physics substeps (what happens between two control
+    instants counts as much as what happens at them):
+    ``comfort = −mean(min((z̈_c / a_s)², 25))`` (cabin CG acceleration, eq 34; ISO 2631
+    Wk-weighted at the physics rate when ``comfort_weighting="Wk"``),
+    ``stroke = −mean((x2 / 0.05 m)²)``, ``tire = −mean((k_t · tyre deflection / static
+    load)²)``, ``effort = −mean((f / 2000 N)²)``, ``endstop = −1`` in a step touching an
+    end-stop; default weights 1, 0.1, 0.1, 0, 10. The comfort scale follows the episode's ISO
+    8608 road, ``a_s = 0.62 m/s² · 2^(class − C) · √(v / 6.5 km/h)`` (0.62 m/s² on events), so
+    a mid-range constant damper scores about −1 per step on every class from 5 km/h up and the
+    return measures the ride against its road, not the road's roughness. The cap (|z̈_c| = 5 a_s)
     keeps one end-stop impact from outweighing an episode; the ``endstop`` term prices it.
 
     ## Starting State
@@ -60,11 +62,14 @@ class TractorCabinEnv(SuspensionEnv):
     No termination. Truncation after ``duration_s`` (default 10 s = 1000 steps, the registered
     ``max_episode_steps``; pass ``max_episode_steps`` to ``gymnasium.make`` too when you change
     ``duration_s`` or ``control_dt``). The last step's ``info["metrics"]`` holds the episode's
-    RMS, peak, ISO 2631 a_w and VDV of the cabin acceleration, RMS and max stroke, RMS dynamic
-    tyre load ratio, RMS force, end-stop contacts, passivity violations (steps where the
-    device's power ``f · v_rel`` was positive: zero for semi-active hardware, a physics check)
-    and infeasible commands (steps whose command would have injected power and was replaced
-    by the device's rule).
+    ride metrics, every one over the physics-rate record (all substeps, 1 kHz by default; never
+    one sample per control step, which would alias the held action's intersample motion into
+    Wk's 4–8 Hz band): RMS, peak, ISO 2631-1 a_w (Wk at the physics rate), VDV, MTVV and crest
+    factor of the cabin acceleration, RMS and max stroke, RMS dynamic tyre load ratio, RMS
+    force, end-stop contacts, passivity violations (substeps where the device's power
+    ``f · v_rel`` was positive: zero for semi-active hardware, a physics check) and infeasible
+    commands (control steps whose command would have injected power and was replaced by the
+    device's rule).
 
     ## Arguments
     ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
@@ -80,9 +85,12 @@ class TractorCabinEnv(SuspensionEnv):
     reward scales stay nominal). ``reset(options={"road": …, "speed_kmh": …})`` overrides the
     scenario for one episode. Unknown arguments raise ``TypeError``.
 
-    Every step's ``info`` holds the physical signals (SI units): ``acc`` (cabin acceleration),
-    ``stroke`` and ``stroke_rate`` (rear mount), ``tire_defl``, ``force`` (applied mount force)
-    and ``force_cmd`` (the force the action asked for), ``setting`` (the coefficient the valve
+    Every step's ``info`` holds the physical signals (SI units): ``acc`` (cabin acceleration at
+    the control instant, the end of the step: a sample, do not score a ride on it),
+    ``acc_substeps`` (the step's physics-rate record, shape ``(control_dt / physics_dt,)``, at
+    the end of every substep, ``physics_dt`` apart; its last entry is ``acc``), ``stroke`` and
+    ``stroke_rate`` (rear mount), ``tire_defl``, ``force`` (applied mount force) and
+    ``force_cmd`` (the force the action asked for), ``setting`` (the coefficient the valve
     applied this step, N·s/m — what a real valve controller knows; the CVD reports its hardness,
     active actuators their force), ``road`` (road height under each wheel),
     ``infeasible_command`` (the command would have injected power and was replaced),
