@@ -41,26 +41,28 @@ road shaping filter (eqs 5–11, ISO 8608 form of
   what makes the design *road-adaptive* on ISO roads, whose spectral shape does not change with
   the class (the LQR gain does not depend on the intensity of ``ε``, only the Kalman gain does).
 
-Status (measured, see the tests' module docstring): on seed 001's run with paved D / unpaved
-E roads (report seed 20 000) the adaptive LQG beats the passive damper (RMS 2.10 against 2.37
-m/s²) and its own frozen designs, but not the conventional skyhook (2.05). Over road seeds 0–4
-the picture is worse (mean RMS passive 2.51, skyhook 2.55, adaptive LQG 2.74): both
-controllers hit the compression end-stops 16–32 times per run against passive's 3–6, because
-Table 3's CVD is weak in compression (at 0.8 m/s at most 518 N, the passive 2000 N·s/m damper
-1600 N) — no command avoids it, not even a constant hard-compression one (23 compression
-contacts). Without end-stops (travel 1 m, the paper's model) both beat passive on every seed,
-but skyhook stays 3–5 % ahead (mean 2.06 against 2.15); the full-state LQR with the same gains,
-given the true road too, also trails skyhook, so the gap is the clipped linear law on the CVD,
-not the estimator (body-velocity estimate: correlation 0.97). Tried without closing it: ρ
-3e-5…1e-2, STROKE_SIGMAS 0.5–10, the design's passive damping 700–3500 N·s/m, force error
-100–1000 N, λ = 0.99, schedule τ 2 s, no BS 6841 filter, and a compensation of the CVD's
-downward "jacking" (mean force −250 N, mean stroke −9 mm): it re-centres the strut but softens
-the rebound, adds contacts and raises RMS. On the env's ISO roads A–C (leaderboard suite) the
-adaptive LQG does beat skyhook on ISO 2631 a_w in every scenario, by 3–10 % (test suite's
-first seeds: 0.147 / 0.277 / 0.529 against 0.159 / 0.303 / 0.555 m/s² on A / B / C; RMS within
-±2 %): seed 001's claim holds where the strut stays inside its travel. On the env's default
-E/F every controller tried (passive included) reaches the ±0.09 m end-stops on class F and none
-beats the passive damper.
+Status (measured over the physics-rate record, see the tests' module docstring): on seed 001's
+run with paved D / unpaved E roads (the env default; report seed 20 000) the adaptive LQG beats
+the passive damper (RMS 2.08 against 2.37 m/s²) and its own frozen class-C design (2.15), but
+not the conventional skyhook (1.98). Over road seeds 0–4 the picture is worse (mean RMS
+passive 2.51, skyhook 2.49, adaptive LQG 2.74): both controllers hit the compression end-stops
+16–32 times per run against passive's 2–10, because Table 3's CVD is weak in compression (at
+0.8 m/s at most 518 N, the passive 2000 N·s/m damper 1600 N) — no command avoids it, not even a
+constant hard-compression one (23 compression contacts; measured on the per-step record).
+Without end-stops (travel 1 m, the paper's model) both beat passive on every seed, but skyhook
+stays 4–6 % ahead (mean 2.00 against 2.10, passive 2.47); the full-state LQR with the same
+gains, given the true road too, also trails skyhook, so the gap is the clipped linear law on
+the CVD, not the estimator (body-velocity estimate: correlation 0.97). Tried without closing it
+(measured on the per-step record, before the metrics used every physics substep): ρ 3e-5…1e-2,
+STROKE_SIGMAS 0.5–10, the design's passive damping 700–3500 N·s/m, force error 100–1000 N,
+λ = 0.99, schedule τ 2 s, no BS 6841 filter, and a compensation of the CVD's downward
+"jacking" (mean force −250 N, mean stroke −9 mm): it re-centres the strut but softens the
+rebound, adds contacts and raises RMS. On the env's ISO roads A–C (leaderboard suite) the
+adaptive LQG does beat skyhook on ISO 2631 a_w in every scenario, by 1–7 % (test suite's first
+seeds: 0.143 / 0.271 / 0.520 against 0.150 / 0.290 / 0.531 m/s² on A / B / C; RMS within
+−1…+4 %): seed 001's claim holds where the strut stays inside its travel. On E/F every
+controller tried (passive included) reaches the ±0.09 m end-stops on class F and none beats the
+passive damper (RMS 5.29 / 8.22 / 11.2).
 
 Misprints of seed 001 handled here (see also DESIGN.md)
 ------------------------------------------------------
@@ -130,7 +132,8 @@ BS6841_DAMPING: float = 1.0 / math.sqrt(2.0)
 #: m/s² per N, ρ of eqs (53)–(54) (not given in the paper; assumption): the control weight on
 #: the force beyond the passive loop; 1e-3 weighs 1 kN like 1 m/s² of weighted acceleration
 #: (the body's own D_1 = 1/m_s ≈ 2.2e-3 m/s² per N). Chosen on seed 001's run (report seed):
-#: RMS 2.19 / 2.10 / 2.14 m/s² at ρ = 3e-5 / 1e-3 / 3e-3 on classes D/E, 1.89 → 1.84 on C/E.
+#: RMS 2.18 / 2.08 / 2.13 m/s² at ρ = 3e-5 / 1e-3 / 3e-3 on classes D/E, 1.89 / 1.82 / 1.86 on
+#: C/E (physics-rate record).
 RHO_M_S2_PER_N: float = 1.0e-3
 #: N, standard deviation of the white force error in the Kalman filter (assumption): ~10 % of
 #: the env's 3000 N force scale, for the CVD projection error within a step and the nonlinearity.

@@ -13,10 +13,20 @@ from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.envs.registration import load_env_creator
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.core import make_config
 
 Array = np.ndarray
+
+
+def episode_steps(env_id: str, **env_kwargs: Any) -> int:
+    """Control steps of an episode of ``env_id`` made with ``env_kwargs``: its ``duration_s``
+    at its ``control_dt`` (defaults included, the env's own rounding). ``gym.make`` needs it as
+    ``max_episode_steps`` for an episode longer than the registered limit (10 s at 10 ms)."""
+    definition = load_env_creator(gym.spec(env_id).entry_point).definition_type
+    return make_config(definition, **env_kwargs).n_steps
 
 
 def suspension_env_of(env: Any) -> SuspensionEnv | SuspensionVectorEnv:

@@ -117,10 +117,11 @@ EVALUATION_SEED_START = 10_000
 #: accelerometer: white noise of σ_a = 0.021 m/s² per 0.01 s sample (sensors.py) gives
 #: σ_v = σ_a √(dt / (2 ω_c)) ≈ 1.3 mm/s, and road undulations below 0.2 Hz (wavelengths over
 #: 80 m at 60 km/h), which the body simply follows, are not fought by the skyhook. Measured on
-#: the training seeds 0–9 (default random roads, sensors, damping mode), the continuous skyhook's
-#: mean a_w on QuarterCarSemiActive-v0 is 1.61 / 1.52 / 1.33 / 1.30 m/s² at 0.05 / 0.1 / 0.2 /
-#: 0.4 Hz (FullCarSemiActive-v0: 0.85 / 0.82 / 0.75 / 0.74): most of the gain is reached at
-#: 0.2 Hz, with half the phase lead of 0.4 Hz.
+#: the training seeds 0–9 (default random roads, sensors, damping mode; a_w over the
+#: physics-rate record), the continuous skyhook's mean a_w on QuarterCarSemiActive-v0 is
+#: 1.67 / 1.54 / 1.26 / 1.22 m/s² at 0.05 / 0.1 / 0.2 / 0.4 Hz (FullCarSemiActive-v0: 0.82 /
+#: 0.76 / 0.62 / 0.61): most of the gain is reached at 0.2 Hz, with half the phase lead of
+#: 0.4 Hz.
 LEAKY_INTEGRATOR_CORNER_HZ = 0.2
 
 #: Blend of the hybrid law (1 = skyhook, 0 = groundhook). Assumption: equal weights, the middle
@@ -705,9 +706,10 @@ def default_gain(env: Any) -> float:
     8500). Assumption: with a gain at the hardware's limit the law follows the skyhook force
     wherever the device can produce it, which is Karnopp's intent; gains tuned otherwise can be
     passed explicitly. Sensitivity measured on QuarterCarSemiActive-v0 (state, damping mode,
-    training seeds 0–9, default random roads): mean a_w 1.13 / 1.16 / 1.19 / 1.38 m/s² at
-    c_sky = 3000 / 5000 / 7000 / 20 000 N·s/m, with end-stop contacts below 5000 (1 at 3000,
-    9 at 1000); the tuned constant damper scores 1.29 there.
+    training seeds 0–9, default random roads; a_w over the physics-rate record): mean a_w
+    1.02 / 1.02 / 1.04 / 1.21 m/s² at c_sky = 3000 / 5000 / 7000 / 20 000 N·s/m, with
+    end-stop contacts below 5000 (1 at 3000, 9 at 1000); the tuned constant damper scores 1.29
+    there.
     """
     inner = suspension_env_of(env)
     if env_id_of(inner) == MACPHERSON:

@@ -73,9 +73,9 @@ seeds 0–1, default noise): cabin acceleration accuracy 54–60 %, cabin veloci
 In ``action_mode="damping"`` the controller applies eq (31) itself, on ``v̂_rel``, and sends
 the coefficient (``action_for_coefficient``) — how a real valve controller works: the
 coefficient is then known exactly and ``û_k = −c_k v̂_rel`` is wrong only by the velocity
-estimate error. Same runs: 62–64 % and 55–56 %; on the validation suite a_w 0.615 m/s² against
-force mode's 0.629 (no end-stop contacts in either). Damping mode is therefore the registry's
-first (the leaderboard's) mode; force mode stays supported.
+estimate error. Same runs: 62–64 % and 55–56 %; on the validation suite a_w 0.591 m/s² against
+force mode's 0.601 (over the physics-rate record; no end-stop contacts in either). Damping
+mode is therefore the registry's first (the leaderboard's) mode; force mode stays supported.
 
 Actuator lag and delay (``actuator_lag_s``, ``actuator_delay_s``) are not modelled, as in the
 paper (its Conclusions, point 2).
@@ -104,7 +104,7 @@ import gymnasium as gym
 import numpy as np
 import scipy.linalg
 
-from baselines.base import Controller
+from baselines.base import Controller, episode_steps
 from suspension_env import metrics
 from suspension_env.actuators import SemiActiveDamperParams, semi_active_coefficient
 from suspension_env.plants import tractor
@@ -180,9 +180,10 @@ class LQRWeights:
 #: 1e-2: 73.6 %, 0.1: 74.6 %) because eq (31) turns a vanishing force command into ``c_min``;
 #: every nonzero ``q4`` (skyhook-like, 1e2–1e4) or ``q9`` (Appendix A's Q2, 1e2–1e3) lowered it.
 #: Why ``q2``: that soft law rides into the ±50 mm stops on rough roads (validation suite,
-#: classes A–E at 5–10 km/h: a_w 1.64 m/s², 82 contacts). On the grid 1, 2, 3, 5, 10 × 10⁶ the
-#: validation suite gives 0.65 / 12, 0.50 / 5, 0.52 / 2, 0.615 / 0, 0.81 / 0 (a_w m/s²,
-#: contacts); 5e6 is the smallest without contacts (the leaderboard's order). It costs the
+#: classes A–E at 5–10 km/h: a_w 1.78 m/s², 106 contacts). On the grid 1, 2, 3, 5, 10 × 10⁶ the
+#: validation suite gives 0.63 / 12, 0.48 / 5, 0.50 / 2, 0.59 / 0, 0.78 / 0 (a_w m/s² over the
+#: physics-rate record, contacts); 5e6 is the smallest without contacts (the leaderboard's
+#: order). It costs the
 #: gentle roads little: at 5 km/h on A–C the RMS reduction is 55–56 % (Tables 4–6: 41–47 %).
 DEFAULT_WEIGHTS = LQRWeights(q=(0.0, 5.0e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), q10=1.0, r=0.01)
 
@@ -499,10 +500,16 @@ def observer_accuracy(road: str = "A", seed: int = 0, *, speed_kmh: float = 5.0,
     scale (the filter is designed for it); ``controller_kwargs`` go to
     :class:`TractorLQG`. Each estimate is the filtered one at the sample time (``x̂_k`` after
     the measurement ``y_k``), compared with the state the env holds at that instant.
+
+    Unlike the ride metrics, this index is over the control instants, not the physics-rate
+    record: the filter produces one estimate per control step, and eq (50) scores that estimate
+    against the true signal at the same instant (``info["acc"]``, the last entry of
+    ``info["acc_substeps"]``). Holding the estimate over the step and scoring it at every
+    physics substep would measure the zero-order hold, not the observer.
     """
-    n = round(duration_s / 0.01)  # steps at the env's default control_dt, 0.01 s
-    env = gym.make(ENV_ID, road=road, speed_kmh=speed_kmh, duration_s=duration_s,
-                   action_mode=action_mode, sensor_noise=sensor_noise, max_episode_steps=n)
+    kwargs = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s,
+              "action_mode": action_mode, "sensor_noise": sensor_noise}
+    env = gym.make(ENV_ID, max_episode_steps=episode_steps(ENV_ID, **kwargs), **kwargs)
     inner = env.unwrapped
     ctrl = TractorLQG(env, **controller_kwargs)
     C = np.asarray(ctrl.model.C)
@@ -533,7 +540,8 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
     configuration a dict of arrays (one entry per seed) ``rms_acc``, ``peak_acc`` (m/s²),
     ``max_stroke`` (m), ``passivity_violations`` and ``infeasible_commands`` (counts) and,
     except for the reference, ``rms_reduction`` / ``peak_reduction`` (eq 52, %, against the
-    rubber mount on the same road):
+    rubber mount on the same road). All are the env's episode metrics (``info["metrics"]``,
+    ``reference_metrics()``), over every physics substep:
 
     * ``"rubber"`` — the reference rear rubber mount (k_rr, c_rr, Table 2; ``reference_metrics``),
     * ``"lqg"`` — :class:`TractorLQG` (``controller_kwargs``), damping mode (eq 31 applied by
@@ -543,8 +551,8 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
     * ``"c_min"`` / ``"c_mid"`` — the semi-active mount held at its softest and at its
       mid-range coefficient (damping-mode actions −1 and 0).
     """
-    n_steps = round(duration_s / 0.01)  # steps at the env's default control_dt, 0.01 s
     common = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s}
+    n_steps = episode_steps(ENV_ID, **common)
     rubber = []
     for i in range(num_envs):
         env = gym.make(ENV_ID, max_episode_steps=n_steps, **common)

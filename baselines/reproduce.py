@@ -4,6 +4,11 @@ Each section returns :class:`Row` objects keyed ``"seedNNN/table/row/column"``; 
 them as one flat JSON object (``{"published": …, "ours": …}`` per key), a Markdown file with one
 table per paper table, and PNG figures. Published numbers are quoted from the seeds with their
 table numbers; ``ours`` is always computed here, on this package's models and environments.
+
+Every comfort figure (RMS, peak, peak-to-peak, a_w of the body or cabin acceleration) comes from
+the physics-rate record — ``info["acc_substeps"]``, the env's ``info["metrics"]`` or
+``reference_episode()``, sampled every ``physics_dt`` — never from one sample per control step:
+a held force is a staircase whose intersample motion that sampling would miss or alias.
 """
 
 from __future__ import annotations
@@ -21,15 +26,17 @@ import numpy as np
 import suspension_env  # noqa: F401  (registers the environments)
 from baselines import lq_design
 from baselines.adaptive_lqg import AdaptiveLQG
+from baselines.base import episode_steps
 from baselines.classic import Skyhook, conventional_skyhook
-from baselines.lq_controllers import LQRfq, LQSOFfq4, LQSOFfq6
+from baselines.lq_controllers import LQRfq, LQRq, LQSOFfq4, LQSOFfq6
 from baselines.lqg_tractor import (
     TABLE3_SENSOR_NOISE,
     TABLE3_SIGNALS,
     observer_accuracy,
     ride_comparison,
 )
-from suspension_env import metrics
+from suspension_env import evaluation, metrics
+from suspension_env.envs.definitions import MacphersonDefinition
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
 from suspension_env.sensors import LVDT_NOISE_STD_M
 
@@ -58,10 +65,12 @@ class Budget:
     tractor_seeds: int = 4
     macpherson_s: float = 30.0  # s, seed 001's 10 + 10 + 10 s run
     speeds_kmh: tuple[float, ...] = (3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0)  # Figs 14–15
+    suite: str = "test"  # evaluation suite of seed 002's random-road rows
 
 
 FULL = Budget()
-QUICK = Budget(tractor_s=10.0, tractor_seeds=2, macpherson_s=6.0, speeds_kmh=(3.0, 10.0))
+QUICK = Budget(tractor_s=10.0, tractor_seeds=2, macpherson_s=6.0, speeds_kmh=(3.0, 10.0),
+               suite="smoke")
 #: Evaluation seeds of the report (disjoint from the training seeds 0–9 of the baselines).
 REPORT_SEED = 20_000
 
@@ -104,11 +113,13 @@ def seed000_observer(budget: Budget = FULL) -> list[Row]:
 
 
 def _tractor_skyhook(road: str, speed_kmh: float, budget: Budget) -> Array:
-    """RMS cabin acceleration of the state-feedback skyhook on the report's tractor roads."""
-    n = round(budget.tractor_s / 0.01)
+    """RMS cabin acceleration of the state-feedback skyhook on the report's tractor roads (the
+    env's episode metrics: over every physics substep)."""
+    kwargs = {"road": road, "speed_kmh": speed_kmh, "duration_s": budget.tractor_s,
+              "observation": "state"}
+    n = episode_steps("suspension/TractorCabin-v0", **kwargs)
     env = gym.make_vec("suspension/TractorCabin-v0", num_envs=budget.tractor_seeds,
-                       vectorization_mode="vector_entry_point", road=road, speed_kmh=speed_kmh,
-                       duration_s=budget.tractor_s, observation="state", max_episode_steps=n)
+                       vectorization_mode="vector_entry_point", max_episode_steps=n, **kwargs)
     policy = Skyhook(env)
     obs, _ = env.reset(seed=REPORT_SEED)
     for _ in range(n):
@@ -160,36 +171,40 @@ def seed000_speed_sweep(budget: Budget = FULL) -> list[Row]:
 #: and over its unpaved part (no passive value is given for the unpaved part).
 RUN_PUBLISHED = {"passive": 7.22, "skyhook": 4.94, "adaptive_lqg": 4.49}
 UNPAVED_PUBLISHED = {"passive": None, "skyhook": 6.63, "adaptive_lqg": 4.98}
-#: The run's road classes (paved, unpaved). The paper does not say; two calibrations:
-#: ``""`` — the env default E/F, the pair whose passive RMS (5.3 m/s²) is nearest the published
-#: 7.22 (F/G would bury every controller in end-stop contacts); ``"DE"`` — one class apart as
+#: The run's road classes (paved, unpaved). The paper gives neither them nor a strut travel (its
+#: model has no end-stops); two calibrations: ``""`` — the env default D/E, one class apart as
 #: the published skyhook's paved/unpaved RMS ratio (3.8 / 6.6) suggests, the roughest such pair
-#: on which the passive damper stays within its ±0.09 m strut travel but for a few contacts.
-RUN_CLASSES = {"": ("E", "F"), "_DE": ("D", "E")}
+#: on which the passive damper stays within its ±0.09 m strut travel but for a few contacts
+#: (2–10 per run); ``"_EF"`` — E/F, the pair whose passive RMS (5.3 m/s²) is nearest the
+#: published 7.22, on which the passive damper hits the end-stops 36–56 times per run (F/G would
+#: bury every controller in end-stop contacts).
+RUN_CLASSES = {"": MacphersonDefinition.default_paved_unpaved_classes, "_EF": ("E", "F")}
 
 
 def _macpherson_env(budget: Budget, classes: tuple[str, str]) -> gym.Env:
-    n = round(budget.macpherson_s / 0.01)
-    return gym.make("suspension/Macpherson-v0", road="paved_unpaved", speed_kmh=60.0,
-                    duration_s=budget.macpherson_s, action_mode="force", max_episode_steps=n,
-                    paved_unpaved_classes=classes)
+    kwargs = {"road": "paved_unpaved", "speed_kmh": 60.0, "duration_s": budget.macpherson_s,
+              "action_mode": "force", "paved_unpaved_classes": classes}
+    return gym.make("suspension/Macpherson-v0",
+                    max_episode_steps=episode_steps("suspension/Macpherson-v0", **kwargs),
+                    **kwargs)
 
 
 def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
                     classes: tuple[str, str]) -> Array:
-    """acc (m/s²) of ``policy(env)`` over seed 001's run (the report's road seed)."""
+    """Body acceleration (m/s²) at every physics substep of ``policy(env)`` over seed 001's run
+    (the report's road seed)."""
     env = _macpherson_env(budget, classes)
     obs, _ = env.reset(seed=REPORT_SEED)
     controller = policy(env)
     acc = []
     for _ in range(env.unwrapped.core.horizon):
         obs, _, _, _, info = env.step(controller.predict(obs)[0])
-        acc.append(info["acc"])
-    return np.asarray(acc)
+        acc.append(info["acc_substeps"])
+    return np.concatenate(acc)
 
 
 def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
-    """acc of the passive damper c_p = 2000 N·s/m (the env's reference) over the same run."""
+    """The same record for the passive damper c_p = 2000 N·s/m (the env's reference)."""
     env = _macpherson_env(budget, classes)
     env.reset(seed=REPORT_SEED)
     return env.unwrapped.reference_episode()["acc"]
@@ -197,13 +212,17 @@ def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
 
 def seed001_run(budget: Budget = FULL) -> list[Row]:
     """RMS body acceleration of passive, skyhook and adaptive LQG over seed 001's run, on each
-    calibration of :data:`RUN_CLASSES`, and each controller's ratio to passive."""
+    calibration of :data:`RUN_CLASSES`, and each controller's ratio to passive; the unpaved RMS
+    is over the middle third of the physics-rate record."""
     rows = []
     for suffix, classes in RUN_CLASSES.items():
         records = {"passive": _passive_run(budget, classes),
                    "skyhook": _macpherson_run(conventional_skyhook, budget, classes),
                    "adaptive_lqg": _macpherson_run(AdaptiveLQG, budget, classes)}
-        third = len(records["passive"]) // 3
+        lengths = {len(acc) for acc in records.values()}
+        if len(lengths) != 1:
+            raise RuntimeError(f"seed 001's records differ in length: {sorted(lengths)}")
+        third = lengths.pop() // 3
         passive = float(metrics.rms(records["passive"]))
         for name, acc in records.items():
             rms = float(metrics.rms(acc))
@@ -262,6 +281,14 @@ FULL_CAR_FORM: dict[str, Callable[[Any], Any] | None] = {
 #: the bump, so the RMS values depend on this window (the paper's includes a standing start).
 BUMP_SPEED_KMH = 30.0
 BUMP_DURATION_S = 4.0
+#: The control periods of seed 002's rows: the env's default (10 ms, key without suffix) and
+#: control_dt = physics_dt = 1 ms (suffix ``"/1ms"``), the paper's ideal actuator ("infinite
+#: bandwidth", Sect. III): a force that follows the state within the physics step.
+CONTROL_PERIODS: dict[str, dict[str, float]] = {
+    "": {}, "/1ms": {"control_dt": 0.001, "physics_dt": 0.001}}
+#: Seed 002's state-feedback LQR on each active car for the random-road rows: LQRq (eq 7) on
+#: the quarter car, its full-car form LQRfq (eq 37).
+SUITE_CONTROLLERS: dict[str, type] = {"QuarterCar-v0": LQRq, "FullCar-v0": LQRfq}
 
 
 def seed002_table3(budget: Budget = FULL) -> list[Row]:
@@ -274,34 +301,76 @@ def seed002_table3(budget: Budget = FULL) -> list[Row]:
     return rows
 
 
-def _bump_episode(controller: Callable[[Any], Any] | None) -> dict[str, Array]:
-    env = gym.make("suspension/FullCar-v0", road="bump", speed_kmh=BUMP_SPEED_KMH,
-                   duration_s=BUMP_DURATION_S, observation="state", sensor_noise=0.0).unwrapped
+def _bump_episode(controller: Callable[[Any], Any] | None, **env_kwargs: Any
+                  ) -> dict[str, Array]:
+    """The records of Tables 4–5 on the bump: body acceleration at every physics substep; pitch,
+    front-left stroke, tyre deflection and force at every control instant."""
+    kwargs = {"road": "bump", "speed_kmh": BUMP_SPEED_KMH, "duration_s": BUMP_DURATION_S,
+              "observation": "state", "sensor_noise": 0.0, **env_kwargs}
+    env = gym.make("suspension/FullCar-v0", max_episode_steps=episode_steps(
+        "suspension/FullCar-v0", **kwargs), **kwargs).unwrapped
     obs, _ = env.reset(seed=0)
     policy = None if controller is None else controller(env)
     theta = env.core.plant.state_names.index("theta")
-    record: dict[str, list[float]] = {c: [] for c in TABLE45_COLUMNS}
+    record: dict[str, list[Any]] = {c: [] for c in TABLE45_COLUMNS}
     for _ in range(env.config.n_steps):
         action = np.zeros(4) if policy is None else policy.predict(obs)[0]
         obs, _, _, _, info = env.step(action)
-        record["acc"].append(info["acc"])
-        record["pitch_deg"].append(math.degrees(obs[theta]))
-        record["stroke"].append(info["stroke"][0])  # front-left corner (the text of Sect. IV.B)
-        record["tire_defl"].append(info["tire_defl"][0])
-        record["force"].append(info["force"][0])
-    return {k: np.asarray(v) for k, v in record.items()}
+        record["acc"].append(info["acc_substeps"])
+        # The env reports pitch, stroke and tyre deflection at the control instants only (the
+        # physics-rate values stay inside the core): these records are sampled every
+        # control_dt (physics-rate with the "/1ms" rows). They are smooth — the body's and the
+        # wheel's own motion, no feed-through of the held force — so the sampled peak-to-peak
+        # and RMS are close to the physics-rate ones. The force is exact: the ideal actuator
+        # holds each control step's force, which the end-of-step sample reports.
+        record["pitch_deg"].append([math.degrees(obs[theta])])
+        record["stroke"].append([info["stroke"][0]])  # front-left corner (the text of Sect. IV.B)
+        record["tire_defl"].append([info["tire_defl"][0]])
+        record["force"].append([info["force"][0]])
+    return {k: np.concatenate(v) for k, v in record.items()}
 
 
 def seed002_tables45(budget: Budget = FULL) -> list[Row]:
-    """Tables 4 (peak-to-peak) and 5 (RMS) on the single bump at 30 km/h, full car."""
+    """Tables 4 (peak-to-peak) and 5 (RMS) on the single bump at 30 km/h, full car, at each of
+    :data:`CONTROL_PERIODS`."""
     rows = []
-    for name, controller in FULL_CAR_FORM.items():
-        rec = _bump_episode(controller)
-        for i, col in enumerate(TABLE45_COLUMNS):
-            rows.append(Row(f"seed002/table4/{name}/{col}", TABLE4_PUBLISHED[name][i],
-                            float(metrics.peak_to_peak(rec[col]))))
-            rows.append(Row(f"seed002/table5/{name}/{col}", TABLE5_PUBLISHED[name][i],
-                            float(metrics.rms(rec[col]))))
+    for suffix, dt in CONTROL_PERIODS.items():
+        for name, controller in FULL_CAR_FORM.items():
+            rec = _bump_episode(controller, **dt)
+            for i, col in enumerate(TABLE45_COLUMNS):
+                rows.append(Row(f"seed002/table4/{name}/{col}{suffix}", TABLE4_PUBLISHED[name][i],
+                                float(metrics.peak_to_peak(rec[col]))))
+                rows.append(Row(f"seed002/table5/{name}/{col}{suffix}", TABLE5_PUBLISHED[name][i],
+                                float(metrics.rms(rec[col]))))
+    return rows
+
+
+def suite_ride(env_id: str, controller: Callable[[Any], Any], suite: str = "test",
+               **env_kwargs: Any) -> dict[str, float]:
+    """Suite means of ``controller`` (a state-feedback force controller built from the env) on
+    ``env_id``'s frozen ``suite`` (:func:`suspension_env.evaluation.evaluate`), with the passive
+    car's (``reference_*``) and the reduction against it on each scenario's road
+    (``reduction_a_w``, %, the mean over the scenarios); the env's metrics, over every physics
+    substep."""
+    result = evaluation.evaluate(
+        None, env_id, suite, make_policy=controller,
+        env_kwargs={"observation": "state", "action_mode": "force", **env_kwargs})
+    return result.aggregate
+
+
+def seed002_suite(budget: Budget = FULL) -> list[Row]:
+    """ISO 2631 a_w of the passive car and of LQRq (quarter car) / LQRfq (full car) on the env's
+    frozen evaluation suite (its ISO 8608 random roads and its bump; ``budget.suite``), and the
+    reduction, at each of :data:`CONTROL_PERIODS`. The paper reports no random-road figures."""
+    rows = []
+    for suffix, dt in CONTROL_PERIODS.items():
+        for env_name, controller in SUITE_CONTROLLERS.items():
+            agg = suite_ride(f"suspension/{env_name}", controller, budget.suite, **dt)
+            key = f"seed002/suite_a_w/{env_name}"
+            name = controller.name
+            rows += [Row(f"{key}/passive{suffix}", None, agg["reference_a_w"]),
+                     Row(f"{key}/{name}{suffix}", None, agg["a_w"]),
+                     Row(f"{key}/{name}/reduction{suffix}", None, agg["reduction_a_w"])]
     return rows
 
 
@@ -313,6 +382,7 @@ SECTIONS: dict[str, Callable[[Budget], list[Row]]] = {
     "seed001/run": seed001_run,
     "seed002/table3": seed002_table3,
     "seed002/tables4-5": seed002_tables45,
+    "seed002/suite": seed002_suite,
 }
 
 
@@ -326,9 +396,20 @@ NOTES = (
     "seed000 Tables 4–6, Figs 14–15: 5 km/h (3–10 km/h) on classes A–C (B), seeds from "
     f"{REPORT_SEED}; the speed sweep's class is not given in the paper.",
     "seed001: the run's road classes are not given in the paper; rows without a suffix use "
-    "paved E / unpaved F, `_DE` rows paved D / unpaved E (see RUN_CLASSES).",
+    "paved D / unpaved E (the env default: the passive damper stays within its ±0.09 m strut "
+    "travel but for a few contacts), `_EF` rows paved E / unpaved F (passive RMS nearest the "
+    "published, on the end-stops dozens of times per run; see RUN_CLASSES).",
     "seed002 Tables 4–5: a 1 − cos bump 0.10 m high and 4 m long on both tracks at 30 km/h "
-    "(the paper shows it only in Fig. 8), recorded for 4 s from 5 m before it.",
+    "(the paper shows it only in Fig. 8), recorded for 4 s from 5 m before it; body "
+    "acceleration at every physics step, pitch, stroke, tyre deflection and force at every "
+    "control step.",
+    "seed002 rows without a suffix: control_dt = 10 ms (the env default); `/1ms`: control_dt = "
+    "physics_dt = 1 ms, the paper's ideal actuator. `suite_a_w` rows: mean over the env's "
+    "frozen `test` evaluation suite (random roads A–D at 40 and 80 km/h and the bump; the "
+    "`smoke` suite with --quick); `reduction` is the mean of the per-scenario reductions vs "
+    "the passive car (%).",
+    "Every acceleration figure is over the physics-rate record (every physics_dt), not one "
+    "sample per control step.",
 )
 
 

@@ -5,14 +5,15 @@ References: Table 2 of seed 001 (BS 6841 W_b), python-control feedback interconn
 frequency responses, scipy's ``freqz``, a simulated ARMA process with known parameters, ISO 8608
 roads of known roughness, and the printed eq (21) (for its right-half-plane zero).
 
-Closed-loop status on seed 001's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; asserted
-below on classes D/E): on D/E the passive damper gives RMS 2.37 m/s², skyhook 2.05, the adaptive
-LQG 2.10 (its frozen class-C design 2.45 on D/E, 1.91 against 1.84 on C/E: adaptation pays) — both
-controllers beat passive, but skyhook stays 2–3 % ahead of the adaptive LQG on RMS (on C/E the
-LQG is ahead on ISO 2631 a_w: 1.36 against 1.40). On road seeds 0–4 neither beats passive on
-average (compression end-stops: Table 3's CVD is weak in compression; see the module docstring
-of ``baselines.adaptive_lqg``). On the default E/F every controller reaches the ±0.09 m
-end-stops and neither beats passive (5.29 / 8.28 / 11.1).
+Closed-loop status on seed 001's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; RMS over
+the physics-rate record; asserted below on classes D/E, the env default): on D/E the passive
+damper gives RMS 2.37 m/s², skyhook 1.98, the adaptive LQG 2.08 (its frozen class-C design 2.15
+on D/E, 1.89 against 1.82 on C/E: adaptation pays) — both controllers beat passive, but skyhook
+stays 4–5 % ahead of the adaptive LQG on RMS (on C/E the LQG is level on ISO 2631 a_w: 1.352
+against 1.358). On road seeds 0–4 the adaptive LQG does not beat passive on average (2.74
+against 2.51; skyhook 2.49) (compression end-stops: Table 3's CVD is weak in compression; see
+the module docstring of ``baselines.adaptive_lqg``). On E/F every controller reaches the
+±0.09 m end-stops and neither beats passive (5.29 / 8.22 / 11.2).
 """
 
 from __future__ import annotations
@@ -235,9 +236,10 @@ def test_controller_rejects_wrong_env_and_arguments() -> None:
 
 
 def test_controller_runs_and_sees_the_rougher_surface() -> None:
-    """6 s paved → unpaved → paved (2 s each): finite actions, Ĝ_d higher on the unpaved part,
-    and a batch of two equal rows equals the single row."""
-    env = _env()
+    """6 s paved → unpaved → paved (2 s each) on classes E → F (set explicitly: the env's
+    default is D/E): finite actions, Ĝ_d higher on the unpaved part, and a batch of two equal
+    rows equals the single row."""
+    env = _env(paved_unpaved_classes=("E", "F"))
     ctrl = alqg.AdaptiveLQG(env)
     twin = alqg.AdaptiveLQG(env)
     obs, _ = env.reset(seed=3, options={"road": "paved_unpaved", "speed_kmh": 60.0})
@@ -255,7 +257,7 @@ def test_controller_runs_and_sees_the_rougher_surface() -> None:
     assert truncated and "metrics" in info
     log_gd = np.asarray(log_gd)
     paved, unpaved = log_gd[100:200].mean(), log_gd[300:400].mean()
-    # measured 1.9 (seed 3) against the true factor 4 (E → F): the end-stops and the CVD make
+    # measured 1.7 (seed 3) against the true factor 4 (E → F): the end-stops and the CVD make
     # the plant leave the linear model the inversion (22) assumes
     assert unpaved > paved + math.log(1.5), (math.exp(paved), math.exp(unpaved))
 
@@ -282,8 +284,8 @@ def test_skyhook_and_adaptive_lqg_beat_passive_on_the_run(run_de) -> None:
 
 
 @pytest.mark.xfail(strict=True, reason="the clipped linear law trails skyhook on the CVD by "
-                   "3–5 % even without end-stops and with the true state: adaptive 2.10 vs "
-                   "skyhook 2.05 m/s² on D/E (adaptive_lqg module docstring)")
+                   "4–6 % even without end-stops and with the true state: adaptive 2.08 vs "
+                   "skyhook 1.98 m/s² on D/E (adaptive_lqg module docstring)")
 def test_adaptive_lqg_beats_skyhook_on_the_run(run_de) -> None:
     assert run_de["skyhook"] > run_de["adaptive_lqg"]
 
@@ -291,8 +293,8 @@ def test_adaptive_lqg_beats_skyhook_on_the_run(run_de) -> None:
 @pytest.mark.parametrize("road", ["A", "B", "C"])
 def test_adaptive_lqg_beats_skyhook_on_iso_roads_within_travel(road) -> None:
     """Seed 001's claim where the env's strut stays inside its travel (ISO A–C, 60 km/h, 10 s):
-    the BS 6841-weighted LQG beats the conventional skyhook on ISO 2631 a_w (measured 3–10 %
-    on seeds 3–4; RMS is within ±2 %)."""
+    the BS 6841-weighted LQG beats the conventional skyhook on ISO 2631 a_w (measured on seed 3
+    over the physics-rate record: 7.2 / 4.6 / 1.2 % on A / B / C; RMS within −5…+3 %)."""
     from baselines.classic import conventional_skyhook
 
     a_w = {}

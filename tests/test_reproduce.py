@@ -1,14 +1,17 @@
-"""``suspension-bench reproduce --quick`` runs end to end and writes every key of the issue."""
+"""``suspension-bench reproduce --quick`` runs end to end and writes every key of the issue;
+seed 002's random-road rows meet the issue's acceptance targets on the frozen test suite."""
 
 from __future__ import annotations
 
 import json
 import math
 
+import gymnasium as gym
 import pytest
 
 from agents import cli
 from baselines import reproduce
+from baselines.lq_controllers import LQRfq, LQRq
 
 EXPECTED = [
     *(f"seed000/{t}/{s}" for t in ("table3", "tableA1", "tableA2")
@@ -19,14 +22,17 @@ EXPECTED = [
     *(f"seed000/{t}/rms/skyhook_state" for t in ("table4", "table5", "table6")),
     *(f"seed000/{f}/{m}" for f in ("fig14/peak_reduction", "fig15/rms_reduction")
       for m in ("min", "max")),
-    *(f"seed001/{p}{s}/{c}" for p in ("rms", "rms_unpaved") for s in ("", "_DE")
+    *(f"seed001/{p}{s}/{c}" for p in ("rms", "rms_unpaved") for s in ("", "_EF")
       for c in ("passive", "skyhook", "adaptive_lqg")),
-    *(f"seed001/ratio_to_passive{s}/{c}" for s in ("", "_DE")
+    *(f"seed001/ratio_to_passive{s}/{c}" for s in ("", "_EF")
       for c in ("skyhook", "adaptive_lqg")),
     *(f"seed002/table3/{k}" for k in ("K_q", "K_SOF1", "K_SOF2", "K_SOF3", "K_SOF5", "K_SOF6")),
-    *(f"seed002/{t}/{r}/{c}" for t in ("table4", "table5")
+    *(f"seed002/{t}/{r}/{c}{dt}" for t in ("table4", "table5")
       for r in ("passive", "LQRq", "LQSOFq1", "LQSOFq2", "LQSOFq3", "LQSOFfq6")
-      for c in ("acc", "pitch_deg", "stroke", "tire_defl", "force")),
+      for c in ("acc", "pitch_deg", "stroke", "tire_defl", "force") for dt in ("", "/1ms")),
+    *(f"seed002/suite_a_w/{e}/{r}{dt}" for e, c in (("QuarterCar-v0", "LQRq"),
+                                                    ("FullCar-v0", "LQRfq"))
+      for r in ("passive", c, f"{c}/reduction") for dt in ("", "/1ms")),
 ]
 
 
@@ -71,6 +77,54 @@ def test_what_the_reproduction_establishes(report):
         assert data[f"seed000/{table}/rms/reduction"]["ours"] >= 35.0
 
 
+def test_seed001_headline_is_the_env_default_on_which_passive_stays_off_the_end_stops():
+    """Seed 001 gives neither the run's classes nor a strut travel: the headline (and the
+    Macpherson env's default) is D/E, on which the passive damper stays within its ±0.09 m
+    travel but for a few contacts (measured 3 on the report seed); E/F, nearer the published
+    passive RMS, puts it on the end-stops dozens of times (37). Other envs keep E/F."""
+    assert reproduce.RUN_CLASSES[""] == ("D", "E") and reproduce.RUN_CLASSES["_EF"] == ("E", "F")
+    default = gym.make("suspension/Macpherson-v0").unwrapped.config.paved_unpaved_classes
+    assert default == ("D", "E")
+    assert gym.make("suspension/TractorCabin-v0").unwrapped.config.paved_unpaved_classes == (
+        "E", "F")
+    contacts = {}
+    for classes in (("D", "E"), ("E", "F")):
+        env = reproduce._macpherson_env(reproduce.FULL, classes)
+        env.reset(seed=reproduce.REPORT_SEED)
+        contacts[classes] = env.unwrapped.reference_metrics()["endstop_contacts"]
+    assert contacts[("D", "E")] <= 6 and contacts[("E", "F")] >= 30, contacts
+
+
 def test_unknown_sections_are_rejected():
     with pytest.raises(ValueError, match="unknown sections"):
         reproduce.reproduce(["seed003/everything"])
+
+
+# ------------------------------------------------------- seed 002 on the frozen test suite
+# The issue's acceptance targets, on the physics-rate record: the passive quarter car's a_w, and
+# the reduction of seed 002's LQR against it at the env's 10 ms and at 1 ms (the paper's ideal
+# actuator). Measured: passive 1.2825 m/s²; LQRq 23.6 %, LQRfq 31.7 % at 10 ms; LQRq 53.1 % at
+# 1 ms (LQRfq 55.8 %).
+@pytest.fixture(scope="module")
+def quarter_car_suite():
+    return reproduce.suite_ride("suspension/QuarterCar-v0", LQRq, "test")
+
+
+def test_passive_quarter_car_a_w_on_the_test_suite(quarter_car_suite):
+    assert quarter_car_suite["reference_a_w"] == pytest.approx(1.28, abs=0.03)
+
+
+def test_lqr_reduces_a_w_on_the_test_suite_at_10_ms(quarter_car_suite):
+    assert quarter_car_suite["reduction_a_w"] >= 20.0
+    assert quarter_car_suite["endstop_contacts"] == 0
+    full = reproduce.suite_ride("suspension/FullCar-v0", LQRfq, "test")
+    assert full["reduction_a_w"] >= 30.0
+    assert full["endstop_contacts"] == 0
+
+
+def test_lqr_reduces_a_w_by_half_with_an_ideal_1_ms_actuator(quarter_car_suite):
+    one_ms = reproduce.suite_ride("suspension/QuarterCar-v0", LQRq, "test",
+                                  **reproduce.CONTROL_PERIODS["/1ms"])
+    assert one_ms["reduction_a_w"] >= 50.0
+    # The passive car's record is the physics-rate one, whatever the control period.
+    assert one_ms["reference_a_w"] == pytest.approx(quarter_car_suite["reference_a_w"], rel=1e-9)

@@ -37,7 +37,8 @@ class MacphersonEnv(SuspensionEnv):
     ``observation="state"``: ``[z_s (m), ż_s (m/s), θ (rad), θ̇ (rad/s)]`` and the previous action.
 
     ## Rewards
-    ``r = Σ w_i r_i``, each in ``info["rewards"]``: ``comfort = −min((z̈_s / a_s)², 25)``
+    ``r = Σ w_i r_i``, each in ``info["rewards"]`` and each a mean over the step's physics
+    substeps (see ``suspension/TractorCabin-v0``): ``comfort = −min((z̈_s / a_s)², 25)``
     with ``a_s = 0.83 m/s² · 2^(class − C) · √(v / 60 km/h)``, ``stroke = −(strut extension /
     0.09 m)²``, ``tire = −(k_t · tyre deflection / static load)²``, ``effort = −(f / 3000 N)²``,
     ``endstop = −1`` per step in contact; default weights 1, 0.1, 0.1, 0, 10 (see
