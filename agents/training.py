@@ -1,10 +1,12 @@
 """PPO/SAC training with stable-baselines3, zoo-style hyperparameters, and loading trained runs.
 
-``train`` builds the vector env with ``make_vec_env`` (+ ``VecFrameStack`` for an observation
-history, + ``VecNormalize`` where the YAML says), scores the policy during training on the env's
-frozen validation suite (the benchmark's own metrics, by an SB3 callback) and keeps the best, and
-writes a run folder: ``model.zip``, ``vecnormalize.pkl``, ``config.yml`` (every setting, the
-package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
+``train`` builds the vector env with :func:`agents.vec_env.make_sb3_vec_env` (the env's batched
+NumPy vector env as an SB3 ``VecEnv``: the episodes of ``make_vec_env`` for the same seed, in one
+batched step) + ``VecFrameStack`` for an observation history, + ``VecNormalize`` where the YAML
+says; it scores the policy during training on the env's frozen validation suite (the
+benchmark's own metrics, by an SB3 callback) and keeps the best, and writes a run folder:
+``model.zip``, ``vecnormalize.pkl``, ``config.yml`` (every setting, the package version, the
+seed), ``evaluations.npz`` and ``evaluations.png``.
 :meth:`TrainedAgent.load` loads such a folder as a policy with SB3's ``predict`` on the env's own
 (unstacked, unnormalised) observations, single or batched, so it enters the evaluation and the
 leaderboard like any baseline.
@@ -21,11 +23,11 @@ import numpy as np
 import yaml
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.env_util import make_vec_env
-from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
+from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 
 import suspension_env
 from agents.leaderboard import is_admissible
+from agents.vec_env import make_sb3_vec_env
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
 from suspension_env.results_io import (
@@ -52,12 +54,19 @@ def _algorithm(algo: str) -> type:
     return {"ppo": PPO, "sac": SAC}[algo]
 
 
-def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> Any:
-    # make_vec_env asks for render_mode="rgb_array" unless told otherwise; the envs do not render.
-    env_kwargs = {"render_mode": None, **(hp.get("env_kwargs") or {})}
-    venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs)
+def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> VecEnv:
+    """The training env: ``n_envs`` rows of the batched env (row ``i`` seeded ``seed + i``)
+    wrapped as the YAML says."""
+    return wrap_for_training(make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs")), hp)
+
+
+def wrap_for_training(venv: VecEnv, hp: dict[str, Any]) -> VecEnv:
+    """``venv`` with the YAML's observation history (``VecFrameStack``) and normalisation
+    (``VecNormalize``), as :func:`train` uses it."""
     if hp.get("frame_stack", 1) > 1:
         venv = VecFrameStack(venv, n_stack=int(hp["frame_stack"]))
+    if hp.get("normalize"):
+        venv = VecNormalize(venv, gamma=hp.get("gamma", 0.99))
     return venv
 
 
@@ -84,8 +93,6 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     run_dir = Path(out) / algo / env_id.split("/")[1] / f"seed{seed}"
     run_dir.mkdir(parents=True, exist_ok=True)
     venv = _vec_env(env_id, n_envs, seed, hp)
-    if hp.get("normalize"):
-        venv = VecNormalize(venv, gamma=hp.get("gamma", 0.99))
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
     model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=0, device="cpu", **kwargs)
     callback = _SuiteEvaluation(env_id, suite, hp, run_dir,
