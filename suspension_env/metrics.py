@@ -45,6 +45,7 @@ bounds.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -340,6 +341,18 @@ class ISOWeightingFilter:
         return self._block_maps[n]
 
 
+@functools.cache
+def _summing_matrix(n: int, blocks: int) -> Array:
+    """(blocks, blocks·n): row ``b`` sums the ``b``-th run of ``n`` columns."""
+    return np.kron(np.eye(blocks), np.ones(n))
+
+
+@functools.cache
+def _cumulating_matrix(n: int) -> Array:
+    """(n, n) lower-triangular ones: ``z @ M.T`` is the running sum of ``z``'s columns."""
+    return np.tril(np.ones((n, n)))
+
+
 class RunningRideMetrics:
     """ISO 2631-1 ride metrics of ``N`` acceleration channels fed block by block.
 
@@ -370,9 +383,9 @@ class RunningRideMetrics:
         n = self.filter.n_channels
         self._ring = np.zeros((n, self.window))  # the last `window` weighted squares
         self._count = np.zeros(n, dtype=int)
-        self._sums = np.zeros((5, n))  # Σa², max a², Σa_w², Σa_w⁴, max a_w²
+        self._sums = np.zeros((n, 3))  # Σa², Σa_w², Σa_w⁴
+        self._maxes = np.zeros((n, 3))  # max a², max a_w², max window sum of a_w²
         self._window_sum = np.zeros(n)  # Σ a_w² over the last `window` samples
-        self._max_window_sum = np.zeros(n)
         self._rows = np.arange(n)[:, None]
 
     def reset(self, mask: ArrayLike | None = None) -> None:
@@ -381,9 +394,9 @@ class RunningRideMetrics:
         self.filter.reset(mask)
         self._ring[rows] = 0.0
         self._count[rows] = 0
-        self._sums[:, rows] = 0.0
+        self._sums[rows] = 0.0
+        self._maxes[rows] = 0.0
         self._window_sum[rows] = 0.0
-        self._max_window_sum[rows] = 0.0
 
     def update(self, acc: ArrayLike) -> Array:
         """Add consecutive samples (n_channels, n_samples) of unweighted acceleration (m/s²);
@@ -395,15 +408,13 @@ class RunningRideMetrics:
         return aw
 
     def _add(self, a: Array, aw: Array) -> None:
-        s = self._sums
-        a_sq, aw_sq = a * a, aw * aw
-        s[0] += a_sq.sum(axis=1)
-        s[1] = np.maximum(s[1], a_sq.max(axis=1))  # peaks kept squared
-        s[2] += aw_sq.sum(axis=1)
-        s[3] += (aw_sq * aw_sq).sum(axis=1)
-        s[4] = np.maximum(s[4], aw_sq.max(axis=1))
-        # Running window: each new square enters, the one a window older leaves.
         n, count = a.shape[1], self._count
+        a_sq, aw_sq = a * a, aw * aw
+        # Row sums as one product with block-summing columns: short-row reductions cost per
+        # row, a product does not (and rounds every row alike, see batched_rows_product).
+        self._sums += batched_rows_product(
+            np.concatenate([a_sq, aw_sq, aw_sq * aw_sq], axis=1), _summing_matrix(n, 3))
+        # Running window: each new square enters, the one a window older leaves.
         first = int(count[0])
         in_step = first % self.window + n <= self.window and bool(np.all(count == first))
         if in_step:  # the usual case: every channel at the same sample, no wrap-around
@@ -415,12 +426,13 @@ class RunningRideMetrics:
             slots_rc = (seen - 1) % self.window
             leaving = self._ring[self._rows, slots_rc]
             self._ring[self._rows, slots_rc] = aw_sq
-        sums = self._window_sum[:, None] + np.cumsum(aw_sq - leaving, axis=1)
-        if in_step and first + 1 >= self.window:  # every window in the block is full
-            self._max_window_sum = np.maximum(self._max_window_sum, sums.max(axis=1))
-        elif not in_step or first + n >= self.window:  # some are
+        sums = self._window_sum[:, None] + batched_rows_product(aw_sq - leaving,
+                                                                _cumulating_matrix(n))
+        full = sums  # the window sums of complete windows only
+        if not (in_step and first + 1 >= self.window):
             full = np.where(count[:, None] + np.arange(1, n + 1) >= self.window, sums, 0.0)
-            self._max_window_sum = np.maximum(self._max_window_sum, full.max(axis=1))
+        block_max = np.concatenate([a_sq, aw_sq, full], axis=1).reshape(-1, 3, n).max(axis=2)
+        self._maxes = np.maximum(self._maxes, block_max)
         self._window_sum = sums[:, -1]
         count += n
 
@@ -431,15 +443,14 @@ class RunningRideMetrics:
         n = int(self._count[channel])
         if n == 0:
             raise ValueError(f"channel {channel} has no samples yet")
-        sum_sq, peak_a_sq, sum_w_sq, sum_w_4, peak_w_sq = (float(v)
-                                                           for v in self._sums[:, channel])
+        sum_sq, sum_w_sq, sum_w_4 = (float(v) for v in self._sums[channel])
+        peak_a_sq, peak_w_sq, max_window_sum = (float(v) for v in self._maxes[channel])
         a_w = math.sqrt(sum_w_sq / n)
         peak_a, peak_w = math.sqrt(peak_a_sq), math.sqrt(peak_w_sq)
-        window_mean = (self._max_window_sum[channel] / self.window if n >= self.window
-                       else sum_w_sq / n)
+        window_mean = max_window_sum / self.window if n >= self.window else sum_w_sq / n
         return {"rms_acc": math.sqrt(sum_sq / n), "peak_acc": peak_a, "a_w": a_w,
                 "vdv": (sum_w_4 / self.fs_hz) ** 0.25,
-                "mtvv": math.sqrt(max(float(window_mean), 0.0)),
+                "mtvv": math.sqrt(max(window_mean, 0.0)),
                 "crest_factor": peak_w / a_w if a_w > 0 else 0.0}
 
 

@@ -26,8 +26,10 @@ from typing import Any
 
 import control
 import numpy as np
+import scipy.linalg
 
 from suspension_env import metrics
+from suspension_env._batching import batched_rows_product
 from suspension_env._validation import (
     check_choice,
     check_nonnegative,
@@ -459,15 +461,6 @@ class _Episode:
         self.in_contact[rows] = False
 
 
-def _row_sums(x: Array) -> Array:
-    """Σ over every axis but the first of a (N, S, …) substep block, as (N,).
-
-    Each row is summed over its own values laid out contiguously in one order, whatever ``N``,
-    so the single and the vector env stay bit-identical.
-    """
-    return x.reshape(x.shape[0], -1).sum(axis=1)
-
-
 class SuspensionCore:
     """``N`` environments of one definition, advanced together (see the module docstring)."""
 
@@ -506,6 +499,8 @@ class SuspensionCore:
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
+        # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces.
+        self._step_sums = scipy.linalg.block_diag(*(np.ones((1, S * m)) for m in (1, k, w, k)))
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
@@ -618,14 +613,8 @@ class SuspensionCore:
         ep.infeasible += np.any(out.passivity_violation, axis=1)
         acc = np.ascontiguousarray(sub["acc"])  # (N, S): the step's physics-rate record
         acc_wk = self.ride.update(acc)
-        stroke_sq = _row_sums(sub["stroke"] ** 2)
-        tire_sq = _row_sums((sub["tire_defl"] * self._tire_ratio) ** 2)
-        force_sq = _row_sums(sub["device_force"] ** 2)
-        ep.sum_stroke_sq += stroke_sq
         ep.max_stroke = np.maximum(ep.max_stroke,
                                    np.abs(sub["stroke"]).reshape(self.num_envs, -1).max(axis=1))
-        ep.sum_tire_ratio_sq += tire_sq
-        ep.sum_force_sq += force_sq
         ep.passivity_violations += np.any(
             metrics.power(sub["device_force"], sub["stroke_rate"]) < -metrics.PASSIVITY_TOL_W,
             axis=2).sum(axis=1)
@@ -635,11 +624,22 @@ class SuspensionCore:
             comfort_acc = acc_wk
         else:
             comfort_acc = self._comfort_filter.filter(acc)
+        # Each row's sums over the step's substeps (and actuators, wheels) as one product.
+        n = self.num_envs
+        squares = np.concatenate([
+            np.minimum((comfort_acc / self._comfort_scale[:, None]) ** 2, COMFORT_CAP),
+            (sub["stroke"] ** 2).reshape(n, -1),
+            ((sub["tire_defl"] * self._tire_ratio) ** 2).reshape(n, -1),
+            (sub["device_force"] ** 2).reshape(n, -1)], axis=1)
+        comfort_sq, stroke_sq, tire_sq, force_sq = batched_rows_product(
+            squares, self._step_sums).T
+        ep.sum_stroke_sq += stroke_sq
+        ep.sum_tire_ratio_sq += tire_sq
+        ep.sum_force_sq += force_sq
         k, w = self.n_actuators, self.plant.n_wheels
         rewards = {
             # Mean over the step's substeps of the squared (capped) comfort acceleration.
-            "comfort": -np.minimum((comfort_acc / self._comfort_scale[:, None]) ** 2,
-                                   COMFORT_CAP).sum(axis=1) / S,
+            "comfort": -comfort_sq / S,
             "stroke": -stroke_sq / (S * k * d.travel_limit_m ** 2),
             "tire": -tire_sq / (S * w),
             "effort": -force_sq / (S * k * d.force_ref_n ** 2),
