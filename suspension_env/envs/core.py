@@ -683,9 +683,9 @@ class SuspensionCore:
                       ) -> dict[str, Array]:
         """Signals at the end of each substep of a step, from the plant's ``record`` of each
         new state (N, S, …; see ``BatchedPlant.step_and_kinematics``), the strokes and rates at
-        the actuators (N, S, k) and the road (N, S, W), with the device
-        force at each instant's rate (the setting held over the step) and the end-stop force:
-        what :meth:`_signals_at` gives at each of those instants."""
+        the actuators (N, S, k) and the road (N, S, W), with the device force at each instant's
+        rate (the setting held over the step) and the end-stop force: what :meth:`_signals_at`
+        gives at each of those instants."""
         # The devices broadcast their per-row setting over a leading substep axis.
         d = self.definition
         device_force = self.device.force_at(stroke_rate.swapaxes(0, 1)).swapaxes(0, 1)
