@@ -447,14 +447,16 @@ class SemiActiveDamper:
         self._c = np.clip(self.dynamics.step(c_cmd), self.params.c_min, self.params.c_max)
         return ActuatorOutput(self.force_at(v), self._c.copy(), violation, saturated)
 
-    def force_at(self, v_rel: ArrayLike) -> FloatArray:
-        """Force (N) at stroke rate ``v_rel`` with the current coefficient, ``−c · v_rel``.
+    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+        """Force (N) at stroke rate ``v_rel`` with the current coefficient, ``−c · v_rel``, of
+        every row or of the rows selected by ``rows``.
 
         Within a control step the valve setting is held while the stroke rate changes: the envs
         call this at every physics substep.
         """
+        c = self._c if rows is None else self._c[rows]
         with np.errstate(over="ignore"):
-            return -self._c * np.asarray(v_rel, dtype=float)
+            return -c * np.asarray(v_rel, dtype=float)
 
 
 # Tractor rear mount (seed 000, Table 2) -----------------------------------------------------
@@ -887,12 +889,19 @@ class ActiveActuator:
         self._force = force
         return ActuatorOutput(force, force.copy(), np.zeros(self.shape, bool), saturated)
 
-    def force_at(self, v_rel: ArrayLike) -> FloatArray:
-        """Force (N) of the last step: an active force does not depend on the stroke rate.
+    @property
+    def force(self) -> FloatArray:
+        """Force held over the current step, N (a copy)."""
+        return self._force.copy()
+
+    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+        """Force (N) of the last step of every row or of the rows selected by ``rows``: an
+        active force does not depend on the stroke rate.
 
         Shaped like ``v_rel``, which may carry leading axes (e.g. substeps).
         """
+        force = self._force if rows is None else self._force[rows]
         shape = np.shape(v_rel)
-        if shape == self._force.shape:
-            return self._force.copy()
-        return self._force + np.zeros(shape)  # cheaper than np.broadcast_to on small arrays
+        if shape == force.shape:
+            return force.copy()
+        return force + np.zeros(shape)  # cheaper than np.broadcast_to on small arrays

@@ -385,6 +385,7 @@ class RunningRideMetrics:
         self._count = np.zeros(n, dtype=int)
         self._sums = np.zeros((n, 3))  # Σa², Σa_w², Σa_w⁴
         self._maxes = np.zeros((n, 3))  # max a², max a_w², max window sum of a_w²
+        self._max_block: Array | None = None  # (3, n, block) the same, per block column
         self._window_sum = np.zeros(n)  # Σ a_w² over the last `window` samples
         self._rows = np.arange(n)[:, None]
 
@@ -396,6 +397,8 @@ class RunningRideMetrics:
         self._count[rows] = 0
         self._sums[rows] = 0.0
         self._maxes[rows] = 0.0
+        if self._max_block is not None:
+            self._max_block[:, rows] = 0.0
         self._window_sum[rows] = 0.0
 
     def update(self, acc: ArrayLike) -> Array:
@@ -409,11 +412,14 @@ class RunningRideMetrics:
 
     def _add(self, a: Array, aw: Array) -> None:
         n, count = a.shape[1], self._count
-        a_sq, aw_sq = a * a, aw * aw
+        powers = np.empty((a.shape[0], 3 * n))  # a², a_w², a_w⁴ side by side
+        a_sq, aw_sq, aw_4 = powers[:, :n], powers[:, n: 2 * n], powers[:, 2 * n:]
+        np.multiply(a, a, out=a_sq)
+        np.multiply(aw, aw, out=aw_sq)
+        np.multiply(aw_sq, aw_sq, out=aw_4)
         # Row sums as one product with block-summing columns: short-row reductions cost per
         # row, a product does not (and rounds every row alike, see batched_rows_product).
-        self._sums += batched_rows_product(
-            np.concatenate([a_sq, aw_sq, aw_sq * aw_sq], axis=1), _summing_matrix(n, 3))
+        self._sums += batched_rows_product(powers, _summing_matrix(n, 3))
         # Running window: each new square enters, the one a window older leaves.
         first = int(count[0])
         in_step = first % self.window + n <= self.window and bool(np.all(count == first))
@@ -431,10 +437,19 @@ class RunningRideMetrics:
         full = sums  # the window sums of complete windows only
         if not (in_step and first + 1 >= self.window):
             full = np.where(count[:, None] + np.arange(1, n + 1) >= self.window, sums, 0.0)
-        block_max = np.concatenate([a_sq, aw_sq, full], axis=1).reshape(-1, 3, n).max(axis=2)
-        self._maxes = np.maximum(self._maxes, block_max)
+        # Maxima elementwise per block column, reduced over the columns only when read.
+        if self._max_block is None or self._max_block.shape[2] != n:
+            self._fold_max_block()
+            self._max_block = np.zeros((3, a.shape[0], n))
+        for block, values in zip(self._max_block, (a_sq, aw_sq, full), strict=True):
+            np.maximum(block, values, out=block)
         self._window_sum = sums[:, -1]
         count += n
+
+    def _fold_max_block(self) -> None:
+        if self._max_block is not None:
+            self._maxes = np.maximum(self._maxes, self._max_block.max(axis=2).T)
+            self._max_block = None
 
     def values(self, channel: int) -> dict[str, float]:
         """``rms_acc``, ``peak_acc``, ``a_w``, ``vdv``, ``mtvv`` (a record shorter than the
@@ -444,7 +459,10 @@ class RunningRideMetrics:
         if n == 0:
             raise ValueError(f"channel {channel} has no samples yet")
         sum_sq, sum_w_sq, sum_w_4 = (float(v) for v in self._sums[channel])
-        peak_a_sq, peak_w_sq, max_window_sum = (float(v) for v in self._maxes[channel])
+        maxes = self._maxes[channel]
+        if self._max_block is not None:
+            maxes = np.maximum(maxes, self._max_block[:, channel].max(axis=1))
+        peak_a_sq, peak_w_sq, max_window_sum = (float(v) for v in maxes)
         a_w = math.sqrt(sum_w_sq / n)
         peak_a, peak_w = math.sqrt(peak_a_sq), math.sqrt(peak_w_sq)
         window_mean = max_window_sum / self.window if n >= self.window else sum_w_sq / n

@@ -18,6 +18,7 @@ random stream it would have alone.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
@@ -43,7 +44,8 @@ from suspension_env.actuators import (
     SemiActiveDamper,
     SemiActiveDamperParams,
 )
-from suspension_env.envs.batched_plant import BatchedPlant
+from suspension_env.envs.batched_plant import BatchedPlant, LinearBatchedPlant
+from suspension_env.envs.composed_step import ComposedStep
 from suspension_env.roads import (
     ROAD_CLASSES,
     RoadTimeSeries,
@@ -501,6 +503,14 @@ class SuspensionCore:
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
         # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces.
         self._step_sums = scipy.linalg.block_diag(*(np.ones((1, S * m)) for m in (1, k, w, k)))
+        #: Use the composed control step where it applies (``False``: always the substep loop,
+        #: the reference the tests compare it with).
+        self.compose = True
+        self._composed = (ComposedStep(self.plant, S, c.physics_dt,
+                                       isinstance(self.device, SemiActiveDamper))
+                          if isinstance(self.plant, LinearBatchedPlant)
+                          and isinstance(self.device, SemiActiveDamper | ActiveActuator)
+                          else None)
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
@@ -533,6 +543,7 @@ class SuspensionCore:
             if c.randomize:
                 ep.params[i] = draw_params(c.params, c.randomize, rngs[i])
                 self.plant.set_row(i, d.make_plant(self.hardware, ep.params[i]), self.num_envs)
+                self._composed = None  # composed for the shared matrices, not per-row ones
         return self.start_rows(rows)
 
     def start_rows(self, rows: Array) -> Array:
@@ -576,36 +587,28 @@ class SuspensionCore:
             out, force_cmd = d.command(self.device, action, v_rel)
         else:
             out, force_cmd = d.reference_command(self.device, v_rel)
-        half_dt = 0.5 * c.physics_dt
-        limit, k_stop = d.travel_limit_m, d.endstop_stiffness_n_m
-        peak = np.zeros_like(stroke)
-        x, v_prev = self.x, self._v_prev
-        records, strokes, rates = [], [], []
-        for j in range(S):
-            # The plant holds the force over the substep; evaluating it at the substep's
-            # midpoint (stroke advanced by v·dt/2, rate extrapolated from the last substep)
-            # makes that hold second-order accurate, as the exact ZOH of the plant itself.
-            mid = stroke + half_dt * v_rel
-            abs_mid = np.abs(mid)
-            peak = np.maximum(peak, abs_mid)
-            force = self.device.force_at(1.5 * v_rel - 0.5 * v_prev)
-            if (abs_mid > limit).any():  # inside the travel the end-stop force is exactly 0
-                force = force + endstop_force(mid, limit, k_stop)
-            v_prev = v_rel
-            x, stroke, v_rel, record = plant.step_and_kinematics(x, force, road[:, j],
-                                                                 road[:, j + 1])
-            records.append(record)
-            strokes.append(stroke)
-            rates.append(v_rel)
-        self.x, self._v_prev = x, v_prev
-        contact = np.any(peak > limit, axis=1)
+        limit = d.travel_limit_m
+        if self.compose and self._composed is not None:
+            setting = (self.device.coefficient if isinstance(self.device, SemiActiveDamper)
+                       else self.device.force)
+            step = self._composed.advance(self.x, self._v_prev, road, setting, limit)
+            beyond = step.pop("beyond")
+            if beyond.any():  # the end-stop acted in these rows: substep by substep there
+                again = self._substep_loop(self.x[beyond], self._v_prev[beyond], road[beyond],
+                                           stroke[beyond], v_rel[beyond], rows=beyond)
+                for name, value in again.items():
+                    step[name][beyond] = value
+        else:  # a nonlinear plant (or randomised rows): substep by substep
+            step = self._substep_loop(self.x, self._v_prev, road, stroke, v_rel)
+        self.x, self._v_prev = step["x"], step["v_prev"]
+        contact = np.any(step["peak"] > limit, axis=1)
         if not np.all(np.isfinite(self.x)):
             raise FloatingPointError("the plant state diverged (non-finite); reduce physics_dt")
         t = ep.t
         ep.t = t + 1
         # Signals at the end of every substep (N, S, …); the last is the control instant.
-        sub = self._signals_over(np.stack(records, axis=1), np.stack(strokes, axis=1),
-                                 np.stack(rates, axis=1), road[:, 1:])
+        sub = self._signals_over(step["record"], step["stroke"], step["stroke_rate"],
+                                 road[:, 1:])
         sig = {name: value[:, -1] for name, value in sub.items()}
         obs_noise = ep.noise[rows, ep.t]
         ep.contacts += contact & ~ep.in_contact
@@ -659,6 +662,39 @@ class SuspensionCore:
                         for name in REWARD_COMPONENTS},
         }
         return obs, reward, truncated, info
+
+    def _substep_loop(self, x: Array, v_prev: Array, road: Array, stroke: Array, v_rel: Array,
+                      rows: Array | None = None) -> dict[str, Array]:
+        """The control step substep by substep (the reference of :mod:`composed_step`) from
+        ``x``, ``v_prev``, the step's road and the stroke and rate at its start, for every row
+        or the device rows ``rows`` (a boolean mask; the plant's matrices are then shared): the
+        next state and ``v_prev``, the peak midpoint stroke (·, k), and the stroke, rate and
+        plant record at the end of every substep (·, S, …)."""
+        d, plant = self.definition, self.plant
+        half_dt = 0.5 * self.config.physics_dt
+        limit, k_stop = d.travel_limit_m, d.endstop_stiffness_n_m
+        force_at = (self.device.force_at if rows is None
+                    else functools.partial(self.device.force_at, rows=rows))
+        peak = np.zeros_like(stroke)
+        records, strokes, rates = [], [], []
+        for j in range(self.config.substeps):
+            # The plant holds the force over the substep; evaluating it at the substep's
+            # midpoint (stroke advanced by v·dt/2, rate extrapolated from the last substep)
+            # makes that hold second-order accurate, as the exact ZOH of the plant itself.
+            mid = stroke + half_dt * v_rel
+            abs_mid = np.abs(mid)
+            peak = np.maximum(peak, abs_mid)
+            force = force_at(1.5 * v_rel - 0.5 * v_prev)
+            if (abs_mid > limit).any():  # inside the travel the end-stop force is exactly 0
+                force = force + endstop_force(mid, limit, k_stop)
+            v_prev = v_rel
+            x, stroke, v_rel, record = plant.step_and_kinematics(x, force, road[:, j],
+                                                                 road[:, j + 1])
+            records.append(record)
+            strokes.append(stroke)
+            rates.append(v_rel)
+        return {"x": x, "v_prev": v_prev, "peak": peak, "record": np.stack(records, axis=1),
+                "stroke": np.stack(strokes, axis=1), "stroke_rate": np.stack(rates, axis=1)}
 
     # --------------------------------------------------------------------------- helpers
     def _road_input_at(self, index: Array) -> Array:
