@@ -10,11 +10,22 @@
   ``M`` for the linear plants, one batched RK4 step of the dynamics for the nonlinear
   Macpherson strut;
 
-and prints a Markdown table with the ratios against three targets:
+* the reset time of a single env and of the vector env (per row), and the memory the vector
+  env allocates (``tracemalloc`` peak over construction, reset and a few steps);
 
-1. single-env step time at the default configuration ≤ 8 × CartPole-v1's step time;
-2. single-env step time with ``control_dt = physics_dt`` ≤ 2 × CartPole-v1's step time;
-3. vector physics throughput (env-steps/s × substeps) ≥ 50 % of the bare update's rows/s.
+and prints a Markdown table with the figures against five targets (per env class: the one-
+actuator envs, the full cars, the nonlinear Macpherson strut):
+
+1. single-env step time at the default configuration ≤ 2.5 / 6 / 15 × CartPole-v1's;
+2. single-env step time with ``control_dt = physics_dt`` ≤ 2 / 5 / 5 × CartPole-v1's (the
+   Macpherson figure, unstated by the issue that set these targets, is taken as the full cars');
+3. vector physics throughput (env-steps/s × substeps) ≥ 15 % of the bare update's rows/s;
+4. reset ≤ 2 ms, for a single env and per row of the vector env at ``N = 1024``;
+5. memory of the vector env at ``N = 1024`` ≤ 200 MB.
+
+BLAS is pinned to one thread for the whole run (``threadpoolctl``): OpenBLAS threads small
+products on this 2-core machine, which makes them slower and the figures noisy, and both the
+env and the bare update it is compared with then run single-threaded.
 
 Method: every figure is the best of a few repeats of a fixed number of calls timed with
 :func:`time.perf_counter`, the garbage collector off while timing (as :mod:`timeit` does).
@@ -39,6 +50,7 @@ import os
 import platform
 import sys
 import time
+import tracemalloc
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,6 +58,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 import suspension_env
 from suspension_env.envs.batched_plant import LinearBatchedPlant, MacphersonBatchedPlant
@@ -57,22 +70,31 @@ Array = np.ndarray
 
 #: Batch size of the vector-env and bare-update figures.
 NUM_ENVS = 1024
-#: Target 1: single-env step time at the default configuration ≤ this × CartPole-v1's.
-MAX_RATIO_DEFAULT = 8.0
-#: Target 2: single-env step time with control_dt = physics_dt ≤ this × CartPole-v1's.
-MAX_RATIO_ONE_SUBSTEP = 2.0
+#: Targets 1 and 2: single-env step time / CartPole-v1's, (default config, one substep).
+MAX_RATIOS = {
+    "suspension/TractorCabin-v0": (2.5, 2.0), "suspension/QuarterCar-v0": (2.5, 2.0),
+    "suspension/QuarterCarSemiActive-v0": (2.5, 2.0), "suspension/FullCar-v0": (6.0, 5.0),
+    "suspension/FullCarSemiActive-v0": (6.0, 5.0), "suspension/Macpherson-v0": (15.0, 5.0),
+}
 #: Target 3: vector physics throughput ≥ this fraction of the bare batched update's.
-MIN_FRACTION_BARE = 0.5
+MIN_FRACTION_BARE = 0.15
+#: Target 4: reset time (ms), single env and per row of the vector env.
+MAX_RESET_MS = 2.0
+#: Target 5: memory of the vector env at NUM_ENVS rows (MB).
+MAX_VECTOR_MEMORY_MB = 200.0
 #: The one-substep configuration: control_dt = physics_dt = 1 ms, 1 s (1000-step) episodes.
 ONE_SUBSTEP_KWARGS = {"control_dt": 0.001, "physics_dt": 0.001, "duration_s": 1.0}
 CARTPOLE_ID = "CartPole-v1"
 
 TARGETS = (
-    f"T1: single-env step time (default config) <= {MAX_RATIO_DEFAULT:g}x CartPole-v1's",
-    f"T2: single-env step time (control_dt = physics_dt) <= {MAX_RATIO_ONE_SUBSTEP:g}x "
-    "CartPole-v1's",
+    "T1: single-env step time (default config) <= 2.5x / 6x / 15x CartPole-v1's "
+    "(one-actuator envs / full cars / Macpherson)",
+    "T2: single-env step time (control_dt = physics_dt) <= 2x / 5x / 5x CartPole-v1's",
     f"T3: vector physics throughput (env-steps/s x substeps, N = {NUM_ENVS}) >= "
     f"{MIN_FRACTION_BARE:.0%} of the bare batched update's",
+    f"T4: reset <= {MAX_RESET_MS:g} ms (single env, and per row of the vector env at "
+    f"N = {NUM_ENVS})",
+    f"T5: vector env memory at N = {NUM_ENVS} <= {MAX_VECTOR_MEMORY_MB:g} MB",
 )
 
 
@@ -190,6 +212,35 @@ def vector_env_steps_per_s(env_id: str, budget: Budget, num_envs: int = NUM_ENVS
             "substeps": substeps, "num_envs": num_envs, "reset_s": reset_s, "plant": plant}
 
 
+def single_reset_ms(env_id: str, budget: Budget, seed: int = 0) -> float:
+    """Mean time (ms) of a single env's ``reset(seed=…)`` over ``budget.repeats`` seeds."""
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=seed)  # the first reset builds caches; time the steady state
+    times = [_timed(lambda s=s: env.reset(seed=s)) for s in range(seed + 1,
+                                                                   seed + 1 + budget.repeats)]
+    env.close()
+    return 1e3 * sum(times) / len(times)
+
+
+def vector_memory_mb(env_id: str, num_envs: int = NUM_ENVS, seed: int = 0, steps: int = 3
+                     ) -> float:
+    """Peak memory (MB, ``tracemalloc``: NumPy's arrays included) of making the vector env,
+    resetting it and stepping it ``steps`` times."""
+    gc.collect()
+    tracemalloc.start()
+    try:
+        envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
+        envs.reset(seed=seed)
+        actions = np.zeros(envs.action_space.shape, dtype=np.float32)
+        for _ in range(steps):
+            envs.step(actions)
+        peak = tracemalloc.get_traced_memory()[1]
+        envs.close()
+    finally:
+        tracemalloc.stop()
+    return peak / 2**20
+
+
 def bare_update_rows_per_s(plant: Any, budget: Budget, num_envs: int = NUM_ENVS,
                            seed: int = 0) -> dict[str, Any]:
     """Rows/s of the plant's bare batched update at ``num_envs`` rows.
@@ -261,6 +312,10 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
         ratio_default = cp_rate / default["steps_per_s"]
         ratio_one = cp_rate / one["steps_per_s"]
         fraction = physics / bare["rows_per_s"]
+        reset_single = single_reset_ms(env_id, budget)
+        reset_row = 1e3 * vec["reset_s"] / vec["num_envs"]
+        memory = vector_memory_mb(env_id)
+        max_default, max_one = MAX_RATIOS[env_id]
         envs[env_id] = {
             "single_default": default,
             "single_one_substep": {**one, "kwargs": dict(ONE_SUBSTEP_KWARGS)},
@@ -269,9 +324,15 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
             "ratio_step_time_default_vs_cartpole": ratio_default,
             "ratio_step_time_one_substep_vs_cartpole": ratio_one,
             "fraction_of_bare_update": fraction,
-            "pass": {"T1": ratio_default <= MAX_RATIO_DEFAULT,
-                     "T2": ratio_one <= MAX_RATIO_ONE_SUBSTEP,
-                     "T3": fraction >= MIN_FRACTION_BARE},
+            "reset_ms_single": reset_single,
+            "reset_ms_per_vector_row": reset_row,
+            "vector_memory_mb": memory,
+            "max_ratios": {"T1": max_default, "T2": max_one},
+            "pass": {"T1": ratio_default <= max_default,
+                     "T2": ratio_one <= max_one,
+                     "T3": fraction >= MIN_FRACTION_BARE,
+                     "T4": max(reset_single, reset_row) <= MAX_RESET_MS,
+                     "T5": memory <= MAX_VECTOR_MEMORY_MB},
         }
     return {
         "machine": {"python": sys.version.split()[0], "numpy": np.__version__,
@@ -280,9 +341,14 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
                     "cpu_count": os.cpu_count()},
         "budget": budget.__dict__.copy(),
         "num_envs": NUM_ENVS,
-        "targets": {"T1": {"text": TARGETS[0], "max_ratio": MAX_RATIO_DEFAULT},
-                    "T2": {"text": TARGETS[1], "max_ratio": MAX_RATIO_ONE_SUBSTEP},
-                    "T3": {"text": TARGETS[2], "min_fraction": MIN_FRACTION_BARE}},
+        "blas_threads": 1,
+        "targets": {"T1": {"text": TARGETS[0],
+                           "max_ratio": {e: r[0] for e, r in MAX_RATIOS.items()}},
+                    "T2": {"text": TARGETS[1],
+                           "max_ratio": {e: r[1] for e, r in MAX_RATIOS.items()}},
+                    "T3": {"text": TARGETS[2], "min_fraction": MIN_FRACTION_BARE},
+                    "T4": {"text": TARGETS[3], "max_ms": MAX_RESET_MS},
+                    "T5": {"text": TARGETS[4], "max_mb": MAX_VECTOR_MEMORY_MB}},
         "cartpole": cartpole,
         "envs": envs,
         "elapsed_s": time.perf_counter() - start,
@@ -313,28 +379,34 @@ def format_report(results: dict[str, Any]) -> str:
         *(f"- {t}" for t in TARGETS),
         "",
         f"| env | substeps | single steps/s (default) | T1 step time / CartPole "
-        f"(≤ {MAX_RATIO_DEFAULT:g}) | single steps/s (control_dt = physics_dt) | T2 step time / "
-        f"CartPole (≤ {MAX_RATIO_ONE_SUBSTEP:g}) | vector env-steps/s (N = {n}) | physics "
-        f"rows/s (× substeps) | bare update rows/s (N = {n}) | T3 physics / bare "
-        f"(≥ {MIN_FRACTION_BARE:.0%}) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        f"| single steps/s (control_dt = physics_dt) | T2 step time / CartPole "
+        f"| vector env-steps/s (N = {n}) | physics rows/s (× substeps) "
+        f"| bare update rows/s (N = {n}) | T3 physics / bare (≥ {MIN_FRACTION_BARE:.0%}) "
+        f"| T4 reset single / per vector row (≤ {MAX_RESET_MS:g} ms) "
+        f"| T5 vector memory (≤ {MAX_VECTOR_MEMORY_MB:g} MB) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     rk4 = False
     for env_id, r in results["envs"].items():
         bare = r["bare_update"]
         rk4 |= bare["kind"] == "rk4"
         note = " (RK4)" if bare["kind"] == "rk4" else ""
-        p = r["pass"]
+        p, limits = r["pass"], r["max_ratios"]
         lines.append(
             f"| {env_id} | {r['single_default']['substeps']} "
             f"| {_si(r['single_default']['steps_per_s'])} "
-            f"| {r['ratio_step_time_default_vs_cartpole']:.1f}× {_verdict(p['T1'])} "
+            f"| {r['ratio_step_time_default_vs_cartpole']:.1f}× (≤ {limits['T1']:g}) "
+            f"{_verdict(p['T1'])} "
             f"| {_si(r['single_one_substep']['steps_per_s'])} "
-            f"| {r['ratio_step_time_one_substep_vs_cartpole']:.1f}× {_verdict(p['T2'])} "
+            f"| {r['ratio_step_time_one_substep_vs_cartpole']:.1f}× (≤ {limits['T2']:g}) "
+            f"{_verdict(p['T2'])} "
             f"| {_si(r['vector']['env_steps_per_s'])} "
             f"| {_si(r['vector']['physics_rows_per_s'])} "
             f"| {_si(bare['rows_per_s'])}{note} "
-            f"| {r['fraction_of_bare_update']:.1%} {_verdict(p['T3'])} |")
+            f"| {r['fraction_of_bare_update']:.1%} {_verdict(p['T3'])} "
+            f"| {r['reset_ms_single']:.2f} / {r['reset_ms_per_vector_row']:.2f} ms "
+            f"{_verdict(p['T4'])} "
+            f"| {r['vector_memory_mb']:.0f} MB {_verdict(p['T5'])} |")
     lines.append("")
     lines.append("Bare update: `X @ M.T` with the env's own step matrix M (n, n + m + w) and a "
                  f"random X ({n}, n + m + w) for the linear plants"
@@ -342,11 +414,11 @@ def format_report(results: dict[str, Any]) -> str:
                     "(macpherson.make_dynamics + discretize.rk4_step) — marked (RK4)."
                     if rk4 else "."))
     lines.append("Rows/s = N / time of one batched update; a vector env-step advances one row "
-                 "by `substeps` physics updates. Vector figures exclude the (untimed) reset and "
-                 "autoreset.")
+                 "by `substeps` physics updates. Vector figures exclude the reset (T4) and "
+                 "autoreset. BLAS pinned to one thread (threadpoolctl).")
     lines.append("")
     lines.append("Verdict:")
-    for key, text in zip(("T1", "T2", "T3"), TARGETS, strict=True):
+    for key, text in zip(("T1", "T2", "T3", "T4", "T5"), TARGETS, strict=True):
         met = [e for e, r in results["envs"].items() if r["pass"][key]]
         missed = [e for e, r in results["envs"].items() if not r["pass"][key]]
         if not missed:
@@ -357,9 +429,6 @@ def format_report(results: dict[str, Any]) -> str:
             state = f"met by {', '.join(met)}; missed by {', '.join(missed)}"
         lines.append(f"- {text}: {state}")
     lines.append("")
-    resets = ", ".join(f"{e.split('/')[-1]} {r['vector']['reset_s']:.1f} s"
-                       for e, r in results["envs"].items())
-    lines.append(f"Vector reset at N = {n} (untimed above): {resets}.")
     lines.append(f"Measured in {results['elapsed_s']:.1f} s on {results['machine']['platform']} "
                  f"({results['machine']['cpu_count']} CPUs), Python "
                  f"{results['machine']['python']}, NumPy {results['machine']['numpy']}.")
@@ -396,8 +465,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, metavar="PATH",
                         help="also write the figures to PATH (atomically)")
     args = parser.parse_args(argv)
-    results = measure(list(dict.fromkeys(args.envs)), QUICK if args.quick else FULL,
-                      log=lambda msg: print(msg, file=sys.stderr, flush=True))
+    with threadpool_limits(limits=1, user_api="blas"):
+        results = measure(list(dict.fromkeys(args.envs)), QUICK if args.quick else FULL,
+                          log=lambda msg: print(msg, file=sys.stderr, flush=True))
     results["quick"] = args.quick
     _check_finite(results)
     print(format_report(results))

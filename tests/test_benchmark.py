@@ -50,6 +50,9 @@ def test_json_has_positive_finite_figures(quick_run):
         r["ratio_step_time_default_vs_cartpole"],
         r["ratio_step_time_one_substep_vs_cartpole"],
         r["fraction_of_bare_update"],
+        r["reset_ms_single"],
+        r["reset_ms_per_vector_row"],
+        r["vector_memory_mb"],
     ]
     assert all(math.isfinite(f) and f > 0 for f in figures)
     assert all(math.isfinite(x) for x in _numbers(data))
@@ -59,9 +62,13 @@ def test_json_has_positive_finite_figures(quick_run):
     assert r["vector"]["num_envs"] == benchmark.NUM_ENVS == 1024
     assert r["bare_update"]["kind"] == "matmul"
     assert r["bare_update"]["n"] == 4 and r["bare_update"]["columns"] == 6
-    assert set(r["pass"]) == {"T1", "T2", "T3"}
+    assert set(r["pass"]) == {"T1", "T2", "T3", "T4", "T5"}
     assert all(isinstance(v, bool) for v in r["pass"].values())
-    assert set(data["targets"]) == {"T1", "T2", "T3"}
+    assert set(data["targets"]) == {"T1", "T2", "T3", "T4", "T5"}
+    assert r["max_ratios"] == {"T1": 2.5, "T2": 2.0}  # a one-actuator env
+    assert data["blas_threads"] == 1
+    # The vector env holds at least its road input, (N, T·S) floats: a lower bound (MB).
+    assert r["vector_memory_mb"] > benchmark.NUM_ENVS * 1000 * 10 * 8 / 2**20
     # Written atomically: no temporary file left beside it.
     assert [p.name for p in path.parent.iterdir()] == [path.name]
 
@@ -72,11 +79,11 @@ def test_table_mentions_every_target(quick_run):
     assert "CartPole-v1" in out
     for target in benchmark.TARGETS:
         assert target in out
-    assert "(≤ 8)" in out and "(≤ 2)" in out and "(≥ 50%)" in out
+    assert "(≤ 2.5)" in out and "(≤ 2)" in out and "(≥ 15%)" in out
     row = next(line for line in out.splitlines() if line.startswith(f"| {ENV_ID} "))
-    assert row.count("PASS") + row.count("MISS") == 3
+    assert row.count("PASS") + row.count("MISS") == 5
     assert "Verdict:" in out
-    for key in ("T1", "T2", "T3"):
+    for key in ("T1", "T2", "T3", "T4", "T5"):
         assert any(line.startswith(f"- {key}:") for line in out.split("Verdict:")[1].splitlines())
 
 

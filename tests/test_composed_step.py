@@ -19,17 +19,17 @@ def _episode(env_id: str, compose: bool, num_envs: int = 3) -> tuple[np.ndarray,
     env.unwrapped.core.compose = compose
     env.reset(seed=11)
     rng = np.random.default_rng(5)
-    obs, rewards, contacts = [], [], []
+    states, rewards, contacts = [], [], []
     for _ in range(300):
         action = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
-        o, r, _, truncated, info = env.step(action)
-        obs.append(env.unwrapped.core.x.copy())
+        _, r, _, truncated, info = env.step(action)
+        states.append(env.unwrapped.core.x.copy())
         rewards.append(r)
         contacts.append(info["endstop"])
     assert truncated.all()
     metrics = np.array([[info["metrics"][k][i] for k in sorted(info["metrics"])]
                         for i in range(num_envs)])
-    return np.array(obs), np.array(rewards), np.array(contacts), metrics
+    return np.array(states), np.array(rewards), np.array(contacts), metrics
 
 
 @pytest.mark.parametrize("env_id", LINEAR_ENVS)

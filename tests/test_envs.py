@@ -368,7 +368,8 @@ def test_paved_unpaved_classes_set_the_roughness_of_seed_001s_run():
         env = gym.make("suspension/Macpherson-v0", road="paved_unpaved", duration_s=3.0,
                        max_episode_steps=300, paved_unpaved_classes=classes)
         env.reset(seed=5)  # the same unit-roughness realisation, scaled one class apart
-        rms[classes] = np.std(np.diff(env.unwrapped.core.ep.road_disp[0, :3001, 0]))
+        # The Macpherson strut's road input is the displacement at every physics step.
+        rms[classes] = np.std(np.diff(env.unwrapped.core.ep.road_input[0, :3000, 0]))
     # ISO 8608: one class is a factor 2 in profile amplitude.
     assert rms[("E", "F")] / rms[("D", "E")] == pytest.approx(2.0, rel=1e-6)
     with pytest.raises(ValueError, match="paved_unpaved_classes must be"):

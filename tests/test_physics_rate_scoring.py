@@ -112,7 +112,7 @@ class SampledDeadbeat:
 
     def predict(self, obs, state=None, episode_start=None, deterministic=True):
         x = np.asarray(obs, dtype=float)[: self.n]
-        road = float(self.env.core.ep.road_disp[0, self.env.core.ep.t[0] * SUBSTEPS, 0])
+        road = float(self.env.core.ep.road_disp_at_steps[0, self.env.core.ep.t[0], 0])
         force = -(self.c_phi @ x + self.road * road) / self.gain_u
         return np.clip(self.env.action_for_force(np.array([force])), -1.0, 1.0), None
 

@@ -164,7 +164,7 @@ class SuspensionEnv(_Common, gym.Env):
         if self.core.ep.scenarios[0] is None:
             raise RuntimeError("call reset() before reference_metrics()")
         ref = SuspensionCore(self.definition, 1, hardware="reference")
-        for name in ("road_input", "road_disp", "noise"):
+        for name in ("road_input", "road_disp_at_steps", "noise"):
             getattr(ref.ep, name)[...] = getattr(self.core.ep, name)
         ref.ep.scenarios = list(self.core.ep.scenarios)
         ref.ep.params = list(self.core.ep.params)

@@ -441,7 +441,7 @@ class _Episode:
 
     # T is the episode's control steps plus one spare, S the substeps per control step.
     road_input: Array  # (N, T·S, W) plant road input per substep
-    road_disp: Array  # (N, T·S + 1, W) road displacement (m)
+    road_disp_at_steps: Array  # (N, T + 1, W) road displacement at the control instants (m)
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
     sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
     max_stroke: Array  # (N,) max |stroke| (m)
@@ -489,7 +489,7 @@ class SuspensionCore:
         T += 1
         zeros = np.zeros
         self.ep = _Episode(
-            road_input=zeros((num_envs, T * S, w)), road_disp=zeros((num_envs, T * S + 1, w)),
+            road_input=zeros((num_envs, T * S, w)), road_disp_at_steps=zeros((num_envs, T + 1, w)),
             noise=zeros((num_envs, T + 1, d.n_noise)),
             sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
             sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
@@ -530,8 +530,9 @@ class SuspensionCore:
             scenario = d.draw_scenario(rngs[i], options[i])
             road = d.make_road(scenario, rngs[i])
             n = road.n_steps  # physics steps of the episode; the spare step repeats the last
-            ep.road_disp[i, : n + 1] = road.displacement_m.T
-            ep.road_disp[i, n + 1 :] = road.displacement_m[:, -1]
+            at_steps = road.displacement_m[:, :: c.substeps].T  # (episode steps + 1, W)
+            ep.road_disp_at_steps[i, : len(at_steps)] = at_steps
+            ep.road_disp_at_steps[i, len(at_steps) :] = at_steps[-1]
             road_input = (road.velocity_mps if self.plant.road_input == "velocity"
                           else road.displacement_m[:, :-1]).T
             ep.road_input[i, :n] = road_input
@@ -551,7 +552,7 @@ class SuspensionCore:
         sensors and counters. Returns the first observations of all rows (N, obs_dim)."""
         d, ep = self.definition, self.ep
         road = self._road_at(0 * ep.t)
-        self.x[rows] = self.plant.initial_state(ep.road_disp[rows, 0])
+        self.x[rows] = self.plant.initial_state(ep.road_disp_at_steps[rows, 0])
         self._v_prev[rows] = self.plant.kinematics(self.x, road)[1][rows]
         self.prev_action[rows] = d.neutral_action()
         ep.clear_sums(rows)
@@ -656,7 +657,7 @@ class SuspensionCore:
             "acc": sig["acc"], "acc_substeps": acc, "stroke": sig["stroke"],
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
-            "road": ep.road_disp[rows, ep.t * S], "infeasible_command":
+            "road": ep.road_disp_at_steps[rows, ep.t], "infeasible_command":
             np.any(out.passivity_violation, axis=1), "endstop": contact,
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
