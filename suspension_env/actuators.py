@@ -115,6 +115,9 @@ class ActuatorOutput(NamedTuple):
 
 def _batch(name: str, value: ArrayLike, shape: tuple[int, ...]) -> FloatArray:
     """``value`` as a float array of ``shape`` (numpy broadcasting); must be finite."""
+    if (isinstance(value, np.ndarray) and value.shape == shape and value.dtype == np.float64
+            and np.isfinite(value).all()):
+        return value  # the envs' own per-step calls: nothing to convert
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
