@@ -17,7 +17,7 @@ row, restarting the rows that truncated right after the step, from each row's ow
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any
 
 import gymnasium as gym
@@ -31,7 +31,7 @@ from stable_baselines3.common.vec_env.base_vec_env import (
     VecEnvStepReturn,
 )
 
-from suspension_env.envs.base import SuspensionVectorEnv
+from suspension_env.envs.base import SuspensionVectorEnv, row_infos
 
 
 class SuspensionSB3VecEnv(VecEnv):
@@ -104,7 +104,7 @@ class SuspensionSB3VecEnv(VecEnv):
         obs = obs.astype(np.float32)
         self._returns += reward
         self._lengths += 1
-        infos = _row_infos(info, self.num_envs)
+        infos = row_infos(info, self.num_envs)
         for i, row in enumerate(infos):
             row["TimeLimit.truncated"] = bool(truncated[i])
         if truncated.any():
@@ -177,20 +177,3 @@ def _check_actions(actions: Any, shape: tuple[int, ...]) -> np.ndarray:
     if not np.all(np.isfinite(a)):
         raise ValueError("actions must be finite (values in [-1, 1])")
     return np.clip(a, -1.0, 1.0)
-
-
-def _row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
-    """Split the core's batched step info into each row's single-env info: Python scalars
-    where a signal has one value per row, arrays (copies) otherwise, dicts of floats."""
-    rows: list[dict[str, Any]] = [{} for _ in range(n)]
-    for key, value in info.items():
-        if isinstance(value, Mapping):
-            columns = {k: np.asarray(v, dtype=float).tolist() for k, v in value.items()}
-            for i, row in enumerate(rows):
-                row[key] = {k: c[i] for k, c in columns.items()}
-            continue
-        v = np.asarray(value)
-        entries: Sequence[Any] = v.tolist() if v.ndim == 1 else list(v.copy())
-        for row, entry in zip(rows, entries, strict=True):
-            row[key] = entry
-    return rows

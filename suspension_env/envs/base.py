@@ -6,7 +6,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -96,16 +96,21 @@ class _Common:
         return (*head, *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
 
 
-def _row_info(info: dict[str, Any], row: int) -> dict[str, Any]:
-    """One row of a batched info dict, scalars where a signal has one value."""
-    out: dict[str, Any] = {}
+def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
+    """Split the core's batched step info into each row's single-env info: Python scalars
+    where a signal has one value per row, arrays (copies) otherwise, dicts of floats."""
+    rows: list[dict[str, Any]] = [{} for _ in range(n)]
     for key, value in info.items():
-        if isinstance(value, dict):
-            out[key] = {k: float(v[row]) for k, v in value.items()}
-        else:
-            v = value[row]
-            out[key] = v.item() if np.ndim(v) == 0 else v.copy()
-    return out
+        if isinstance(value, Mapping):
+            columns = {k: np.asarray(v, dtype=float).tolist() for k, v in value.items()}
+            for i, row in enumerate(rows):
+                row[key] = {k: c[i] for k, c in columns.items()}
+            continue
+        v = np.asarray(value)
+        entries: Sequence[Any] = v.tolist() if v.ndim == 1 else list(v.copy())
+        for row, entry in zip(rows, entries, strict=True):
+            row[key] = entry
+    return rows
 
 
 class SuspensionEnv(_Common, gym.Env):
@@ -143,7 +148,7 @@ class SuspensionEnv(_Common, gym.Env):
             raise RuntimeError("the episode has ended or not started: call reset() first")
         a = _check_action(action, self.action_space.shape)
         obs, reward, truncated, info = self.core.step(a[None])
-        out = _row_info(info, 0)
+        out = row_infos(info, 1)[0]
         if truncated[0]:
             out["metrics"] = self.core.episode_metrics(0)
         return obs[0].astype(np.float32), float(reward[0]), False, bool(truncated[0]), out
