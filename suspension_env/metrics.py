@@ -332,10 +332,9 @@ class ISOWeightingFilter:
         """``M`` with ``[y, z_after] = [z_before, x] @ M.T`` for a block of ``n`` samples."""
         if n not in self._block_maps:
             n_state = self._z.shape[0] * 2
-            probe = ISOWeightingFilter.__new__(ISOWeightingFilter)
-            probe._b, probe._a, probe.n_channels = self._b, self._a, n_state + n
+            probe = ISOWeightingFilter(self.weighting, self.fs_hz, n_state + n)
             basis = np.eye(n_state + n)  # one column per state and per input sample
-            probe._z = basis[:n_state].reshape(self._z.shape[0], 2, n_state + n).copy()
+            probe._z[...] = basis[:n_state].reshape(probe._z.shape)
             y = np.array([probe.step(basis[n_state + j]) for j in range(n)])
             self._block_maps[n] = np.vstack([y, probe._z.reshape(n_state, -1)])
         return self._block_maps[n]

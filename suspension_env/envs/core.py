@@ -590,7 +590,7 @@ class SuspensionCore:
             out, force_cmd = d.reference_command(self.device, v_rel)
         limit = d.travel_limit_m
         if self.compose and self._composed is not None:
-            setting = (self.device.coefficient if isinstance(self.device, SemiActiveDamper)
+            setting = (self.device.coefficient if self._composed.semi_active
                        else self.device.force)
             step = self._composed.advance(self.x, self._v_prev, road, setting, limit)
             beyond = step.pop("beyond")
@@ -605,8 +605,7 @@ class SuspensionCore:
         contact = np.any(step["peak"] > limit, axis=1)
         if not np.all(np.isfinite(self.x)):
             raise FloatingPointError("the plant state diverged (non-finite); reduce physics_dt")
-        t = ep.t
-        ep.t = t + 1
+        ep.t = ep.t + 1
         # Signals at the end of every substep (N, S, …); the last is the control instant.
         sub = self._signals_over(step["record"], step["stroke"], step["stroke_rate"],
                                  road[:, 1:])
