@@ -26,7 +26,8 @@ def _train(args: argparse.Namespace) -> None:
 
     run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps, seed=args.seed,
                              n_envs=args.n_envs, out=args.out, progress_bar=not args.no_progress,
-                             evaluations=args.evaluations, suite=args.selection_suite)
+                             evaluations=args.evaluations, suite=args.selection_suite,
+                             torch_threads=args.torch_threads)
     print(f"wrote {run_dir}")
 
 
@@ -63,6 +64,8 @@ def main(argv: list[str] | None = None) -> None:
                     "(default 10)")
     tr.add_argument("--selection-suite", default="validation", choices=("validation", "smoke"),
                     help="suite the policy is scored and selected on (smoke: quick checks)")
+    tr.add_argument("--torch-threads", type=int, default=1,
+                    help="PyTorch intra-op threads (default 1)")
     tr.set_defaults(func=_train)
     board = sub.add_parser("leaderboard", help="rank every applicable controller of every env "
                            "on a frozen suite (Markdown, JSON, CSV, PNG)")

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 import yaml
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback
@@ -72,7 +73,7 @@ def wrap_for_training(venv: VecEnv, hp: dict[str, Any]) -> VecEnv:
 
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
-          evaluations: int = 10, suite: str = "validation") -> Path:
+          evaluations: int = 10, suite: str = "validation", torch_threads: int = 1) -> Path:
     """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/seed<seed>``.
 
     ``evaluations`` times during training the current policy runs the env's frozen ``suite``
@@ -81,17 +82,21 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     first (no more end-stop contacts than the reference hardware on the same scenarios), then
     lowest ISO 2631 a_w — as ``model.zip`` with its normalisation
     statistics, and the whole curve in ``evaluations.npz``.
+
+    ``torch_threads`` bounds PyTorch's intra-op threads (default 1: the 64-unit MLPs run no
+    faster on more, and seeds trained side by side then do not compete for the cores).
     """
     hp = load_hyperparams(algo, env_id)
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
     for name, value in (("timesteps", timesteps), ("n_envs", n_envs),
-                        ("evaluations", evaluations)):
+                        ("evaluations", evaluations), ("torch_threads", torch_threads)):
         if value < 1:
             raise ValueError(f"{name} must be an integer >= 1, got {value}")
     check_choice("suite", suite, ("validation", "smoke"))
     run_dir = Path(out) / algo / env_id.split("/")[1] / f"seed{seed}"
     run_dir.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(torch_threads)
     venv = _vec_env(env_id, n_envs, seed, hp)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
     model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=0, device="cpu", **kwargs)
@@ -106,7 +111,8 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
               "command": " ".join(["suspension-bench", "train", algo, env_id,
                                    f"--timesteps {timesteps}", f"--seed {seed}",
                                    f"--n-envs {n_envs}", f"--evaluations {evaluations}",
-                                   f"--selection-suite {suite}"]),
+                                   f"--selection-suite {suite}",
+                                   f"--torch-threads {torch_threads}"]),
               "python": sys.version.split()[0]}
     write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
     _plot_evaluations(run_dir)

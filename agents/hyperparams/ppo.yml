@@ -2,10 +2,11 @@
 # not tuned per env (a 2-core CPU budget): small MLPs on a 4-step observation history (the
 # sensor observation is partial, as it is for the LQG), observations and rewards normalised
 # (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort is a short-horizon
-# objective). Timesteps: 300k (the Macpherson RK4 plant is ~4x slower per step: 200k).
+# objective). Timesteps: 600k (about 2 min at ~4.8k steps/s with one torch thread on this
+# machine, plus the validation-suite scoring), three seeds per env in the shipped runs.
 
 suspension/TractorCabin-v0:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -23,7 +24,7 @@ suspension/TractorCabin-v0:
   env_kwargs: {}
 
 suspension/Macpherson-v0:
-  n_timesteps: 200000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -41,7 +42,7 @@ suspension/Macpherson-v0:
   env_kwargs: {}
 
 suspension/QuarterCar-v0:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -59,7 +60,7 @@ suspension/QuarterCar-v0:
   env_kwargs: {}
 
 suspension/QuarterCarSemiActive-v0:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -77,7 +78,7 @@ suspension/QuarterCarSemiActive-v0:
   env_kwargs: {}
 
 suspension/FullCar-v0:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -95,7 +96,7 @@ suspension/FullCar-v0:
   env_kwargs: {}
 
 suspension/FullCarSemiActive-v0:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true

@@ -1,111 +1,113 @@
 # SAC hyperparameters, rl-baselines3-zoo format, keyed by env id. One setting for every env,
-# not tuned per env (see ppo.yml). 50k timesteps: SAC's one gradient step per env step runs at
-# ~150 steps/s on this 2-core CPU.
+# not tuned per env (see ppo.yml). SAC is bound by its gradient steps on this 2-core CPU
+# (~165 env steps/s at one gradient step per env step): 8 envs of the batched core with 2
+# gradient steps per 8 transitions (an update-to-data ratio of 1/4) run at ~660 steps/s, so
+# 150k timesteps take about 4 min; the replay buffer holds the whole run.
 
 suspension/TractorCabin-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}
 
 suspension/Macpherson-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}
 
 suspension/QuarterCar-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}
 
 suspension/QuarterCarSemiActive-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}
 
 suspension/FullCar-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}
 
 suspension/FullCarSemiActive-v0:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
   env_kwargs: {}

@@ -6,7 +6,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -99,17 +99,19 @@ class _Common:
 def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
     """Split the core's batched step info into each row's single-env info: Python scalars
     where a signal has one value per row, arrays (copies) otherwise, dicts of floats."""
-    rows: list[dict[str, Any]] = [{} for _ in range(n)]
+    columns: dict[str, list[Any]] = {}
     for key, value in info.items():
         if isinstance(value, Mapping):
-            columns = {k: np.asarray(v, dtype=float).tolist() for k, v in value.items()}
-            for i, row in enumerate(rows):
-                row[key] = {k: c[i] for k, c in columns.items()}
+            per_row = zip(*(np.asarray(v, dtype=float).tolist() for v in value.values()),
+                          strict=True)
+            columns[key] = [dict(zip(value, entries, strict=True)) for entries in per_row]
             continue
         v = np.asarray(value)
-        entries: Sequence[Any] = v.tolist() if v.ndim == 1 else list(v.copy())
-        for row, entry in zip(rows, entries, strict=True):
-            row[key] = entry
+        columns[key] = v.tolist() if v.ndim == 1 else list(v.copy())
+    rows = [dict(zip(columns, entries, strict=True)) for entries in zip(*columns.values(),
+                                                                         strict=True)]
+    if len(rows) != n:
+        raise ValueError(f"info holds {len(rows)} rows, expected n = {n}")
     return rows
 
 
