@@ -40,6 +40,9 @@ COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "mtvv", "crest_factor", "reducti
            "infeasible_commands")
 #: The reference hardware's metrics on the same scenarios (one value per env and suite).
 REFERENCE_COLUMNS = tuple(k for k in evaluation.METRIC_UNITS if k.startswith("reference_"))
+#: The spread over an agent's training seeds (:func:`seed_spread`).
+SPREAD_COLUMNS = ("seeds", "iqm_a_w_ratio", "iqm_a_w_ratio_low", "iqm_a_w_ratio_high",
+                  "seed_admissible")
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,9 @@ class Entry:
     env_kwargs: dict[str, Any]
     make_policy: Callable[[Any], Any]
     kind: str = "baseline"
+    #: An agent's training seeds: every run folder of its (algorithm, env), the shipped one
+    #: first; the leaderboard reports the spread over them.
+    runs: tuple[Path, ...] = ()
 
 
 def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[Entry]:
@@ -82,25 +88,39 @@ def _constant_setting(env_id: str) -> dict[str, float]:
 
 
 #: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
-#: train`` (a PPO and a SAC agent per env).
+#: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
 TRAINED_DIR = Path(__file__).resolve().parent / "trained"
 
 
 def agent_entries(env_id: str) -> list[Entry]:
-    """The shipped trained agents of ``env_id`` (run folders with a ``model.zip``), each run
-    with the env arguments it was trained with."""
+    """The shipped trained agents of ``env_id``: per algorithm, the run folder (with a
+    ``model.zip``) whose policy is best on the validation suite (:func:`agents.seeds.
+    shipped_run`), with the env arguments it was trained with and all its seeds' runs."""
     env_dir = env_id.split("/")[1]
-    entries = []
+    by_algo: dict[str, list[Path]] = {}
     for model in sorted(TRAINED_DIR.glob(f"*/{env_dir}/**/model.zip")):
+        by_algo.setdefault(model.parent.relative_to(TRAINED_DIR).parts[0], []).append(
+            model.parent)
+    entries = []
+    for algo, runs in by_algo.items():
         import yaml  # the rl extra: needed only when agents are shipped
 
+        from agents.seeds import shipped_run
         from agents.training import TrainedAgent
 
-        algo, _, *run = model.parent.relative_to(TRAINED_DIR).parts
-        label = f"{algo.upper()} ({'/'.join(run)})" if run else algo.upper()
-        config = yaml.safe_load((model.parent / "config.yml").read_text(encoding="utf-8"))
-        entries.append(Entry(label, dict(config["hyperparams"].get("env_kwargs") or {}),
-                             lambda env, r=model.parent: TrainedAgent.load(r), "agent"))
+        configs = {run: yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
+                   for run in runs}
+        kwargs = {run: dict(c["hyperparams"].get("env_kwargs") or {})
+                  for run, c in configs.items()}
+        if len({repr(sorted(k.items())) for k in kwargs.values()}) > 1:
+            raise ValueError(f"the {algo} runs of {env_id} under {TRAINED_DIR} were trained "
+                             "with different env_kwargs: one agent's seeds must share them")
+        best = shipped_run(env_id, runs, kwargs[runs[0]]) if len(runs) > 1 else runs[0]
+        run_name = "/".join(best.relative_to(TRAINED_DIR).parts[2:])
+        label = algo.upper() + (f" ({run_name} of {len(runs)})" if len(runs) > 1
+                                else f" ({run_name})" if run_name else "")
+        entries.append(Entry(label, kwargs[best], lambda env, r=best: TrainedAgent.load(r),
+                             "agent", runs=(best, *(r for r in runs if r != best))))
     return entries
 
 
@@ -137,8 +157,33 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
         result = evaluation.evaluate(None, env_id, suite, env_kwargs=entry.env_kwargs,
                                      make_policy=entry.make_policy)
         rows.append({"env_id": env_id, "controller": entry.name, "kind": entry.kind,
-                     "suite": suite, "scenarios": len(result.scenarios), **result.aggregate})
+                     "suite": suite, "scenarios": len(result.scenarios), **result.aggregate,
+                     **seed_spread(env_id, suite, entry, result)})
     return rank_rows(rows)
+
+
+def seed_spread(env_id: str, suite: str, entry: Entry,
+                result: evaluation.EvaluationResult) -> dict[str, Any]:
+    """The spread over an agent's training seeds (``entry.runs``; ``result`` is the first, the
+    shipped run's): each seed's a_w, contacts and admissibility on ``suite``, and the interquartile
+    mean of the per-scenario a_w ratio to the reference over seeds × scenarios with its 95 %
+    bootstrap interval (:func:`agents.seeds.iqm_with_ci`). A baseline is one deterministic
+    run: its IQM over the scenarios, the interval the point itself."""
+    from agents.seeds import a_w_ratios, iqm_with_ci
+
+    results = [result]
+    if len(entry.runs) > 1:
+        from agents.training import TrainedAgent
+
+        results += [evaluation.evaluate(TrainedAgent.load(run), env_id, suite,
+                                        env_kwargs=entry.env_kwargs) for run in entry.runs[1:]]
+    iqm, low, high = iqm_with_ci(np.stack([a_w_ratios(r) for r in results]))
+    aggregates = [r.aggregate for r in results]
+    return {"seeds": len(results), "seed_runs": [run.name for run in entry.runs],
+            "iqm_a_w_ratio": iqm, "iqm_a_w_ratio_low": low,
+            "iqm_a_w_ratio_high": high, "seed_a_w": [a["a_w"] for a in aggregates],
+            "seed_endstop_contacts": [a["endstop_contacts"] for a in aggregates],
+            "seed_admissible": sum(is_admissible(a) for a in aggregates)}
 
 
 def is_admissible(row: Mapping[str, Any]) -> bool:
@@ -192,6 +237,9 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
             out.append(f"| {r['rank']} | {r['controller']} | {_yes_no(r['admissible'])} | "
                        + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + " |")
         out.append("")
+        seeds = seeds_markdown(env_rows)
+        if seeds:
+            out.append("Agents' training seeds (a_w in m/s²):\n\n" + seeds)
     return "\n".join(out)
 
 
@@ -204,14 +252,36 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
     reference hardware, RMS acceleration, road holding, end-stop contacts beside the
     reference's, and admissibility."""
     out = ["| env | rank | controller | kind | a_w (m/s²) | a_w reduction vs reference (%) "
-           "| RMS acc (m/s²) | RMS dynamic tyre load ratio | end-stop contacts | admissible |",
-           "|---|---:|---|---|---:|---:|---:|---:|---:|---|"]
+           "| a_w / reference, IQM [95 % CI] over seeds × scenarios | RMS acc (m/s²) "
+           "| RMS dynamic tyre load ratio | end-stop contacts | admissible |",
+           "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
         out.append(f"| {r['env_id'].split('/')[1]} | {r['rank']} | {r['controller']} | "
-                   f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | "
+                   f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | {_iqm(r)} | "
                    f"{r['rms_acc']:.3f} | {r['rms_dynamic_tire_load_ratio']:.3f} | "
                    f"{_contacts(r)} | {_yes_no(r['admissible'])} |")
     return "\n".join(out) + "\n"
+
+
+def _iqm(row: Mapping[str, Any]) -> str:
+    """The IQM of the a_w ratio, with its interval and seed count for a multi-seed agent."""
+    if row["seeds"] == 1:
+        return f"{row['iqm_a_w_ratio']:.3f}"
+    return (f"{row['iqm_a_w_ratio']:.3f} [{row['iqm_a_w_ratio_low']:.3f}, "
+            f"{row['iqm_a_w_ratio_high']:.3f}] ({row['seeds']} seeds)")
+
+
+def seeds_markdown(env_rows: Sequence[Mapping[str, Any]]) -> str:
+    """Each multi-seed agent's seeds on the suite: a_w and end-stop contacts per run."""
+    lines = []
+    for r in env_rows:
+        if r["seeds"] > 1:
+            runs = ", ".join(f"{name} {a_w:.3f} ({n:.0f} contacts)" for name, a_w, n in zip(
+                r["seed_runs"], r["seed_a_w"], r["seed_endstop_contacts"], strict=True))
+            lines.append(f"- {r['controller']}: {runs}; {r['seed_admissible']} of "
+                         f"{r['seeds']} seeds admissible (the first listed ships: best on "
+                         "the validation suite).")
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None = None
@@ -224,7 +294,7 @@ def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None 
         written.append(write_text_atomic(json_path, text))
     buffer = io.StringIO()
     fields = ["env_id", "rank", "controller", "kind", "suite", "scenarios", "admissible",
-              *COLUMNS, *REFERENCE_COLUMNS]
+              *COLUMNS, *REFERENCE_COLUMNS, *SPREAD_COLUMNS]
     writer = csv.DictWriter(buffer, fieldnames=fields, extrasaction="ignore")
     writer.writeheader()
     writer.writerows(rows)

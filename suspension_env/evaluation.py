@@ -98,9 +98,14 @@ SUITES: dict[str, dict[str, Suite]] = {
 }
 
 
-def get_suite(env_id: str, suite: str = "test") -> Suite:
-    """The frozen suite ``suite`` ("test", "validation" or "smoke") of ``env_id``."""
+def get_suite(env_id: str, suite: str | Suite = "test") -> Suite:
+    """The frozen suite ``suite`` ("test", "validation" or "smoke") of ``env_id``, or
+    ``suite`` itself when it is a :class:`Suite` of ``env_id`` (e.g. a shifted copy)."""
     check_choice("env_id", env_id, list(SUITES))
+    if isinstance(suite, Suite):
+        if suite.env_id != env_id:
+            raise ValueError(f"suite is a suite of {suite.env_id!r}, not of env_id {env_id!r}")
+        return suite
     check_choice("suite", suite, list(SUITES[env_id]))
     return SUITES[env_id][suite]
 
@@ -133,7 +138,7 @@ def _steps(duration_s: float, kwargs: Mapping[str, Any]) -> int:
 def evaluate(
     policy: Any,
     env_id: str,
-    suite: str = "test",
+    suite: str | Suite = "test",
     *,
     env_kwargs: Mapping[str, Any] | None = None,
     make_policy: Callable[[gym.vector.VectorEnv], Any] | None = None,
@@ -150,6 +155,8 @@ def evaluate(
     ----------
     policy:
         Any object with SB3's ``predict`` (``None`` if ``make_policy`` builds one per batch).
+    suite:
+        A frozen suite's name (see :func:`get_suite`) or a :class:`Suite` of ``env_id``.
     env_kwargs:
         Extra env arguments (``observation``, ``action_mode``, ...) the policy needs; the
         scenario's ``road``, ``speed_kmh`` and ``duration_s`` are set by the suite.
@@ -164,7 +171,7 @@ def evaluate(
         raise ValueError(f"env_kwargs must not set {clash}: the suite's scenarios do")
     if (policy is None) == (make_policy is None):
         raise ValueError("give exactly one of policy and make_policy")
-    result = EvaluationResult(env_id, suite, list(chosen.scenarios))
+    result = EvaluationResult(env_id, chosen.name, list(chosen.scenarios))
     metrics_of: dict[Scenario, dict[str, float]] = {}
     groups: dict[float, list[Scenario]] = {}
     for s in chosen.scenarios:
@@ -236,6 +243,14 @@ def acceleration_records(
 #: hardware's ride on a road: a reference run can be shared across them.
 _CONTROL_ONLY_KWARGS = ("observation", "action_mode", "reward_weights", "comfort_weighting",
                         "actuator_lag_s", "actuator_delay_s", "sensor_noise")
+
+
+def reference_metrics(env_id: str, suite: str | Suite = "test",
+                      env_kwargs: Mapping[str, Any] | None = None) -> list[dict[str, float]]:
+    """The reference hardware's metrics on each scenario of ``suite`` (in suite order), with
+    the env arguments ``env_kwargs``: what :func:`evaluate` reports as ``reference_*``."""
+    return [_reference(env_id, s, dict(env_kwargs or {}))
+            for s in get_suite(env_id, suite).scenarios]
 
 
 def _reference(env_id: str, s: Scenario, kwargs: Mapping[str, Any]) -> dict[str, float]:

@@ -1,0 +1,79 @@
+"""Several training seeds of one agent: which run ships, and the spread over the seeds.
+
+An (algorithm, env) pair is trained with several seeds, each run folder keeping its best
+policy on the validation suite (:func:`agents.training.train`). :func:`shipped_run` picks the
+run whose kept policy scored best *on validation* in the leaderboard's order (admissible first,
+then lowest a_w), never on the test suite, so the shipped policy is chosen without looking at
+the figures it is ranked by.
+
+:func:`iqm_with_ci` reports the spread the way RL research does (Agarwal et al., "Deep RL at
+the edge of the statistical precipice", NeurIPS 2021, with their ``rliable`` library): the
+interquartile mean of a score over runs × scenarios, with a 95 % stratified-bootstrap
+confidence interval that resamples runs within each scenario. The score is each scenario's
+a_w over the reference hardware's on the same road (1 = the reference's ride, lower is
+better), so scenarios of different roughness weigh alike.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from suspension_env import evaluation
+
+#: Bootstrap resamples of the confidence interval, and the seed of NumPy's global generator
+#: that rliable draws them from (saved and restored around the call).
+BOOTSTRAP_REPS = 5000
+BOOTSTRAP_SEED = 0
+CONFIDENCE = 0.95
+
+
+def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:
+    """The kept policy's validation score of a run folder, as a sort key: ``(inadmissible,
+    a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the reference
+    hardware's end-stop contacts summed over the validation suite."""
+    log = np.load(Path(run_dir) / "evaluations.npz")
+    keys = [(bool(n > reference_contacts), float(a_w))
+            for n, a_w in zip(log["endstop_contacts"], log["a_w"], strict=True)]
+    if not keys:
+        raise ValueError(f"{run_dir}/evaluations.npz holds no evaluation")
+    return min(keys)
+
+
+def shipped_run(env_id: str, runs: Sequence[Path], env_kwargs: dict | None = None) -> Path:
+    """The run of ``runs`` (seeds of one algorithm on ``env_id``) whose kept policy is best on
+    the validation suite: admissible first, then lowest a_w; ties go to the first run."""
+    if not runs:
+        raise ValueError("runs must name at least one run folder")
+    reference = evaluation.reference_metrics(env_id, "validation", env_kwargs)
+    contacts = sum(m["endstop_contacts"] for m in reference)
+    return min(runs, key=lambda run: validation_key(run, contacts))
+
+
+def iqm_with_ci(scores: np.ndarray) -> tuple[float, float, float]:
+    """Interquartile mean of ``scores`` (runs × scenarios) and its 95 % stratified-bootstrap
+    confidence interval over runs (``rliable``): ``(iqm, low, high)``. With one run the
+    interval is the point itself."""
+    from rliable import library, metrics
+
+    scores = np.asarray(scores, dtype=float)
+    if scores.ndim != 2 or scores.size == 0 or not np.all(np.isfinite(scores)):
+        raise ValueError(f"scores must be a finite (runs, scenarios) array, got shape "
+                         f"{scores.shape}")
+    state = np.random.get_state()  # noqa: NPY002 - rliable resamples with the global one
+    try:
+        np.random.seed(BOOTSTRAP_SEED)  # noqa: NPY002
+        point, interval = library.get_interval_estimates(
+            {"agent": scores}, lambda x: np.array([metrics.aggregate_iqm(x)]),
+            reps=BOOTSTRAP_REPS, confidence_interval_size=CONFIDENCE)
+    finally:
+        np.random.set_state(state)  # noqa: NPY002
+    low, high = interval["agent"][:, 0]
+    return float(point["agent"][0]), float(low), float(high)
+
+
+def a_w_ratios(result: evaluation.EvaluationResult) -> np.ndarray:
+    """Each scenario's a_w over the reference hardware's on the same scenario."""
+    return np.array([m["a_w"] / m["reference_a_w"] for m in result.per_scenario])
