@@ -1,4 +1,5 @@
-"""``suspension-bench``: the project's command line (``reproduce``, ``train``, ``leaderboard``).
+"""``suspension-bench``: the project's command line (``reproduce``, ``train``, ``leaderboard``,
+``generalisation``).
 
 Subcommands import what they need when they run, so ``suspension-bench --help`` is quick and
 needs no torch.
@@ -36,6 +37,12 @@ def _leaderboard(args: argparse.Namespace) -> None:
 
     leaderboard.main(args.env, args.suite, args.controllers, args.controller or [], args.out,
                      args.json)
+
+
+def _generalisation(args: argparse.Namespace) -> None:
+    from agents import generalisation
+
+    generalisation.main(args.env, args.suite, args.shifts, args.controllers, args.out)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -79,6 +86,18 @@ def main(argv: list[str] | None = None) -> None:
     board.add_argument("--out", type=Path, default=Path("leaderboard"))
     board.add_argument("--json", type=Path, help="also write the JSON rows here")
     board.set_defaults(func=_leaderboard)
+    gen = sub.add_parser("generalisation", help="the shipped agents and the baselines on "
+                         "shifted suites (unseen speed, rougher road, double sensor noise, "
+                         "±10 %% parameters): agent a_w over the best classical a_w")
+    gen.add_argument("--env", nargs="+", metavar="ID", help="env ids (default: all)")
+    gen.add_argument("--suite", default="test", choices=("test", "validation", "smoke"))
+    gen.add_argument("--shifts", nargs="+", metavar="SHIFT",
+                     help="among nominal, unseen_speed, rougher_road, double_sensor_noise, "
+                     "parameters_10pct (default: all)")
+    gen.add_argument("--controllers", nargs="+", metavar="NAME",
+                     help="only these registered baselines (default: all that apply)")
+    gen.add_argument("--out", type=Path, default=Path("generalisation"))
+    gen.set_defaults(func=_generalisation)
     args = parser.parse_args(argv)
     args.func(args)
 
