@@ -2,8 +2,14 @@
 # not tuned per env (a 2-core CPU budget): small MLPs on a 4-step observation history (the
 # sensor observation is partial, as it is for the LQG), observations and rewards normalised
 # (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort is a short-horizon
-# objective). Timesteps: 600k (about 2 min at ~4.8k steps/s with one torch thread on this
-# machine, plus the validation-suite scoring), three seeds per env in the shipped runs.
+# objective). Timesteps: 600k (about 3 min with one torch thread on this machine, with the
+# validation-suite scoring), three seeds per env in the shipped runs.
+# log_std_init -1 (initial action std 0.37 instead of SB3's 1.0): with std 1 the clipped
+# Gaussian actions are mostly ±1, bang-bang forces that drive the suspension into its
+# end-stops, and the policies kept hitting them. Measured on the validation suite, seed 0
+# (agents/trained/ablations/ppo_log_std_init_0/ keeps the std-1 curves): QuarterCar-v0 with
+# std 1 scored a_w 1.02-1.37 m/s² with 3-54 end-stop contacts at every evaluation to 600k
+# steps; with std 0.37, 0.73 m/s² and no contact from 30k steps on (300k steps).
 
 suspension/TractorCabin-v0:
   n_timesteps: 600000
@@ -21,6 +27,7 @@ suspension/TractorCabin-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
 
 suspension/Macpherson-v0:
@@ -39,6 +46,7 @@ suspension/Macpherson-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
 
 suspension/QuarterCar-v0:
@@ -57,6 +65,7 @@ suspension/QuarterCar-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
 
 suspension/QuarterCarSemiActive-v0:
@@ -75,6 +84,7 @@ suspension/QuarterCarSemiActive-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
 
 suspension/FullCar-v0:
@@ -93,6 +103,7 @@ suspension/FullCar-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
 
 suspension/FullCarSemiActive-v0:
@@ -111,4 +122,5 @@ suspension/FullCarSemiActive-v0:
   clip_range: 0.2
   policy_kwargs:
     net_arch: [64, 64]
+    log_std_init: -1.0
   env_kwargs: {}
