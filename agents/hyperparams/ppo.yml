@@ -8,7 +8,7 @@
 # Gaussian actions are mostly ±1, bang-bang forces that drive the suspension into its
 # end-stops, and the policies kept hitting them. Measured on the validation suite, seed 0
 # (agents/trained/ablations/ppo_log_std_init_0/ keeps the std-1 curves): QuarterCar-v0 with
-# std 1 scored a_w 1.02-1.37 m/s² with 3-54 end-stop contacts at every evaluation to 600k
+# std 1 scored a_w 1.01-1.37 m/s² with 3-54 end-stop contacts at every evaluation to 600k
 # steps; with std 0.37, 0.73 m/s² and no contact from 30k steps on (300k steps).
 
 suspension/TractorCabin-v0:
