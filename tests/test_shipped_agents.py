@@ -38,3 +38,21 @@ def test_shipped_agent_loads_records_its_command_and_evaluates_deterministically
     second = evaluation.evaluate(training.TrainedAgent.load(run), env_id, "smoke",
                                  env_kwargs=kwargs)
     assert first.per_scenario == second.per_scenario
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("run", RUNS, ids=lambda run: "/".join(run.parts[-3:]))
+def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: Path, tmp_path):
+    """The run's recorded command, run again, gives a policy within 1 % of the shipped one's
+    test-suite a_w (minutes per run: slow)."""
+    from agents import cli
+
+    config = yaml.safe_load((run / "config.yml").read_text())
+    argv = [*config["command"].split()[1:], "--out", str(tmp_path), "--no-progress"]
+    cli.main(argv)
+    again = tmp_path / config["algo"] / run.parts[-2] / run.parts[-1]
+    kwargs = config["hyperparams"].get("env_kwargs") or {}
+    shipped, retrained = (evaluation.evaluate(training.TrainedAgent.load(r), config["env_id"],
+                                              "test", env_kwargs=kwargs).aggregate["a_w"]
+                          for r in (run, again))
+    assert retrained == pytest.approx(shipped, rel=0.01)
