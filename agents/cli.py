@@ -32,6 +32,27 @@ def _train(args: argparse.Namespace) -> None:
     print(f"wrote {run_dir}")
 
 
+def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """Usage errors, before any evaluation runs, for the env ids, baseline names and output
+    folder of ``leaderboard`` and ``generalisation``."""
+    import os
+
+    import baselines
+    import suspension_env
+
+    for flag, given, valid in (("--env", args.env, suspension_env.ENV_IDS),
+                               ("--controllers", args.controllers, baselines.REGISTRY)):
+        unknown = [v for v in given or () if v not in valid]
+        if unknown:
+            parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
+    folder = args.out.resolve()
+    while not folder.exists():  # the nearest existing ancestor must be a writable folder
+        folder = folder.parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        parser.error(f"--out: cannot create or write {args.out} ({folder} is not a writable "
+                     "folder)")
+
+
 def _leaderboard(args: argparse.Namespace) -> None:
     from agents import leaderboard
 
@@ -99,6 +120,15 @@ def main(argv: list[str] | None = None) -> None:
     gen.add_argument("--out", type=Path, default=Path("generalisation"))
     gen.set_defaults(func=_generalisation)
     args = parser.parse_args(argv)
+    if args.func in (_leaderboard, _generalisation):
+        _check_ranking_args(sub.choices[args.command], args)
+        if args.func is _generalisation:
+            from agents.generalisation import SHIFTS
+
+            unknown = [s for s in args.shifts or () if s not in SHIFTS]
+            if unknown:
+                sub.choices[args.command].error(f"--shifts: unknown {unknown}; valid values: "
+                                                f"{', '.join(SHIFTS)}")
     args.func(args)
 
 

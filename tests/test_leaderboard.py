@@ -6,6 +6,7 @@ import csv
 import json
 
 import numpy as np
+import pytest
 
 import baselines
 from agents import cli, leaderboard
@@ -61,3 +62,26 @@ def test_semi_active_rows_never_inject_power_whatever_they_command():
     by_name = {r["controller"]: r for r in rows}
     assert by_name["lqr (state)"]["infeasible_commands"] > 0  # force mode: active commands
     assert by_name["lqg"]["infeasible_commands"] == 0  # damping mode: eq (31) in the controller
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--env", "TractorCabin-v0"], "--env: unknown ['TractorCabin-v0']; valid values: "
+                                   "suspension/TractorCabin-v0"),
+    (["--env", "suspension/FullCar-v1"], "--env: unknown"),
+    (["--controllers", "lqr", "skyhok"], "--controllers: unknown ['skyhok']"),
+    (["--out", "/etc/passwd/x"], "--out: cannot create or write"),
+])
+@pytest.mark.parametrize("command", ["leaderboard", "generalisation"])
+def test_bad_arguments_are_usage_errors_before_any_work(command, argv, message, tmp_path,
+                                                        capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main([command, "--suite", "smoke", *argv])
+    assert exit_info.value.code == 2 and message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []  # nothing written, nothing evaluated
+
+
+def test_unknown_shifts_are_a_usage_error(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["generalisation", "--shifts", "rain"])
+    assert "--shifts: unknown ['rain']; valid values: nominal" in capsys.readouterr().err
