@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -368,6 +368,9 @@ class SemiActiveDamper:
     c_initial : float or None
         Coefficient before the first step, N·s/m, in ``[c_min, c_max]``; default ``c_min``.
     """
+
+    #: Name and unit of ``ActuatorOutput.setting`` (for labels).
+    setting_label: ClassVar[tuple[str, str]] = ("c", "N·s/m")
 
     def __init__(
         self,
@@ -747,6 +750,9 @@ class CVD:
         Hardness before the first step, in [0, 1].
     """
 
+    #: Name and unit of ``ActuatorOutput.setting`` (for labels).
+    setting_label: ClassVar[tuple[str, str]] = ("hardness", "")
+
     def __init__(
         self,
         params: CVDParams | None = None,
@@ -850,6 +856,9 @@ class ActiveActuator:
     lag_s, delay_s, dt_s : float
         Actuator dynamics, see :class:`ActuatorDynamics` (default none).
     """
+
+    #: Name and unit of ``ActuatorOutput.setting`` (for labels).
+    setting_label: ClassVar[tuple[str, str]] = ("u", "N")
 
     def __init__(
         self,

@@ -116,16 +116,32 @@ def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
 
 
 class SuspensionEnv(_Common, gym.Env):
-    """Base of the single environments; see the subclasses for the user documentation."""
+    """Base of the single environments; see the subclasses for the user documentation.
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+    ``render_mode="rgb_array"`` makes :meth:`render` return the side view of
+    :mod:`~suspension_env.envs.rendering` as an (H, W, 3) uint8 array; ``"human"`` shows it in
+    a Matplotlib window after every step (an interactive backend is needed). Frames come at the
+    control rate, ``metadata["render_fps"] = 1 / control_dt``.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["human", "rgb_array"]}
 
     def __init__(self, render_mode: str | None = None, **kwargs: Any) -> None:
-        if render_mode is not None:
-            raise ValueError(f"render_mode must be None (no rendering), got {render_mode!r}")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got "
+                             f"{render_mode!r}")
         self._setup(1, kwargs)
         self.action_space = self.single_action_space
         self.observation_space = self.single_observation_space
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": round(1.0 / self.config.control_dt)}
+        self._view = None
+        if render_mode is not None:
+            from suspension_env.envs.rendering import SideView
+
+            self._view = SideView(self.env_id, self.definition.travel_limit_m,
+                                  self.config.physics_dt, render_mode)
+        self._last_output: tuple[Array, Array, bool] | None = None  # force, setting, end-stop
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[Array, dict[str, Any]]:
@@ -134,6 +150,11 @@ class SuspensionEnv(_Common, gym.Env):
         limit = getattr(self.spec, "max_episode_steps", None)
         self.core.horizon = min(self.config.n_steps, limit or self.config.n_steps)
         obs = self.core.reset_rows(np.ones(1, dtype=bool), [self.np_random], [options or {}])
+        self._last_output = None
+        if self._view is not None:
+            self._view.reset()
+            if self.render_mode == "human":
+                self.render()
         return obs[0].astype(np.float32), self._reset_info(0)
 
     def _reset_info(self, row: int) -> dict[str, Any]:
@@ -153,7 +174,53 @@ class SuspensionEnv(_Common, gym.Env):
         out = row_infos(info, 1)[0]
         if truncated[0]:
             out["metrics"] = self.core.episode_metrics(0)
+        if self._view is not None:
+            self._view.record(out["acc_substeps"])
+            self._last_output = (info["force"][0], info["setting"][0], bool(out["endstop"]))
+            if self.render_mode == "human":
+                self.render()
         return obs[0].astype(np.float32), float(reward[0]), False, bool(truncated[0]), out
+
+    def render(self) -> Array | None:
+        """The side view now (``"rgb_array"``), or ``None`` after drawing it (``"human"``);
+        without a ``render_mode``, a warning and ``None``, as Gymnasium's envs do."""
+        if self._view is None:
+            gym.logger.warn("render() called without a render_mode: make the env with "
+                            "render_mode='rgb_array' or 'human'")
+            return None
+        if self.core.ep.scenarios[0] is None:
+            raise RuntimeError("call reset() before render()")
+        from suspension_env.envs.rendering import ROAD_WINDOW_S, Corner
+        from suspension_env.roads import kmh_to_mps, wheel_names
+
+        core, c, d = self.core, self.config, self.definition
+        t = int(core.ep.t[0])
+        sig = core._signals_at(core.x, core._road_at(core.ep.t))
+        mounts, actuated = d.mount_deflections(core.x, sig)
+        force, setting, endstop = self._last_output or (sig["device_force"][0],
+                                                        np.full(core.n_actuators, np.nan), False)
+        name, unit = self.core.device.setting_label
+        window = round(ROAD_WINDOW_S / c.control_dt)
+        steps = np.arange(max(t - window, 0), min(t + window, self.core.horizon) + 1)
+        distance = kmh_to_mps(core.ep.scenarios[0].speed_kmh) * c.control_dt * (steps - t)
+        corners, k = [], 0
+        for w, label in enumerate(wheel_names(d.n_tracks, d.wheelbase_m)):
+            text = "rubber mount"
+            if actuated[w]:
+                text = f"f {force[k]:+.0f} N" + ("" if np.isnan(setting[k])
+                                                 else f"\n{name} {setting[k]:.4g} {unit}")
+                k += 1
+            road = core.ep.road_disp_at_steps[0, :, w]
+            corners.append(Corner(label, distance, road[steps], float(road[t]),
+                                  float(road[t] + sig["tire_defl"][0, w]),
+                                  float(road[t] + sig["tire_defl"][0, w] + mounts[0, w]),
+                                  bool(actuated[w]), text.strip()))
+        return self._view.draw(corners, t * c.control_dt, endstop)
+
+    def close(self) -> None:
+        if self._view is not None:
+            self._view.close()
+        super().close()
 
     def reference_metrics(self) -> dict[str, float]:
         """Ride metrics of the env's reference hardware over the current episode's road.

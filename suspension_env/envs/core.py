@@ -338,6 +338,12 @@ class PlantDefinition(ABC):
     def tire_stiffness(self) -> Array:
         """Tyre stiffness per wheel (N/m): dynamic tyre load = stiffness × deflection."""
 
+    def mount_deflections(self, x: Array, sig: dict[str, Array]) -> tuple[Array, Array]:
+        """For the side view (:mod:`~suspension_env.envs.rendering`): the deflection (m) of
+        the mount above each wheel, (N, W), and which of them hold the controlled device, (W,);
+        by default the actuated strokes, one actuator per wheel."""
+        return sig["stroke"], np.ones(sig["stroke"].shape[1], dtype=bool)
+
     # ----------------------------------------------------------------- scenario and road
     def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> Scenario:
         """The episode's road and speed: the config's, or drawn, or overridden by ``options``."""

@@ -153,6 +153,10 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     def static_tire_loads(self) -> Array:
         return tractor.static_tire_loads(self.params)
 
+    def mount_deflections(self, x: Array, sig: dict[str, Array]) -> tuple[Array, Array]:
+        # The front rubber mount x1 and the controlled rear mount x2 (module doc of plants.tractor).
+        return np.stack([x[:, 0], sig["stroke"][:, 0]], axis=1), np.array([False, True])
+
     def tire_stiffness(self) -> Array:
         return np.array([self.params.k_tf, self.params.k_tr])
 

@@ -53,6 +53,7 @@ from suspension_env.roads.timing import (
     road_time_series,
     road_velocity,
     tracks_time_series,
+    wheel_names,
     wheelbase_delay_s,
 )
 
@@ -90,5 +91,6 @@ __all__ = [
     "spatial_psd",
     "temporal_psd",
     "tracks_time_series",
+    "wheel_names",
     "wheelbase_delay_s",
 ]

@@ -128,7 +128,8 @@ def _time_grid(speed_mps: float, duration_s: float, dt_s: float) -> tuple[int, n
     return n_steps, np.arange(n_steps + 1) * dt_s
 
 
-def _wheel_names(n_tracks: int, wheelbase_m: float | None) -> tuple[str, ...]:
+def wheel_names(n_tracks: int, wheelbase_m: float | None) -> tuple[str, ...]:
+    """Names of the road's wheel rows (see the module docstring for the order)."""
     if n_tracks == 1:
         return ("wheel",) if wheelbase_m is None else ("front", "rear")
     if wheelbase_m is None:
@@ -186,7 +187,7 @@ def tracks_time_series(
     disp = interpolate_profile(x0_m, dx_m, z, axles)
     disp = np.swapaxes(disp, 0, 1).reshape(-1, t.size)
     return RoadTimeSeries(t, disp, road_velocity(disp, dt_s),
-                          _wheel_names(n_tracks, wheelbase_m), float(speed_mps), float(dt_s))
+                          wheel_names(n_tracks, wheelbase_m), float(speed_mps), float(dt_s))
 
 
 def profile_time_series(
@@ -207,7 +208,7 @@ def profile_time_series(
     axles = np.asarray(profile(_wheel_positions(t, speed_mps, wheelbase_m)), dtype=float)
     disp = np.repeat(axles, n_tracks, axis=0)
     return RoadTimeSeries(t, disp, road_velocity(disp, dt_s),
-                          _wheel_names(n_tracks, wheelbase_m), float(speed_mps), float(dt_s))
+                          wheel_names(n_tracks, wheelbase_m), float(speed_mps), float(dt_s))
 
 
 def correlated_pair(
