@@ -16,3 +16,9 @@ def test_readme_python_examples_run():
         exec(compile(block, str(README), "exec"), namespace)
         if "ref" in namespace:  # the reference hardware ran the whole 10 s episode
             assert namespace["ref"]["steps"] == 1000
+        if "frame" in namespace:  # the README's picture is the frame the example draws today
+            import matplotlib.pyplot as plt
+            import numpy as np
+
+            shown = plt.imread(README.parent / "docs" / "side_view.png")[..., :3]
+            assert np.abs(namespace["frame"] / 255.0 - shown).mean() < 0.01
