@@ -22,13 +22,24 @@ def _reproduce(args: argparse.Namespace) -> None:
           + (f" and {args.json}" if args.json else ""))
 
 
-def _train(args: argparse.Namespace) -> None:
+def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from agents import training
 
+    try:  # usage errors before any training: the env, the overrides, a finished run
+        hp = training.load_hyperparams(args.algo, args.env_id)
+        overrides = training.parse_overrides(args.params or (), args.algo, hp)
+    except ValueError as error:
+        parser.error(str(error))
+    final = (args.out / args.algo / args.env_id.split("/")[1]
+             / training.run_name(args.seed, overrides))
+    if final.exists() and not args.force:
+        parser.error(f"{final} holds a finished run: pass --force to replace it")
     run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps, seed=args.seed,
                              n_envs=args.n_envs, out=args.out, progress_bar=not args.no_progress,
                              evaluations=args.evaluations, suite=args.selection_suite,
-                             torch_threads=args.torch_threads)
+                             torch_threads=args.torch_threads, params=args.params or (),
+                             tensorboard_log=args.tensorboard_log, verbose=args.verbose,
+                             force=args.force)
     print(f"wrote {run_dir}")
 
 
@@ -94,6 +105,16 @@ def main(argv: list[str] | None = None) -> None:
                     help="suite the policy is scored and selected on (smoke: quick checks)")
     tr.add_argument("--torch-threads", type=int, default=1,
                     help="PyTorch intra-op threads (default 1)")
+    tr.add_argument("--params", nargs="+", metavar="KEY:VALUE",
+                    help="override the YAML's hyperparameters, values in YAML "
+                    "(rl-zoo3's -params), e.g. learning_rate:0.001 'policy_kwargs:{net_arch: "
+                    "[32, 32]}'; the run folder's name then carries their digest")
+    tr.add_argument("--tensorboard-log", type=Path,
+                    help="SB3's TensorBoard log folder (needs the tensorboard package)")
+    tr.add_argument("--verbose", type=int, default=1, choices=(0, 1, 2),
+                    help="0 silent, 1 each validation score (default), 2 also SB3's logs")
+    tr.add_argument("--force", action="store_true",
+                    help="replace a finished run of the same name (default: refuse)")
     tr.set_defaults(func=_train)
     board = sub.add_parser("leaderboard", help="rank every applicable controller of every env "
                            "on a frozen suite (Markdown, JSON, CSV, PNG)")
@@ -129,6 +150,9 @@ def main(argv: list[str] | None = None) -> None:
             if unknown:
                 sub.choices[args.command].error(f"--shifts: unknown {unknown}; valid values: "
                                                 f"{', '.join(SHIFTS)}")
+    if args.func is _train:
+        _train(args, sub.choices["train"])
+        return
     args.func(args)
 
 

@@ -14,8 +14,14 @@ leaderboard like any baseline.
 
 from __future__ import annotations
 
+import hashlib
+import inspect
+import os
 import pickle
+import shlex
+import shutil
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +29,7 @@ import numpy as np
 import torch
 import yaml
 from stable_baselines3 import PPO, SAC
-from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 
 import suspension_env
@@ -71,10 +77,39 @@ def wrap_for_training(venv: VecEnv, hp: dict[str, Any]) -> VecEnv:
     return venv
 
 
+def parse_overrides(pairs: Sequence[str], algo: str, hp: dict[str, Any]) -> dict[str, Any]:
+    """rl-baselines3-zoo's ``-params`` as ``KEY:VALUE`` strings: each value read as YAML
+    (``0.001``, ``[64, 64]``, ``{net_arch: [32, 32]}``), each key a hyperparameter of the YAML
+    entry ``hp`` or an argument of the algorithm's constructor; else ``ValueError``."""
+    valid = set(hp) | set(_RUN_KEYS) | set(inspect.signature(_algorithm(algo)).parameters)
+    valid -= {"self", "env", "seed", "device", "verbose", "tensorboard_log"}
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition(":")
+        if not sep or not key:
+            raise ValueError(f"params must be KEY:VALUE pairs, got {pair!r}")
+        if key not in valid:
+            raise ValueError(f"params: unknown hyperparameter {key!r} for {algo}; valid: "
+                             f"{', '.join(sorted(valid))}")
+        out[key] = yaml.safe_load(value)
+    return out
+
+
+def run_name(seed: int, overrides: dict[str, Any]) -> str:
+    """A run folder's name: ``seed<S>``, and a digest of the overrides when there are some,
+    so two configurations of one seed never share a folder."""
+    if not overrides:
+        return f"seed{seed}"
+    text = yaml.safe_dump(overrides, sort_keys=True)
+    return f"seed{seed}-{hashlib.sha256(text.encode()).hexdigest()[:8]}"
+
+
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
-          evaluations: int = 10, suite: str = "validation", torch_threads: int = 1) -> Path:
-    """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/seed<seed>``.
+          evaluations: int = 10, suite: str = "validation", torch_threads: int = 1,
+          params: Sequence[str] = (), tensorboard_log: Path | None = None, verbose: int = 1,
+          callbacks: Sequence[BaseCallback] = (), force: bool = False) -> Path:
+    """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/<run_name>``.
 
     ``evaluations`` times during training the current policy runs the env's frozen ``suite``
     (validation seeds, never the test suite) through :func:`suspension_env.evaluation.evaluate`;
@@ -83,10 +118,21 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     lowest ISO 2631 a_w — as ``model.zip`` with its normalisation
     statistics, and the whole curve in ``evaluations.npz``.
 
-    ``torch_threads`` bounds PyTorch's intra-op threads (default 1: the 64-unit MLPs run no
-    faster on more, and seeds trained side by side then do not compete for the cores).
+    The run is written into a hidden ``.<name>.partial-<pid>`` folder beside its final place
+    and renamed when it ends, so a folder named ``<run_name>`` always holds one finished run;
+    a finished run is replaced only with ``force`` (else ``FileExistsError`` before training),
+    and a failed or interrupted one leaves nothing behind.
+
+    ``params`` overrides the YAML's hyperparameters (:func:`parse_overrides`; the run folder's
+    name then carries their digest, :func:`run_name`). ``tensorboard_log`` is SB3's TensorBoard
+    folder; ``verbose`` 0 is silent, 1 prints each validation score, 2 adds SB3's own logs;
+    ``callbacks`` are SB3 callbacks run beside the validation scoring. ``torch_threads`` bounds
+    PyTorch's intra-op threads (default 1: the 64-unit MLPs run no faster on more, and seeds
+    trained side by side then do not compete for the cores).
     """
     hp = load_hyperparams(algo, env_id)
+    overrides = parse_overrides(params, algo, hp)
+    hp = {**hp, **overrides}
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
     for name, value in (("timesteps", timesteps), ("n_envs", n_envs),
@@ -94,29 +140,57 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
         if value < 1:
             raise ValueError(f"{name} must be an integer >= 1, got {value}")
     check_choice("suite", suite, ("validation", "smoke"))
-    run_dir = Path(out) / algo / env_id.split("/")[1] / f"seed{seed}"
-    run_dir.mkdir(parents=True, exist_ok=True)
+    check_choice("verbose", verbose, (0, 1, 2))
+    final = Path(out) / algo / env_id.split("/")[1] / run_name(seed, overrides)
+    if final.exists() and not force:
+        raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
+                              "replace it")
+    run_dir = final.with_name(f".{final.name}.partial-{os.getpid()}")
+    shutil.rmtree(run_dir, ignore_errors=True)
+    run_dir.mkdir(parents=True)
+    try:
+        best = _train_into(run_dir, algo, env_id, hp, timesteps, seed, n_envs, progress_bar,
+                           evaluations, suite, torch_threads, tensorboard_log, verbose,
+                           callbacks)
+        command = ["suspension-bench", "train", algo, env_id, f"--timesteps {timesteps}",
+                   f"--seed {seed}", f"--n-envs {n_envs}", f"--evaluations {evaluations}",
+                   f"--selection-suite {suite}", f"--torch-threads {torch_threads}"]
+        if params:
+            command.append("--params " + " ".join(shlex.quote(p) for p in params))
+        config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
+                  "n_envs": n_envs, "hyperparams": hp, "overrides": overrides,
+                  "selection_suite": suite, "selected_at_timestep": best,
+                  "package_version": suspension_env.__version__, "command": " ".join(command),
+                  "python": sys.version.split()[0]}
+        write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
+        _plot_evaluations(run_dir)
+        if final.exists():  # force: the finished run it replaces goes only now
+            shutil.rmtree(final)
+        run_dir.rename(final)
+    except BaseException:
+        shutil.rmtree(run_dir, ignore_errors=True)
+        raise
+    return final
+
+
+def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], timesteps: int,
+                seed: int, n_envs: int, progress_bar: bool, evaluations: int, suite: str,
+                torch_threads: int, tensorboard_log: Path | None, verbose: int,
+                callbacks: Sequence[BaseCallback]) -> int:
+    """The training itself, writing into ``run_dir``; returns the kept policy's timestep."""
     torch.set_num_threads(torch_threads)
     venv = _vec_env(env_id, n_envs, seed, hp)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
-    model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=0, device="cpu", **kwargs)
-    callback = _SuiteEvaluation(env_id, suite, hp, run_dir,
-                                every=max(timesteps // (evaluations * n_envs), 1))
-    model.learn(total_timesteps=timesteps, callback=callback, progress_bar=progress_bar)
-    callback.evaluate_now()  # the final policy competes too
-    config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
-              "n_envs": n_envs, "hyperparams": hp, "selection_suite": suite,
-              "selected_at_timestep": callback.best_timestep,
-              "package_version": suspension_env.__version__,
-              "command": " ".join(["suspension-bench", "train", algo, env_id,
-                                   f"--timesteps {timesteps}", f"--seed {seed}",
-                                   f"--n-envs {n_envs}", f"--evaluations {evaluations}",
-                                   f"--selection-suite {suite}",
-                                   f"--torch-threads {torch_threads}"]),
-              "python": sys.version.split()[0]}
-    write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
-    _plot_evaluations(run_dir)
-    return run_dir
+    model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=max(verbose - 1, 0),
+                             device="cpu", tensorboard_log=tensorboard_log and str(
+                                 tensorboard_log), **kwargs)
+    scoring = _SuiteEvaluation(env_id, suite, hp, run_dir,
+                               every=max(timesteps // (evaluations * n_envs), 1),
+                               verbose=verbose)
+    model.learn(total_timesteps=timesteps, callback=CallbackList([scoring, *callbacks]),
+                progress_bar=progress_bar, tb_log_name=f"{algo}_{run_dir.parent.name}")
+    scoring.evaluate_now()  # the final policy competes too
+    return scoring.best_timestep
 
 
 class _SuiteEvaluation(BaseCallback):
@@ -124,8 +198,8 @@ class _SuiteEvaluation(BaseCallback):
     on disk (see :func:`train`)."""
 
     def __init__(self, env_id: str, suite: str, hp: dict[str, Any], run_dir: Path,
-                 every: int) -> None:
-        super().__init__()
+                 every: int, verbose: int = 0) -> None:
+        super().__init__(verbose)
         self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
         self.every = every
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
@@ -156,6 +230,12 @@ class _SuiteEvaluation(BaseCallback):
 
         write_file_atomic(self.run_dir / "evaluations.npz", save_curve, ".npz")
         key = (not is_admissible(score), score["a_w"])
+        if self.verbose:
+            print(f"{self.num_timesteps} steps: {self.suite} a_w {score['a_w']:.4f} m/s², "
+                  f"{score['endstop_contacts']:.0f} end-stop contacts (reference "
+                  f"{score['reference_endstop_contacts']:.0f})"
+                  + ("; kept" if self.best_key is None or key < self.best_key else ""),
+                  flush=True)
         if self.best_key is None or key < self.best_key:
             self.best_key, self.best_timestep = key, self.num_timesteps
             write_file_atomic(self.run_dir / "model.zip", self.model.save, ".zip")

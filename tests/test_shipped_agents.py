@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shlex
 from pathlib import Path
 
 import pytest
@@ -48,7 +49,7 @@ def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: 
     from agents import cli
 
     config = yaml.safe_load((run / "config.yml").read_text())
-    argv = [*config["command"].split()[1:], "--out", str(tmp_path), "--no-progress"]
+    argv = [*shlex.split(config["command"])[1:], "--out", str(tmp_path), "--no-progress"]
     cli.main(argv)
     again = tmp_path / config["algo"] / run.parts[-2] / run.parts[-1]
     kwargs = config["hyperparams"].get("env_kwargs") or {}

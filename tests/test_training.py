@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
 import yaml
 
@@ -103,3 +105,77 @@ def test_same_seed_and_settings_give_the_same_run(algo, tmp_path):
     assert np.array_equal(first.obs_rms.mean, second.obs_rms.mean)
     for key in curve_a.files:
         assert np.array_equal(curve_a[key], curve_b[key]), key
+
+
+SMOKE = ["--timesteps", "64", "--n-envs", "1", "--no-progress", "--evaluations", "1",
+         "--selection-suite", "smoke", "--verbose", "0"]
+
+
+def test_overrides_reach_the_model_and_name_their_own_run_folder(tmp_path):
+    cli.main(["train", "ppo", "suspension/QuarterCar-v0", "--out", str(tmp_path), *SMOKE,
+              "--params", "learning_rate:0.001", "policy_kwargs:{net_arch: [16]}"])
+    [run] = (tmp_path / "ppo" / "QuarterCar-v0").iterdir()
+    overrides = {"learning_rate": 0.001, "policy_kwargs": {"net_arch": [16]}}
+    assert run.name == training.run_name(0, overrides) and run.name.startswith("seed0-")
+    config = yaml.safe_load((run / "config.yml").read_text())
+    assert config["overrides"] == overrides and config["hyperparams"]["learning_rate"] == 0.001
+    model = training.TrainedAgent.load(run).model
+    assert model.learning_rate == 0.001
+    assert [layer.out_features for layer in model.policy.mlp_extractor.policy_net
+            if hasattr(layer, "out_features")] == [16]
+    assert "--params learning_rate:0.001 'policy_kwargs:{net_arch: [16]}'" in config["command"]
+
+
+def test_unknown_overrides_and_finished_runs_are_usage_errors(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["train", "sac", "suspension/QuarterCar-v0", "--out", str(tmp_path), *SMOKE,
+                  "--params", "learning_rat:0.1"])
+    assert "unknown hyperparameter 'learning_rat' for sac" in capsys.readouterr().err
+    assert not tmp_path.exists() or not any(tmp_path.iterdir())
+    argv = ["train", "ppo", "suspension/QuarterCar-v0", "--out", str(tmp_path), *SMOKE]
+    cli.main(argv)
+    run = tmp_path / "ppo" / "QuarterCar-v0" / "seed0"
+    first = (run / "config.yml").stat().st_mtime_ns
+    with pytest.raises(SystemExit):
+        cli.main(argv)
+    assert "holds a finished run: pass --force" in capsys.readouterr().err
+    with pytest.raises(FileExistsError):
+        training.train("ppo", "suspension/QuarterCar-v0", out=tmp_path, timesteps=64,
+                       n_envs=1, progress_bar=False, evaluations=1, suite="smoke")
+    cli.main([*argv, "--force"])
+    assert (run / "config.yml").stat().st_mtime_ns != first
+    assert sorted(p.name for p in run.parent.iterdir()) == ["seed0"]  # no partial left
+
+
+def test_a_run_is_written_aside_and_appears_whole_with_user_callbacks_and_tensorboard(tmp_path):
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    final = tmp_path / "ppo" / "QuarterCar-v0" / "seed2"
+
+    seen = []
+
+    class Watch(BaseCallback):
+        def _on_step(self) -> bool:
+            seen.append((final.exists(), [p.name for p in final.parent.iterdir()]))
+            return True
+
+    training.train("ppo", "suspension/QuarterCar-v0", out=tmp_path, seed=2, timesteps=64,
+                   n_envs=1, progress_bar=False, evaluations=1, suite="smoke", verbose=0,
+                   callbacks=[Watch()], tensorboard_log=tmp_path / "tb")
+    assert seen and not any(done for done, _ in seen)
+    assert all(names == [f".seed2.partial-{os.getpid()}"] for _, names in seen)
+    assert (final / "config.yml").exists() and (final / "model.zip").exists()
+    assert list((tmp_path / "tb").rglob("events.out.tfevents.*"))
+
+
+def test_a_failed_run_leaves_nothing(tmp_path):
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class Fail(BaseCallback):
+        def _on_step(self) -> bool:
+            raise RuntimeError("interrupted")
+
+    with pytest.raises(RuntimeError, match="interrupted"):
+        training.train("ppo", "suspension/QuarterCar-v0", out=tmp_path, timesteps=64, n_envs=1,
+                       progress_bar=False, evaluations=1, suite="smoke", callbacks=[Fail()])
+    assert not list((tmp_path / "ppo" / "QuarterCar-v0").iterdir())
