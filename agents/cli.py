@@ -11,9 +11,13 @@ import argparse
 from pathlib import Path
 
 
-def _reproduce(args: argparse.Namespace) -> None:
+def _reproduce(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from baselines import reproduce
 
+    unknown = [s for s in args.sections or () if s not in reproduce.SECTIONS]
+    if unknown:
+        parser.error(f"--sections: unknown {unknown}; valid values: "
+                     f"{', '.join(reproduce.SECTIONS)}")
     budget = reproduce.QUICK if args.quick else reproduce.FULL
     rows = reproduce.reproduce(args.sections, budget)
     reproduce.write_report(rows, args.out, args.json)
@@ -78,7 +82,13 @@ def _generalisation(args: argparse.Namespace) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(prog="suspension-bench", description=__doc__.splitlines()[0])
+    import suspension_env
+
+    parser = argparse.ArgumentParser(prog="suspension-bench",
+                                     description="The suspension-env benchmark: reproduce the "
+                                     "papers, train agents, rank controllers.")
+    parser.add_argument("--version", action="version",
+                        version=f"%(prog)s {suspension_env.__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     rep = sub.add_parser("reproduce", help="rebuild the seed papers' tables next to the "
                          "published values (Markdown, JSON, PNG)")
@@ -150,8 +160,8 @@ def main(argv: list[str] | None = None) -> None:
             if unknown:
                 sub.choices[args.command].error(f"--shifts: unknown {unknown}; valid values: "
                                                 f"{', '.join(SHIFTS)}")
-    if args.func is _train:
-        _train(args, sub.choices["train"])
+    if args.func in (_train, _reproduce):
+        args.func(args, sub.choices[args.command])
         return
     args.func(args)
 

@@ -22,6 +22,8 @@ import datetime
 import importlib
 import io
 import json
+import os
+import sys
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -126,10 +128,13 @@ def agent_entries(env_id: str) -> list[Entry]:
 
 def user_entry(spec: str) -> Entry:
     """``module:attribute`` — a policy object with SB3's ``predict``, or a callable building one
-    from the env (``attribute(env) -> policy``); it runs on the env's default arguments."""
+    from the env (``attribute(env) -> policy``); it runs on the env's default arguments. The
+    module is imported from the current folder too, as ``python -m`` would."""
     module_name, _, attribute = spec.partition(":")
     if not module_name or not attribute:
         raise ValueError(f"--controller must be module:attribute, got {spec!r}")
+    if os.getcwd() not in sys.path:  # the user's own folder, as ``python -m`` would
+        sys.path.insert(0, os.getcwd())
     obj = getattr(importlib.import_module(module_name), attribute)
     if hasattr(obj, "predict"):
         return Entry(spec, {}, lambda env: obj, "user")

@@ -9,10 +9,12 @@ single realisations of unknown seed and length, so expect agreement in magnitude
 from __future__ import annotations
 
 import argparse
+import math
 
 import numpy as np
 import scipy.signal
 
+import suspension_env
 from suspension_env import metrics
 from suspension_env.plants import tractor
 from suspension_env.plants.discretize import zoh
@@ -40,12 +42,29 @@ def simulate_rubber_mount(
             "a_w": metrics.weighted_rms(acc, fs, "Wk"), "vdv": metrics.vdv(acc, fs, "Wk")}
 
 
+def _positive(text: str) -> float:
+    """An argparse type: a finite number > 0, else a usage error."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number > 0, got {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a number > 0, got {text!r}")
+    return value
+
+
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--road-class", default="B", choices=sorted(ROAD_CLASSES))
-    parser.add_argument("--speed-kmh", type=float, default=5.0)
-    parser.add_argument("--duration-s", type=float, default=120.0)
-    parser.add_argument("--seed", type=int, default=0)
+    parser = argparse.ArgumentParser(prog="suspension-demo",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version",
+                        version=f"%(prog)s {suspension_env.__version__}")
+    parser.add_argument("--road-class", default="B", choices=sorted(ROAD_CLASSES),
+                        help="ISO 8608 class (default: B)")
+    parser.add_argument("--speed-kmh", type=_positive, default=5.0,
+                        help="tractor speed, km/h > 0 (default: 5)")
+    parser.add_argument("--duration-s", type=_positive, default=120.0,
+                        help="simulated time, s > 0 (default: 120)")
+    parser.add_argument("--seed", type=int, default=0, help="road seed (default: 0)")
     args = parser.parse_args(argv)
 
     result = simulate_rubber_mount(args.road_class, args.speed_kmh, args.duration_s, args.seed)

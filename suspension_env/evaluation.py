@@ -122,11 +122,12 @@ class EvaluationResult:
 
     @property
     def aggregate(self) -> dict[str, float]:
-        """Mean of every metric over the scenarios (counts summed)."""
+        """Mean of every metric over the scenarios (counts summed, as integers)."""
         out = {}
         for key in METRIC_UNITS:
             values = np.array([m[key] for m in self.per_scenario], dtype=float)
-            out[key] = float(values.sum() if METRIC_UNITS[key] == "count" else values.mean())
+            out[key] = (int(values.sum()) if METRIC_UNITS[key] == "count"
+                        else float(values.mean()))
         return out
 
 
@@ -180,12 +181,14 @@ def evaluate(
         info, _ = _rollout(env_id, scenarios, kwargs,
                            make_policy or (lambda env: policy), deterministic)
         for i, s in enumerate(scenarios):
-            m = {k: float(info["metrics"][k][i]) for k in info["metrics"]}
+            m = {k: (int(v[i]) if METRIC_UNITS.get(k) == "count" else float(v[i]))
+                 for k, v in info["metrics"].items()}
             ref = _reference(env_id, s, kwargs)
             m["reduction_rms_acc"] = float(metrics.reduction_ratio(ref["rms_acc"], m["rms_acc"]))
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
-            m.update({key: float(ref[key.removeprefix("reference_")])
-                      for key in METRIC_UNITS if key.startswith("reference_")})
+            m.update({key: (int if METRIC_UNITS[key] == "count" else float)(
+                ref[key.removeprefix("reference_")])
+                for key in METRIC_UNITS if key.startswith("reference_")})
             metrics_of[s] = m
     result.per_scenario = [metrics_of[s] for s in chosen.scenarios]
     return result
