@@ -100,7 +100,7 @@ def agent_entries(env_id: str) -> list[Entry]:
     shipped_run`), with the env arguments it was trained with and all its seeds' runs."""
     env_dir = env_id.split("/")[1]
     by_algo: dict[str, list[Path]] = {}
-    for model in sorted(TRAINED_DIR.glob(f"*/{env_dir}/**/model.zip")):
+    for model in sorted(TRAINED_DIR.glob(f"*/{env_dir}/*/model.zip")):  # run folders only
         by_algo.setdefault(model.parent.relative_to(TRAINED_DIR).parts[0], []).append(
             model.parent)
     entries = []

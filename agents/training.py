@@ -5,8 +5,8 @@ NumPy vector env as an SB3 ``VecEnv``: the episodes of ``make_vec_env`` for the 
 batched step) + ``VecFrameStack`` for an observation history, + ``VecNormalize`` where the YAML
 says; it scores the policy during training on the env's frozen validation suite (the
 benchmark's own metrics, by an SB3 callback) and keeps the best, and writes a run folder:
-``model.zip``, ``vecnormalize.pkl``, ``config.yml`` (every setting, the package version, the
-seed), ``evaluations.npz`` and ``evaluations.png``.
+``model.zip``, ``normalization.npz`` (the observation statistics, as data), ``config.yml``
+(every setting, the package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
 :meth:`TrainedAgent.load` loads such a folder as a policy with SB3's ``predict`` on the env's own
 (unstacked, unnormalised) observations, single or batched, so it enters the evaluation and the
 leaderboard like any baseline.
@@ -17,11 +17,11 @@ from __future__ import annotations
 import hashlib
 import inspect
 import os
-import pickle
 import shlex
 import shutil
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -216,7 +216,8 @@ class _SuiteEvaluation(BaseCallback):
         venv = self.model.get_env()
         norm = venv if isinstance(venv, VecNormalize) else None
         # Scored synchronously: the statistics cannot move while the suite runs.
-        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)), norm)
+        normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
+        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)), normalization)
         score = evaluate(agent, self.env_id, self.suite,
                          env_kwargs=self.hp.get("env_kwargs")).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
@@ -239,8 +240,9 @@ class _SuiteEvaluation(BaseCallback):
         if self.best_key is None or key < self.best_key:
             self.best_key, self.best_timestep = key, self.num_timesteps
             write_file_atomic(self.run_dir / "model.zip", self.model.save, ".zip")
-            if norm is not None:
-                write_file_atomic(self.run_dir / "vecnormalize.pkl", norm.save, ".pkl")
+            if normalization is not None:
+                write_file_atomic(self.run_dir / "normalization.npz", normalization.save,
+                                  ".npz")
 
 
 def _plot_evaluations(run_dir: Path) -> None:
@@ -262,34 +264,68 @@ def _plot_evaluations(run_dir: Path) -> None:
     save_figure_atomic(fig, run_dir / "evaluations.png")
 
 
+@dataclass(frozen=True)
+class ObservationNormalization:
+    """``VecNormalize``'s frozen observation statistics, kept as data (``normalization.npz``)
+    rather than a pickle, so loading them runs no code."""
+
+    mean: np.ndarray
+    var: np.ndarray
+    clip_obs: float
+    epsilon: float
+
+    @classmethod
+    def from_vecnormalize(cls, norm: VecNormalize) -> ObservationNormalization:
+        return cls(np.array(norm.obs_rms.mean), np.array(norm.obs_rms.var),
+                   float(norm.clip_obs), float(norm.epsilon))
+
+    def save(self, path: Path | str) -> None:
+        with open(path, "wb") as f:
+            np.savez(f, mean=self.mean, var=self.var, clip_obs=self.clip_obs,
+                     epsilon=self.epsilon)
+
+    @classmethod
+    def load(cls, path: Path) -> ObservationNormalization:
+        with np.load(path, allow_pickle=False) as data:
+            return cls(data["mean"], data["var"], float(data["clip_obs"]),
+                       float(data["epsilon"]))
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        """``x`` normalised as ``VecNormalize.normalize_obs`` does, in float32."""
+        return np.clip((x - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs,
+                       self.clip_obs).astype(np.float32)
+
+
 class TrainedAgent:
     """A trained run as a policy on the env's raw observations (SB3 ``predict`` signature).
 
     Re-applies what training wrapped around the env: the ``frame_stack`` history (per row,
     cleared where ``episode_start`` is true, as ``VecFrameStack`` does) and the frozen
     ``VecNormalize`` observation statistics.
+
+    Security: an SB3 ``model.zip`` holds pickled Python objects, and loading it can run
+    arbitrary code. Load only run folders you trust (the project's own under
+    ``agents/trained/``, or your own).
     """
 
-    def __init__(self, model: Any, n_stack: int = 1, normalizer: VecNormalize | None = None,
+    def __init__(self, model: Any, n_stack: int = 1,
+                 normalization: ObservationNormalization | None = None,
                  config: dict[str, Any] | None = None) -> None:
         self.model, self.n_stack, self.config = model, n_stack, config or {}
-        self.obs_rms = None if normalizer is None else normalizer.obs_rms
-        self.clip_obs = 0.0 if normalizer is None else normalizer.clip_obs
-        self.epsilon = 0.0 if normalizer is None else normalizer.epsilon
+        self.normalization = normalization
         self._stack: np.ndarray | None = None
 
     @classmethod
     def load(cls, run_dir: Path) -> TrainedAgent:
-        """The policy of a run folder written by :func:`train`."""
+        """The policy of a run folder written by :func:`train` (see the class's security
+        note)."""
         run_dir = Path(run_dir)
         config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
         hp = config["hyperparams"]
         model = _algorithm(config["algo"]).load(run_dir / "model.zip", device="cpu")
-        normalizer = None
-        if hp.get("normalize"):
-            with open(run_dir / "vecnormalize.pkl", "rb") as f:
-                normalizer = pickle.load(f)
-        return cls(model, int(hp.get("frame_stack", 1)), normalizer, config)
+        normalization = (ObservationNormalization.load(run_dir / "normalization.npz")
+                         if hp.get("normalize") else None)
+        return cls(model, int(hp.get("frame_stack", 1)), normalization, config)
 
     def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:
@@ -304,9 +340,6 @@ class TrainedAgent:
             self._stack[starts] = 0.0
         self._stack = np.roll(self._stack, -d, axis=1)
         self._stack[:, -d:] = batch
-        x = self._stack
-        if self.obs_rms is not None:
-            x = np.clip((x - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon),
-                        -self.clip_obs, self.clip_obs).astype(np.float32)
+        x = self._stack if self.normalization is None else self.normalization(self._stack)
         action, _ = self.model.predict(x, deterministic=deterministic)
         return (action[0] if single else action), state

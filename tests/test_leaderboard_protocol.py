@@ -25,7 +25,9 @@ def row(controller: str, a_w: float, contacts: float, ref_contacts: float = 5.0,
            "reference_a_w": 1.0, "reference_rms_stroke": 0.008,
            "reference_rms_dynamic_tire_load_ratio": 0.2}
     out.update(a_w=a_w, endstop_contacts=contacts, reference_endstop_contacts=ref_contacts,
-               **metrics)
+               seeds=1, seed_runs=[], iqm_a_w_ratio=a_w, iqm_a_w_ratio_low=a_w,
+               iqm_a_w_ratio_high=a_w, seed_a_w=[a_w], seed_endstop_contacts=[contacts],
+               seed_admissible=int(contacts <= ref_contacts), **metrics)
     return out
 
 

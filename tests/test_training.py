@@ -17,7 +17,7 @@ def test_smoke_training_writes_a_loadable_run_folder(algo, tmp_path):
               "--seed", "3", "--out", str(tmp_path), "--no-progress", "--evaluations", "2",
               "--selection-suite", "smoke"])
     run = tmp_path / algo / "QuarterCar-v0" / "seed3"
-    for name in ("model.zip", "vecnormalize.pkl", "config.yml", "evaluations.npz",
+    for name in ("model.zip", "normalization.npz", "config.yml", "evaluations.npz",
                  "evaluations.png"):
         assert (run / name).exists(), name
     config = yaml.safe_load((run / "config.yml").read_text())
@@ -69,8 +69,11 @@ def test_trained_agent_sees_what_sb3s_wrappers_showed_the_model(tmp_path):
     agent = training.TrainedAgent.load(run)
     venv = make_vec_env("suspension/QuarterCarSemiActive-v0", n_envs=1, seed=123,
                         env_kwargs={"render_mode": None, "duration_s": 0.3})
-    venv = VecNormalize.load(str(run / "vecnormalize.pkl"), VecFrameStack(venv, n_stack=4))
-    venv.training, venv.norm_reward = False, False
+    # SB3's own wrappers, frozen at the run's statistics.
+    venv = VecNormalize(VecFrameStack(venv, n_stack=4), training=False, norm_reward=False)
+    stats = np.load(run / "normalization.npz")
+    venv.obs_rms.mean, venv.obs_rms.var = stats["mean"], stats["var"]
+    venv.clip_obs, venv.epsilon = float(stats["clip_obs"]), float(stats["epsilon"])
     raw = gym.make("suspension/QuarterCarSemiActive-v0", duration_s=0.3)
     obs_sb3 = venv.reset()
     obs_raw, _ = raw.reset(seed=123)
@@ -102,7 +105,7 @@ def test_same_seed_and_settings_give_the_same_run(algo, tmp_path):
     for (name, p), (_, q) in zip(first.model.policy.state_dict().items(),
                                  second.model.policy.state_dict().items(), strict=True):
         assert np.array_equal(p.numpy(), q.numpy()), name
-    assert np.array_equal(first.obs_rms.mean, second.obs_rms.mean)
+    assert np.array_equal(first.normalization.mean, second.normalization.mean)
     for key in curve_a.files:
         assert np.array_equal(curve_a[key], curve_b[key]), key
 
