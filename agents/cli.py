@@ -19,11 +19,10 @@ def _reproduce(args: argparse.Namespace, parser: argparse.ArgumentParser) -> Non
         parser.error(f"--sections: unknown {unknown}; valid values: "
                      f"{', '.join(reproduce.SECTIONS)}")
     budget = reproduce.QUICK if args.quick else reproduce.FULL
-    rows = reproduce.reproduce(args.sections, budget)
-    reproduce.write_report(rows, args.out, args.json)
+    rows = reproduce.reproduce(args.sections, budget, progress=True)
+    written = reproduce.write_report(rows, args.out, args.json)
     print(reproduce.markdown(rows))
-    print(f"wrote {args.out / 'reproduction.md'} and {args.out / 'reproduction.json'}"
-          + (f" and {args.json}" if args.json else ""))
+    print("wrote:\n" + "\n".join(f"  {p}" for p in written))
 
 
 def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:

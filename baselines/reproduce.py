@@ -431,13 +431,22 @@ def markdown(rows: Sequence[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def reproduce(sections: Sequence[str] | None = None, budget: Budget = FULL) -> list[Row]:
-    """Run the named sections (all by default) and return their rows."""
+def reproduce(sections: Sequence[str] | None = None, budget: Budget = FULL,
+              progress: bool = False) -> list[Row]:
+    """Run the named sections (all by default) and return their rows; ``progress`` shows a
+    bar over the sections."""
+    from tqdm import tqdm
+
     names = list(SECTIONS) if sections is None else list(sections)
     unknown = sorted(set(names) - set(SECTIONS))
     if unknown:
         raise ValueError(f"unknown sections {unknown}; available: {list(SECTIONS)}")
-    return [row for name in names for row in SECTIONS[name](budget)]
+    rows = []
+    bar = tqdm(names, desc="reproduce", unit="section", disable=not progress)
+    for name in bar:
+        bar.set_postfix_str(name)
+        rows += SECTIONS[name](budget)
+    return rows
 
 
 def _figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
@@ -483,16 +492,19 @@ def _figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
     return written
 
 
-def write_report(rows: Sequence[Row], out_dir: Path, json_path: Path | None = None) -> None:
+def write_report(rows: Sequence[Row], out_dir: Path, json_path: Path | None = None
+                 ) -> list[Path]:
     """``reproduction.md``, ``reproduction.json`` and PNG figures in ``out_dir`` (the JSON also
-    at ``json_path``); every file is written atomically."""
+    at ``json_path``); every file is written atomically. Returns the files written."""
     payload = {r.key: {"published": r.published, "ours": r.ours} for r in rows}
     text = json.dumps(payload, indent=1, allow_nan=False)
-    write_text_atomic(out_dir / "reproduction.json", text)
+    written = [write_text_atomic(out_dir / "reproduction.json", text)]
     if json_path is not None:
-        write_text_atomic(json_path, text)
+        written.append(write_text_atomic(json_path, text))
     figures = _figures(rows, out_dir)
     links = "".join(f"![{p.stem}]({p.name})\n" for p in figures)
     notes = "".join(f"- {n}\n" for n in NOTES)
-    write_text_atomic(out_dir / "reproduction.md", "# Reproduction of the seed papers\n\n"
-                      + notes + "\n" + markdown(rows) + "\n" + links)
+    written.append(write_text_atomic(out_dir / "reproduction.md",
+                                     "# Reproduction of the seed papers\n\n" + notes + "\n"
+                                     + markdown(rows) + "\n" + links))
+    return [*written, *figures]

@@ -3,6 +3,8 @@ seed 002's random-road rows meet the issue's acceptance targets on the frozen te
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import math
 
@@ -39,7 +41,12 @@ EXPECTED = [
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduction")
-    cli.main(["reproduce", "--quick", "--out", str(out), "--json", str(out / "flat.json")])
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        cli.main(["reproduce", "--quick", "--out", str(out), "--json", str(out / "flat.json")])
+    # The closing message lists every file the command wrote.
+    listed = {line.strip() for line in printed.getvalue().split("wrote:")[1].splitlines()}
+    assert {str(p) for p in out.iterdir()} == listed - {""}
     return out, json.loads((out / "flat.json").read_text())
 
 
