@@ -34,7 +34,11 @@ import numpy as np
 import baselines
 import suspension_env
 from suspension_env import evaluation
-from suspension_env.results_io import save_figure_atomic, write_text_atomic
+from suspension_env.results_io import (
+    save_figure_atomic,
+    write_folder_atomic,
+    write_text_atomic,
+)
 
 COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "mtvv", "crest_factor", "reduction_rms_acc",
            "reduction_a_w", "rms_stroke", "max_stroke", "endstop_contacts",
@@ -289,14 +293,11 @@ def seeds_markdown(env_rows: Sequence[Mapping[str, Any]]) -> str:
     return "\n".join(lines) + ("\n" if lines else "")
 
 
-def write(rows: Sequence[dict[str, Any]], out_dir: Path, json_path: Path | None = None
-          ) -> list[Path]:
+def write(rows: Sequence[dict[str, Any]], out_dir: Path) -> list[Path]:
     """``leaderboard.md``, ``.json``, ``.csv`` and, per env, the a_w bar chart and the trade-off
     figure in ``out_dir`` (ranked rows, :func:`rank_rows`); returns the files written."""
     text = json.dumps(list(rows), indent=1, allow_nan=False)
     written = [write_text_atomic(out_dir / "leaderboard.json", text)]
-    if json_path is not None:
-        written.append(write_text_atomic(json_path, text))
     buffer = io.StringIO()
     fields = ["env_id", "rank", "controller", "kind", "suite", "scenarios", "admissible",
               *COLUMNS, *REFERENCE_COLUMNS, *SPREAD_COLUMNS]
@@ -486,11 +487,16 @@ def trace_figures(rows: Sequence[dict[str, Any]], names: Sequence[str] | None,
 
 def main(env_ids: Sequence[str] | None, suite: str, names: Sequence[str] | None,
          user_specs: Sequence[str], out_dir: Path, json_path: Path | None) -> None:
-    """The ``suspension-bench leaderboard`` command."""
+    """The ``suspension-bench leaderboard`` command: ``out_dir`` is replaced as one set of
+    files (:func:`~suspension_env.results_io.write_folder_atomic`)."""
     ids = list(env_ids or suspension_env.ENV_IDS)
     extra = [user_entry(s) for s in user_specs]
     rows = run(ids, suite, names, extra)
-    written = write(rows, out_dir, json_path) + trace_figures(rows, names, extra, out_dir)
+    written = write_folder_atomic(out_dir, lambda folder: write(rows, folder) + trace_figures(
+        rows, names, extra, folder))
+    if json_path is not None:
+        written.append(write_text_atomic(json_path, json.dumps(rows, indent=1,
+                                                               allow_nan=False)))
     print(markdown(rows))
     print("wrote (tables, a_w charts, trade-off figures, acceleration time histories and PSDs):")
     print("\n".join(f"  {p}" for p in written))

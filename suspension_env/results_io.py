@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
@@ -50,3 +51,26 @@ def save_figure_atomic(fig: Any, path: Path, dpi: int = 120) -> Path:
                                  ".png")
     finally:
         plt.close(fig)
+
+
+def write_folder_atomic(folder: Path, fill: Callable[[Path], list[Path]]) -> list[Path]:
+    """Replace ``folder`` as one set: ``fill(tmp)`` writes every file into a fresh hidden
+    folder beside it (and returns them), which then takes ``folder``'s place; files of an
+    earlier run that this one did not write are gone with the old folder. Returns the files
+    at their final paths. A failure leaves ``folder`` as it was."""
+    folder = Path(folder)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    tmp = folder.with_name(f".{folder.name}.partial-{os.getpid()}")
+    old = folder.with_name(f".{folder.name}.old-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    try:
+        written = fill(tmp)
+        if folder.exists():
+            os.rename(folder, old)
+        os.rename(tmp, folder)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    shutil.rmtree(old, ignore_errors=True)
+    return [folder / Path(p).relative_to(tmp) for p in written]

@@ -85,3 +85,17 @@ def test_unknown_shifts_are_a_usage_error(capsys):
     with pytest.raises(SystemExit):
         cli.main(["generalisation", "--shifts", "rain"])
     assert "--shifts: unknown ['rain']; valid values: nominal" in capsys.readouterr().err
+
+
+def test_the_output_folder_is_replaced_as_one_set(tmp_path):
+    out = tmp_path / "board"
+    out.mkdir()
+    (out / "FullCar_v0_a_w.png").write_bytes(b"stale, from an earlier run")
+    cli.main(["leaderboard", "--env", "suspension/QuarterCar-v0", "--suite", "smoke",
+              "--controllers", "passive", "--out", str(out), "--json",
+              str(tmp_path / "rows.json")])
+    names = {p.name for p in out.iterdir()}
+    assert "FullCar_v0_a_w.png" not in names and "leaderboard.md" in names
+    assert {p.name for p in tmp_path.iterdir()} == {"board", "rows.json"}  # no partial left
+    assert json.loads((tmp_path / "rows.json").read_text()) == json.loads(
+        (out / "leaderboard.json").read_text())
