@@ -280,12 +280,16 @@ def _iqm(row: Mapping[str, Any]) -> str:
             f"{row['iqm_a_w_ratio_high']:.3f}] ({row['seeds']} seeds)")
 
 
+def _count(n: float, noun: str) -> str:
+    return f"{n:.0f} {noun}" + ("" if n == 1 else "s")
+
+
 def seeds_markdown(env_rows: Sequence[Mapping[str, Any]]) -> str:
     """Each multi-seed agent's seeds on the suite: a_w and end-stop contacts per run."""
     lines = []
     for r in env_rows:
         if r["seeds"] > 1:
-            runs = ", ".join(f"{name} {a_w:.3f} ({n:.0f} contacts)" for name, a_w, n in zip(
+            runs = ", ".join(f"{name} {a_w:.3f} ({_count(n, 'contact')})" for name, a_w, n in zip(
                 r["seed_runs"], r["seed_a_w"], r["seed_endstop_contacts"], strict=True))
             lines.append(f"- {r['controller']}: {runs}; {r['seed_admissible']} of "
                          f"{r['seeds']} seeds admissible (the first listed ships: best on "

@@ -261,7 +261,7 @@ def _plot_evaluations(run_dir: Path) -> None:
            title=f"{run_dir.parent.parent.name.upper()} on {run_dir.parent.name} "
                  "(labels: end-stop contacts)")
     fig.tight_layout()
-    save_figure_atomic(fig, run_dir / "evaluations.png")
+    save_figure_atomic(fig, run_dir / "evaluations.png", dpi=80)  # small: 36 runs ship
 
 
 @dataclass(frozen=True)

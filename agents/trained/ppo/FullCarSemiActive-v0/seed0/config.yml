@@ -1,10 +1,10 @@
 algo: ppo
 env_id: suspension/FullCarSemiActive-v0
 seed: 0
-timesteps: 300000
+timesteps: 600000
 n_envs: 8
 hyperparams:
-  n_timesteps: 300000
+  n_timesteps: 600000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -21,10 +21,12 @@ hyperparams:
     net_arch:
     - 64
     - 64
+    log_std_init: -1.0
   env_kwargs: {}
 selection_suite: validation
-selected_at_timestep: 30000
+selected_at_timestep: 60000
 package_version: 0.1.0
-command: suspension-bench train ppo suspension/FullCarSemiActive-v0 --timesteps 300000
-  --seed 0 --n-envs 8 --evaluations 10 --selection-suite validation
+command: suspension-bench train ppo suspension/FullCarSemiActive-v0 --timesteps 600000
+  --seed 0 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads
+  1
 python: 3.11.7

@@ -1,22 +1,22 @@
 algo: sac
 env_id: suspension/QuarterCar-v0
 seed: 0
-timesteps: 50000
-n_envs: 1
+timesteps: 150000
+n_envs: 8
 hyperparams:
-  n_timesteps: 50000
+  n_timesteps: 150000
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   normalize: true
   frame_stack: 4
   learning_starts: 1000
-  buffer_size: 100000
+  buffer_size: 150000
   batch_size: 256
   gamma: 0.98
   tau: 0.005
   learning_rate: 0.0003
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   policy_kwargs:
     net_arch:
     - 64
@@ -24,8 +24,8 @@ hyperparams:
     use_sde: false
   env_kwargs: {}
 selection_suite: validation
-selected_at_timestep: 45000
+selected_at_timestep: 120000
 package_version: 0.1.0
-command: suspension-bench train sac suspension/QuarterCar-v0 --timesteps 50000 --seed
-  0 --n-envs 1 --evaluations 10 --selection-suite validation
+command: suspension-bench train sac suspension/QuarterCar-v0 --timesteps 150000 --seed
+  0 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads 1
 python: 3.11.7
