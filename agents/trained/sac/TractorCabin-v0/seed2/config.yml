@@ -1,0 +1,32 @@
+algo: sac
+env_id: suspension/TractorCabin-v0
+seed: 2
+timesteps: 150000
+n_envs: 8
+hyperparams:
+  n_timesteps: 150000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  frame_stack: 4
+  learning_starts: 1000
+  buffer_size: 150000
+  batch_size: 256
+  gamma: 0.98
+  tau: 0.005
+  learning_rate: 0.0003
+  train_freq: 1
+  gradient_steps: 2
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+    use_sde: false
+  env_kwargs: {}
+selection_suite: validation
+selected_at_timestep: 15000
+package_version: 0.1.0
+command: suspension-bench train sac suspension/TractorCabin-v0 --timesteps 150000
+  --seed 2 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads
+  1
+python: 3.11.7
