@@ -190,32 +190,11 @@ class SuspensionEnv(_Common, gym.Env):
             return None
         if self.core.ep.scenarios[0] is None:
             raise RuntimeError("call reset() before render()")
-        from suspension_env.envs.rendering import ROAD_WINDOW_S, Corner
-        from suspension_env.roads import kmh_to_mps, wheel_names
+        from suspension_env.envs.rendering import corners_now
 
-        core, c, d = self.core, self.config, self.definition
-        t = int(core.ep.t[0])
-        sig = core._signals_at(core.x, core._road_at(core.ep.t))
-        mounts, actuated = d.mount_deflections(core.x, sig)
-        force, setting, endstop = self._last_output or (sig["device_force"][0],
-                                                        np.full(core.n_actuators, np.nan), False)
-        name, unit = self.core.device.setting_label
-        window = round(ROAD_WINDOW_S / c.control_dt)
-        steps = np.arange(max(t - window, 0), min(t + window, self.core.horizon) + 1)
-        distance = kmh_to_mps(core.ep.scenarios[0].speed_kmh) * c.control_dt * (steps - t)
-        corners, k = [], 0
-        for w, label in enumerate(wheel_names(d.n_tracks, d.wheelbase_m)):
-            text = "rubber mount"
-            if actuated[w]:
-                text = f"f {force[k]:+.0f} N" + ("" if np.isnan(setting[k])
-                                                 else f"\n{name} {setting[k]:.4g} {unit}")
-                k += 1
-            road = core.ep.road_disp_at_steps[0, :, w]
-            corners.append(Corner(label, distance, road[steps], float(road[t]),
-                                  float(road[t] + sig["tire_defl"][0, w]),
-                                  float(road[t] + sig["tire_defl"][0, w] + mounts[0, w]),
-                                  bool(actuated[w]), text.strip()))
-        return self._view.draw(corners, t * c.control_dt, endstop)
+        corners, endstop = corners_now(self.core, self._last_output)
+        return self._view.draw(corners, int(self.core.ep.t[0]) * self.config.control_dt,
+                               endstop)
 
     def close(self) -> None:
         if self._view is not None:

@@ -44,6 +44,38 @@ class Corner:
     text: str  # the device's force and setting, or the mount's name
 
 
+def corners_now(core, last_output: tuple[Array, Array, bool] | None
+                ) -> tuple[list[Corner], bool]:
+    """Row 0 of a :class:`~suspension_env.envs.core.SuspensionCore` at its current instant as
+    side-view corners, and whether the last step touched an end-stop. ``last_output`` is that
+    step's device force, setting and end-stop flag (``None`` right after a reset: the force at
+    the instant, no setting yet)."""
+    from suspension_env.roads import kmh_to_mps, wheel_names
+
+    d, c = core.definition, core.config
+    t = int(core.ep.t[0])
+    sig = core._signals_at(core.x, core._road_at(core.ep.t))
+    mounts, actuated = d.mount_deflections(core.x, sig)
+    force, setting, endstop = last_output or (sig["device_force"][0],
+                                              np.full(core.n_actuators, np.nan), False)
+    name, unit = core.device.setting_label
+    window = round(ROAD_WINDOW_S / c.control_dt)
+    steps = np.arange(max(t - window, 0), min(t + window, core.horizon) + 1)
+    distance = kmh_to_mps(core.ep.scenarios[0].speed_kmh) * c.control_dt * (steps - t)
+    corners, k = [], 0
+    for w, label in enumerate(wheel_names(d.n_tracks, d.wheelbase_m)):
+        text = "passive mount"
+        if actuated[w]:
+            text = f"f {force[k]:+.0f} N" + ("" if np.isnan(setting[k])
+                                             else f"\n{name} {setting[k]:.4g} {unit}")
+            k += 1
+        road = core.ep.road_disp_at_steps[0, :, w]
+        body = float(road[t] + sig["tire_defl"][0, w])
+        corners.append(Corner(label, distance, road[steps], float(road[t]), body,
+                              body + float(mounts[0, w]), bool(actuated[w]), text))
+    return corners, endstop
+
+
 class SideView:
     """Draws frames of one env row; keeps the comfort-acceleration history between steps."""
 
