@@ -350,7 +350,7 @@ def a_w_chart(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
     bars = ax.barh([f"{r['rank']}. {r['controller']}" for r in env_rows], a_w,
                    color=[ADMISSIBLE_COLOR if r["admissible"] else INADMISSIBLE_COLOR
                           for r in env_rows])
-    labels = ax.bar_label(bars, [f"{r['a_w']:.3f} · {r['endstop_contacts']:.0f} contacts"
+    labels = ax.bar_label(bars, [f"{r['a_w']:.3f} · {_count(r['endstop_contacts'], 'contact')}"
                                  for r in env_rows], padding=3, fontsize=8, zorder=4)
     for label in labels:  # readable where it crosses the reference line
         label.set_bbox({"facecolor": "white", "edgecolor": "none", "alpha": 0.85, "pad": 1})
@@ -366,7 +366,8 @@ def a_w_chart(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
                                               "reference (ranked after every admissible row)"),
         Line2D([], [], color=REFERENCE_COLOR, ls="--",
                label=f"reference hardware: a_w {ref_a_w:.3f} m/s², "
-                     f"{ref_contacts:.0f} contacts")], loc="outside lower center", fontsize=8)
+                     f"{_count(ref_contacts, 'contact')}")], loc="outside lower center",
+               fontsize=8)
     return save_figure_atomic(fig, path)
 
 
