@@ -29,14 +29,10 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from agents import training
 
     try:  # usage errors before any training: the env, the overrides, a finished run
-        hp = training.load_hyperparams(args.algo, args.env_id)
-        overrides = training.parse_overrides(args.params or (), args.algo, hp)
-    except ValueError as error:
+        training.plan_run(args.algo, args.env_id, args.seed, args.out, args.params or (),
+                          args.force)
+    except (ValueError, FileExistsError) as error:
         parser.error(str(error))
-    final = (args.out / args.algo / args.env_id.split("/")[1]
-             / training.run_name(args.seed, overrides))
-    if final.exists() and not args.force:
-        parser.error(f"{final} holds a finished run: pass --force to replace it")
     run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps, seed=args.seed,
                              n_envs=args.n_envs, out=args.out, progress_bar=not args.no_progress,
                              evaluations=args.evaluations, suite=args.selection_suite,
@@ -47,15 +43,17 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
 
 
 def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
-    """Usage errors, before any evaluation runs, for the env ids, baseline names and output
-    folder of ``leaderboard`` and ``generalisation``."""
+    """Usage errors, before any evaluation runs, for the env ids, baseline names, shifts and
+    output folder of ``leaderboard`` and ``generalisation``."""
     import os
 
     import baselines
     import suspension_env
+    from agents.generalisation import SHIFTS
 
     for flag, given, valid in (("--env", args.env, suspension_env.ENV_IDS),
-                               ("--controllers", args.controllers, baselines.REGISTRY)):
+                               ("--controllers", args.controllers, baselines.REGISTRY),
+                               ("--shifts", getattr(args, "shifts", None), SHIFTS)):
         unknown = [v for v in given or () if v not in valid]
         if unknown:
             parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
@@ -152,13 +150,6 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if args.func in (_leaderboard, _generalisation):
         _check_ranking_args(sub.choices[args.command], args)
-        if args.func is _generalisation:
-            from agents.generalisation import SHIFTS
-
-            unknown = [s for s in args.shifts or () if s not in SHIFTS]
-            if unknown:
-                sub.choices[args.command].error(f"--shifts: unknown {unknown}; valid values: "
-                                                f"{', '.join(SHIFTS)}")
     if args.func in (_train, _reproduce):
         args.func(args, sub.choices[args.command])
         return

@@ -94,12 +94,13 @@ def run(env_ids: Sequence[str], suite: str = "test", shifts: Sequence[str] = SHI
     work = []
     for env_id in env_ids:
         entries = leaderboard.baseline_entries(env_id, names) + leaderboard.agent_entries(env_id)
-        work += [(env_id, shift, entry) for shift in shifts for entry in entries]
+        for shift in shifts:
+            chosen, extra = shifted(env_id, suite, shift)
+            work += [(env_id, shift, chosen, extra, entry) for entry in entries]
     rows: list[dict[str, Any]] = []
     bar = tqdm(work, desc="generalisation", unit="run", disable=not progress)
-    for env_id, shift, entry in bar:
+    for env_id, shift, chosen, extra, entry in bar:
         bar.set_postfix_str(f"{env_id.split('/')[1]} {shift}: {entry.name}")
-        chosen, extra = shifted(env_id, suite, shift)
         result = evaluation.evaluate(None, env_id, chosen, env_kwargs={**entry.env_kwargs,
                                                                        **extra},
                                      make_policy=entry.make_policy)
@@ -120,10 +121,12 @@ def _against_best_classical(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         ranked = leaderboard.rank_rows(group)
         best = next((r for r in ranked if r["kind"] == "baseline"), None)
         for r in ranked:
-            r["best_classical"] = None if best is None else best["controller"]
-            r["best_classical_a_w"] = None if best is None else best["a_w"]
-            r["best_classical_admissible"] = None if best is None else best["admissible"]
-            r["a_w_over_best_classical"] = None if best is None else r["a_w"] / best["a_w"]
+            r.update(dict.fromkeys(("best_classical", "best_classical_a_w",
+                                    "best_classical_admissible", "a_w_over_best_classical"))
+                     if best is None else
+                     {"best_classical": best["controller"], "best_classical_a_w": best["a_w"],
+                      "best_classical_admissible": best["admissible"],
+                      "a_w_over_best_classical": r["a_w"] / best["a_w"]})
         out += ranked
     return out
 
@@ -138,15 +141,11 @@ def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
         if r["kind"] != "agent" or r["best_classical"] is None:
             continue
         out.append(f"| {r['env_id'].split('/')[1]} | {r['shift']} | {r['controller']} | "
-                   f"{r['a_w']:.3f} | {_yes_no(r['admissible'])} | {r['best_classical']} | "
-                   f"{r['best_classical_a_w']:.3f} | "
-                   f"{_yes_no(r['best_classical_admissible'])} | "
+                   f"{r['a_w']:.3f} | {leaderboard.yes_no(r['admissible'])} | "
+                   f"{r['best_classical']} | {r['best_classical_a_w']:.3f} | "
+                   f"{leaderboard.yes_no(r['best_classical_admissible'])} | "
                    f"{r['a_w_over_best_classical']:.3f} |")
     return "\n".join(out) + "\n"
-
-
-def _yes_no(flag: bool) -> str:
-    return "yes" if flag else "no"
 
 
 def main(env_ids: Sequence[str] | None, suite: str, shifts: Sequence[str] | None,

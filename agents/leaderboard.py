@@ -243,7 +243,7 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
                    + " | ".join(f"{c} ({units[c]})" for c in COLUMNS) + " |")
         out.append("|---:|---|---|" + "---:|" * len(COLUMNS))
         for r in env_rows:
-            out.append(f"| {r['rank']} | {r['controller']} | {_yes_no(r['admissible'])} | "
+            out.append(f"| {r['rank']} | {r['controller']} | {yes_no(r['admissible'])} | "
                        + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + " |")
         out.append("")
         seeds = seeds_markdown(env_rows)
@@ -252,7 +252,7 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
     return "\n".join(out)
 
 
-def _yes_no(flag: bool) -> str:
+def yes_no(flag: bool) -> str:
     return "yes" if flag else "no"
 
 
@@ -268,7 +268,7 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
         out.append(f"| {r['env_id'].split('/')[1]} | {r['rank']} | {r['controller']} | "
                    f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | {_iqm(r)} | "
                    f"{r['rms_acc']:.3f} | {r['rms_dynamic_tire_load_ratio']:.3f} | "
-                   f"{_contacts(r)} | {_yes_no(r['admissible'])} |")
+                   f"{_contacts(r)} | {yes_no(r['admissible'])} |")
     return "\n".join(out) + "\n"
 
 

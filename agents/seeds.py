@@ -34,8 +34,11 @@ def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, floa
     """The kept policy's validation score of a run folder, as a sort key: ``(inadmissible,
     a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the reference
     hardware's end-stop contacts summed over the validation suite."""
+    from agents.leaderboard import is_admissible  # the rule training selected by
+
     log = np.load(Path(run_dir) / "evaluations.npz")
-    keys = [(bool(n > reference_contacts), float(a_w))
+    keys = [(not is_admissible({"endstop_contacts": n,
+                                "reference_endstop_contacts": reference_contacts}), float(a_w))
             for n, a_w in zip(log["endstop_contacts"], log["a_w"], strict=True)]
     if not keys:
         raise ValueError(f"{run_dir}/evaluations.npz holds no evaluation")

@@ -104,6 +104,21 @@ def run_name(seed: int, overrides: dict[str, Any]) -> str:
     return f"seed{seed}-{hashlib.sha256(text.encode()).hexdigest()[:8]}"
 
 
+def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str] = (),
+             force: bool = False) -> tuple[dict[str, Any], dict[str, Any], Path]:
+    """What :func:`train` will run, checked before any work: the YAML entry with the
+    ``params`` overrides applied, the overrides, and the run folder ``out/<algo>/<env>/<run
+    name>``. ``ValueError`` for a bad algorithm, env or override; ``FileExistsError`` when the
+    folder holds a finished run and ``force`` is not set."""
+    hp = load_hyperparams(algo, env_id)
+    overrides = parse_overrides(params, algo, hp)
+    final = Path(out) / algo / env_id.split("/")[1] / run_name(seed, overrides)
+    if final.exists() and not force:
+        raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
+                              "replace it")
+    return {**hp, **overrides}, overrides, final
+
+
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
           evaluations: int = 10, suite: str = "validation", torch_threads: int = 1,
@@ -130,9 +145,7 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     PyTorch's intra-op threads (default 1: the 64-unit MLPs run no faster on more, and seeds
     trained side by side then do not compete for the cores).
     """
-    hp = load_hyperparams(algo, env_id)
-    overrides = parse_overrides(params, algo, hp)
-    hp = {**hp, **overrides}
+    hp, overrides, final = plan_run(algo, env_id, seed, out, params, force)
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
     for name, value in (("timesteps", timesteps), ("n_envs", n_envs),
@@ -141,10 +154,6 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
             raise ValueError(f"{name} must be an integer >= 1, got {value}")
     check_choice("suite", suite, ("validation", "smoke"))
     check_choice("verbose", verbose, (0, 1, 2))
-    final = Path(out) / algo / env_id.split("/")[1] / run_name(seed, overrides)
-    if final.exists() and not force:
-        raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
-                              "replace it")
     run_dir = final.with_name(f".{final.name}.partial-{os.getpid()}")
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)

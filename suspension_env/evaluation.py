@@ -126,9 +126,14 @@ class EvaluationResult:
         out = {}
         for key in METRIC_UNITS:
             values = np.array([m[key] for m in self.per_scenario], dtype=float)
-            out[key] = (int(values.sum()) if METRIC_UNITS[key] == "count"
-                        else float(values.mean()))
+            out[key] = _typed(key, values.sum() if METRIC_UNITS[key] == "count"
+                              else values.mean())
         return out
+
+
+def _typed(key: str, value: Any) -> int | float:
+    """A metric as a Python number: counts (:data:`METRIC_UNITS`) as ``int``, else ``float``."""
+    return int(value) if METRIC_UNITS.get(key) == "count" else float(value)
 
 
 def _steps(duration_s: float, kwargs: Mapping[str, Any]) -> int:
@@ -181,14 +186,12 @@ def evaluate(
         info, _ = _rollout(env_id, scenarios, kwargs,
                            make_policy or (lambda env: policy), deterministic)
         for i, s in enumerate(scenarios):
-            m = {k: (int(v[i]) if METRIC_UNITS.get(k) == "count" else float(v[i]))
-                 for k, v in info["metrics"].items()}
+            m = {k: _typed(k, v[i]) for k, v in info["metrics"].items()}
             ref = _reference(env_id, s, kwargs)
             m["reduction_rms_acc"] = float(metrics.reduction_ratio(ref["rms_acc"], m["rms_acc"]))
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
-            m.update({key: (int if METRIC_UNITS[key] == "count" else float)(
-                ref[key.removeprefix("reference_")])
-                for key in METRIC_UNITS if key.startswith("reference_")})
+            m.update({key: _typed(key, ref[key.removeprefix("reference_")])
+                      for key in METRIC_UNITS if key.startswith("reference_")})
             metrics_of[s] = m
     result.per_scenario = [metrics_of[s] for s in chosen.scenarios]
     return result
