@@ -1,5 +1,5 @@
 """``suspension-bench``: the project's command line (``reproduce``, ``train``, ``leaderboard``,
-``generalisation``).
+``generalisation``, ``export-zoo``).
 
 Subcommands import what they need when they run, so ``suspension-bench --help`` is quick and
 needs no torch.
@@ -57,6 +57,18 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
         unknown = [v for v in given or () if v not in valid]
         if unknown:
             parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
+    if getattr(args, "run", None):
+        from agents.zoo import read_run
+
+        for path in args.run:
+            try:
+                env_id = read_run(path).env_id
+            except (FileNotFoundError, KeyError) as error:
+                parser.error(f"--run: {error}")
+            ranked = args.env or suspension_env.ENV_IDS
+            if env_id not in ranked:
+                parser.error(f"--run: {path} was trained on {env_id}, not among the envs "
+                             f"ranked ({', '.join(ranked)})")
     folder = args.out.resolve()
     while not folder.exists():  # the nearest existing ancestor must be a writable folder
         folder = folder.parent
@@ -69,7 +81,18 @@ def _leaderboard(args: argparse.Namespace) -> None:
     from agents import leaderboard
 
     leaderboard.main(args.env, args.suite, args.controllers, args.controller or [], args.out,
-                     args.json)
+                     args.json, args.run or ())
+
+
+def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
+    from agents import zoo
+
+    try:
+        if zoo.read_run(args.run_dir).layout != "suspension-bench":
+            parser.error(f"{args.run_dir} is already an rl-baselines3-zoo run")
+    except FileNotFoundError as error:
+        parser.error(str(error))
+    print(f"wrote {zoo.export_run(args.run_dir, args.out)}")
 
 
 def _generalisation(args: argparse.Namespace) -> None:
@@ -132,6 +155,10 @@ def main(argv: list[str] | None = None) -> None:
     board.add_argument("--controller", action="append", metavar="MODULE:ATTRIBUTE",
                        help="add your own policy (an object with predict(), or a callable "
                        "building one from the env); repeatable")
+    board.add_argument("--run", action="append", type=Path, metavar="RUN_DIR",
+                       help="add a trained run folder (suspension-bench train's, or an "
+                       "rl-baselines3-zoo run logs/<algo>/<env name>_<n>), ranked on its own "
+                       "env; repeatable")
     board.add_argument("--out", type=Path, default=Path("leaderboard"))
     board.add_argument("--json", type=Path, help="also write the JSON rows here")
     board.set_defaults(func=_leaderboard)
@@ -147,10 +174,18 @@ def main(argv: list[str] | None = None) -> None:
                      help="only these registered baselines (default: all that apply)")
     gen.add_argument("--out", type=Path, default=Path("generalisation"))
     gen.set_defaults(func=_generalisation)
+    exp = sub.add_parser("export-zoo", help="write a suspension-bench train run in "
+                         "rl-baselines3-zoo's layout, for python -m rl_zoo3.enjoy")
+    exp.add_argument("run_dir", type=Path, help="the run folder, e.g. "
+                     "agents/trained/ppo/QuarterCar-v0/seed0")
+    exp.add_argument("--out", type=Path, default=Path("logs"),
+                     help="zoo's log folder (default: ./logs); the run goes to "
+                     "<out>/<algo>/<env name>_<next n>")
+    exp.set_defaults(func=_export_zoo)
     args = parser.parse_args(argv)
     if args.func in (_leaderboard, _generalisation):
         _check_ranking_args(sub.choices[args.command], args)
-    if args.func in (_train, _reproduce):
+    if args.func in (_train, _reproduce, _export_zoo):
         args.func(args, sub.choices[args.command])
         return
     args.func(args)

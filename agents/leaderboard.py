@@ -63,6 +63,8 @@ class Entry:
     #: An agent's training seeds: every run folder of its (algorithm, env), the shipped one
     #: first; the leaderboard reports the spread over them.
     runs: tuple[Path, ...] = ()
+    #: The one env a trained run applies to; ``None``: every env.
+    env_id: str | None = None
 
 
 def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[Entry]:
@@ -147,10 +149,24 @@ def user_entry(spec: str) -> Entry:
     raise ValueError(f"{spec} is neither a policy with predict() nor a callable building one")
 
 
+def run_entry(path: Path | str) -> Entry:
+    """A user's trained run folder — ``suspension-bench train``'s or rl-baselines3-zoo's
+    (:func:`agents.zoo.read_run`) — ranked on its own env with the env arguments it was
+    trained with."""
+    from agents.training import TrainedAgent
+    from agents.zoo import read_run
+
+    run = read_run(path)
+    return Entry(f"{run.config['algo'].upper()} ({run.path})", run.env_kwargs,
+                 lambda env: TrainedAgent.load(run.path), "user", env_id=run.env_id)
+
+
 def entries(env_id: str, names: Sequence[str] | None = None, extra: Sequence[Entry] = ()
             ) -> list[Entry]:
-    """Everything the leaderboard ranks on ``env_id``: baselines, shipped agents, ``extra``."""
-    return [*baseline_entries(env_id, names), *agent_entries(env_id), *extra]
+    """Everything the leaderboard ranks on ``env_id``: baselines, shipped agents, the
+    ``extra`` entries that apply to it."""
+    return [*baseline_entries(env_id, names), *agent_entries(env_id),
+            *(e for e in extra if e.env_id in (None, env_id))]
 
 
 def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None = None,
@@ -491,11 +507,12 @@ def trace_figures(rows: Sequence[dict[str, Any]], names: Sequence[str] | None,
 
 
 def main(env_ids: Sequence[str] | None, suite: str, names: Sequence[str] | None,
-         user_specs: Sequence[str], out_dir: Path, json_path: Path | None) -> None:
+         user_specs: Sequence[str], out_dir: Path, json_path: Path | None,
+         run_dirs: Sequence[Path] = ()) -> None:
     """The ``suspension-bench leaderboard`` command: ``out_dir`` is replaced as one set of
     files (:func:`~suspension_env.results_io.write_folder_atomic`)."""
     ids = list(env_ids or suspension_env.ENV_IDS)
-    extra = [user_entry(s) for s in user_specs]
+    extra = [*(user_entry(s) for s in user_specs), *(run_entry(r) for r in run_dirs)]
     rows = run(ids, suite, names, extra)
     written = write_folder_atomic(out_dir, lambda folder: write(rows, folder) + trace_figures(
         rows, names, extra, folder))

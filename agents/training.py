@@ -46,7 +46,9 @@ from suspension_env.results_io import (
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.
-_RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "frame_stack", "env_kwargs")
+_RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs")
+#: The one env wrapper a trained agent can rebuild around the env's own observations.
+HISTORY_WRAPPER = "suspension_env.wrappers.ObservationHistory"
 
 
 def load_hyperparams(algo: str, env_id: str) -> dict[str, Any]:
@@ -67,11 +69,38 @@ def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> VecEnv:
     return wrap_for_training(make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs")), hp)
 
 
+def history_length(hp: dict[str, Any]) -> int:
+    """The observation history a hyperparameter entry asks for: ``n_frames`` of its
+    ``env_wrapper`` :class:`suspension_env.wrappers.ObservationHistory`, 1 without a wrapper.
+
+    ``ValueError`` for any other wrapper (a trained agent is scored on the env's own
+    observations, and only a history can be rebuilt from them) and for zoo's ``frame_stack``
+    (zoo stacks after ``VecNormalize``, this project before it: one YAML, two pipelines)."""
+    if "frame_stack" in hp:
+        raise ValueError("frame_stack is not supported: rl-zoo3 stacks after VecNormalize (and "
+                         "SAC then fails there); use env_wrapper: [{" + HISTORY_WRAPPER
+                         + ": {n_frames: N}}]")
+    wrappers = hp.get("env_wrapper")
+    if wrappers is None:
+        return 1
+    wrappers = wrappers if isinstance(wrappers, list) else [wrappers]
+    if len(wrappers) == 1:
+        name, kwargs = ((wrappers[0], {}) if isinstance(wrappers[0], str)
+                        else next(iter(wrappers[0].items())))
+        if name == HISTORY_WRAPPER and set(kwargs or {}) == {"n_frames"}:
+            return int(kwargs["n_frames"])
+    raise ValueError(f"env_wrapper must be one {HISTORY_WRAPPER} with n_frames, got "
+                     f"{wrappers!r}")
+
+
 def wrap_for_training(venv: VecEnv, hp: dict[str, Any]) -> VecEnv:
-    """``venv`` with the YAML's observation history (``VecFrameStack``) and normalisation
-    (``VecNormalize``), as :func:`train` uses it."""
-    if hp.get("frame_stack", 1) > 1:
-        venv = VecFrameStack(venv, n_stack=int(hp["frame_stack"]))
+    """``venv`` with the YAML's observation history and normalisation (``VecNormalize``), as
+    :func:`train` uses it. The history is ``VecFrameStack``, the vector form of the YAML's
+    per-env :class:`~suspension_env.wrappers.ObservationHistory` (same observations), so
+    rl-baselines3-zoo builds the same pipeline from the same YAML."""
+    n_frames = history_length(hp)
+    if n_frames > 1:
+        venv = VecFrameStack(venv, n_stack=n_frames)
     if hp.get("normalize"):
         venv = VecNormalize(venv, gamma=hp.get("gamma", 0.99))
     return venv
@@ -116,7 +145,9 @@ def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str]
     if final.exists() and not force:
         raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
                               "replace it")
-    return {**hp, **overrides}, overrides, final
+    hp = {**hp, **overrides}
+    history_length(hp)  # the pipeline is one this project can score
+    return hp, overrides, final
 
 
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
@@ -226,7 +257,7 @@ class _SuiteEvaluation(BaseCallback):
         norm = venv if isinstance(venv, VecNormalize) else None
         # Scored synchronously: the statistics cannot move while the suite runs.
         normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
-        agent = TrainedAgent(self.model, int(self.hp.get("frame_stack", 1)), normalization)
+        agent = TrainedAgent(self.model, history_length(self.hp), normalization)
         score = evaluate(agent, self.env_id, self.suite,
                          env_kwargs=self.hp.get("env_kwargs")).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
@@ -308,7 +339,7 @@ class ObservationNormalization:
 class TrainedAgent:
     """A trained run as a policy on the env's raw observations (SB3 ``predict`` signature).
 
-    Re-applies what training wrapped around the env: the ``frame_stack`` history (per row,
+    Re-applies what training wrapped around the env: the observation history (per row,
     cleared where ``episode_start`` is true, as ``VecFrameStack`` does) and the frozen
     ``VecNormalize`` observation statistics.
 
@@ -325,16 +356,24 @@ class TrainedAgent:
         self._stack: np.ndarray | None = None
 
     @classmethod
-    def load(cls, run_dir: Path) -> TrainedAgent:
-        """The policy of a run folder written by :func:`train` (see the class's security
-        note)."""
-        run_dir = Path(run_dir)
-        config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
-        hp = config["hyperparams"]
-        model = _algorithm(config["algo"]).load(run_dir / "model.zip", device="cpu")
-        normalization = (ObservationNormalization.load(run_dir / "normalization.npz")
-                         if hp.get("normalize") else None)
-        return cls(model, int(hp.get("frame_stack", 1)), normalization, config)
+    def load(cls, run_dir: Path | str) -> TrainedAgent:
+        """The policy of a run folder: one written by :func:`train`, or an rl-baselines3-zoo
+        run (``<logs>/<algo>/<env name>_<n>/``, its final model; :func:`agents.zoo.read_run`).
+        See the class's security note: a zoo run's ``vecnormalize.pkl`` is a pickle too."""
+        from agents.zoo import load_zoo_normalization, read_run
+
+        run = read_run(run_dir)
+        hp = run.config["hyperparams"]
+        model = _algorithm(run.config["algo"]).load(run.model, device="cpu")
+        normalization = None
+        if run.normalization is not None:
+            if run.layout == "suspension-bench":
+                normalization = ObservationNormalization.load(run.normalization)
+            else:
+                norm = load_zoo_normalization(run.normalization)
+                if norm.norm_obs:
+                    normalization = ObservationNormalization.from_vecnormalize(norm)
+        return cls(model, history_length(hp), normalization, run.config)
 
     def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[np.ndarray, Any]:

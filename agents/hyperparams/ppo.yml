@@ -16,7 +16,9 @@ suspension/TractorCabin-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -35,7 +37,9 @@ suspension/Macpherson-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -54,7 +58,9 @@ suspension/QuarterCar-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -73,7 +79,9 @@ suspension/QuarterCarSemiActive-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -92,7 +100,9 @@ suspension/FullCar-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -111,7 +121,9 @@ suspension/FullCarSemiActive-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   n_steps: 256
   batch_size: 256
   n_epochs: 10

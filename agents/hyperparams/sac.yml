@@ -9,7 +9,9 @@ suspension/TractorCabin-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
@@ -27,7 +29,9 @@ suspension/Macpherson-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
@@ -45,7 +49,9 @@ suspension/QuarterCar-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
@@ -63,7 +69,9 @@ suspension/QuarterCarSemiActive-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
@@ -81,7 +89,9 @@ suspension/FullCar-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
@@ -99,7 +109,9 @@ suspension/FullCarSemiActive-v0:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256

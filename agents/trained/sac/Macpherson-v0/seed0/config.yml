@@ -8,7 +8,9 @@ hyperparams:
   policy: MlpPolicy
   n_envs: 8
   normalize: true
-  frame_stack: 4
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
   learning_starts: 1000
   buffer_size: 150000
   batch_size: 256
