@@ -1,5 +1,5 @@
 """``suspension-bench``: the project's command line (``reproduce``, ``train``, ``leaderboard``,
-``generalisation``, ``export-zoo``).
+``generalisation``, ``sweep``, ``export-zoo``).
 
 Subcommands import what they need when they run, so ``suspension-bench --help`` is quick and
 needs no torch.
@@ -82,6 +82,37 @@ def _leaderboard(args: argparse.Namespace) -> None:
 
     leaderboard.main(args.env, args.suite, args.controllers, args.controller or [], args.out,
                      args.json, args.run or ())
+
+
+def _sweep(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
+    try:
+        import ray  # noqa: F401
+    except ImportError:
+        parser.error('sweep needs Ray Tune: pip install "suspension-env[ray]"')
+    from agents import sweep
+
+    try:  # usage errors before Ray starts: the grid, every trial's overrides and folder
+        grid = sweep.parse_grid(args.grid or ())
+        sweep.plan(args.algo, args.env_id, args.seeds, grid, args.out.resolve(), args.force)
+        for name in ("timesteps", "n_envs", "evaluations"):
+            value = getattr(args, name)
+            if value is not None and value < 1:
+                raise ValueError(f"--{name.replace('_', '-')} must be an integer >= 1, got "
+                                 f"{value}")
+        if args.cpus_per_trial <= 0:
+            raise ValueError(f"--cpus-per-trial must be > 0, got {args.cpus_per_trial}")
+    except (ValueError, FileExistsError) as error:
+        parser.error(str(error))
+    rows = sweep.sweep(args.algo, args.env_id, seeds=args.seeds, grid=grid, out=args.out,
+                       timesteps=args.timesteps, n_envs=args.n_envs,
+                       evaluations=args.evaluations, suite=args.selection_suite,
+                       address=args.address, cpus_per_trial=args.cpus_per_trial,
+                       force=args.force, verbose=args.verbose)
+    for row in rows:
+        score = (f"a_w {row['a_w']:.4f} m/s², {row['endstop_contacts']} end-stop contacts"
+                 if "a_w" in row else row["status"])
+        print(f"trial {row['trial']} (seed {row['seed']}): {score}  {row['run_dir']}")
+    print(f"wrote {args.out / 'sweep.csv'} and {args.out / 'sweep.json'}")
 
 
 def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
@@ -174,6 +205,30 @@ def main(argv: list[str] | None = None) -> None:
                      help="only these registered baselines (default: all that apply)")
     gen.add_argument("--out", type=Path, default=Path("generalisation"))
     gen.set_defaults(func=_generalisation)
+    sw = sub.add_parser("sweep", help="seeds × a hyperparameter grid of train on Ray Tune "
+                        "(local Ray, or a cluster with --address); one results table")
+    sw.add_argument("algo", choices=("ppo", "sac"))
+    sw.add_argument("env_id")
+    sw.add_argument("--seeds", type=int, nargs="+", default=[0], help="default: 0")
+    sw.add_argument("--grid", nargs="+", metavar="KEY:[V1,V2,...]",
+                    help="values to try per hyperparameter, in YAML, e.g. "
+                    "'learning_rate:[0.0003, 0.001]' (default: none, seeds only)")
+    sw.add_argument("--timesteps", type=int, help="default: the YAML's n_timesteps")
+    sw.add_argument("--n-envs", type=int, help="default: the YAML's n_envs")
+    sw.add_argument("--evaluations", type=int, default=10,
+                    help="validation scorings per trial, each reported to Tune (default 10)")
+    sw.add_argument("--selection-suite", default="validation", choices=("validation", "smoke"),
+                    help="suite each trial is scored on (default: validation)")
+    sw.add_argument("--out", type=Path, default=Path("sweeps"),
+                    help="run folders, Tune's files and sweep.csv/.json (default: ./sweeps; on "
+                    "a cluster, a folder every node writes)")
+    sw.add_argument("--address", help="an existing Ray cluster (default: a local Ray)")
+    sw.add_argument("--cpus-per-trial", type=float, default=1.0, help="default 1")
+    sw.add_argument("--verbose", type=int, default=1, choices=(0, 1, 2),
+                    help="Tune's progress output: 0 none, 1 a table (default), 2 everything")
+    sw.add_argument("--force", action="store_true",
+                    help="replace finished runs of the same names (default: refuse)")
+    sw.set_defaults(func=_sweep)
     exp = sub.add_parser("export-zoo", help="write a suspension-bench train run in "
                          "rl-baselines3-zoo's layout, for python -m rl_zoo3.enjoy")
     exp.add_argument("run_dir", type=Path, help="the run folder, e.g. "
@@ -185,7 +240,7 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if args.func in (_leaderboard, _generalisation):
         _check_ranking_args(sub.choices[args.command], args)
-    if args.func in (_train, _reproduce, _export_zoo):
+    if args.func in (_train, _reproduce, _sweep, _export_zoo):
         args.func(args, sub.choices[args.command])
         return
     args.func(args)

@@ -20,7 +20,7 @@ import os
 import shlex
 import shutil
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -154,7 +154,8 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
           evaluations: int = 10, suite: str = "validation", torch_threads: int = 1,
           params: Sequence[str] = (), tensorboard_log: Path | None = None, verbose: int = 1,
-          callbacks: Sequence[BaseCallback] = (), force: bool = False) -> Path:
+          callbacks: Sequence[BaseCallback] = (), force: bool = False,
+          report: Callable[[int, Mapping[str, float]], None] | None = None) -> Path:
     """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/<run_name>``.
 
     ``evaluations`` times during training the current policy runs the env's frozen ``suite``
@@ -172,7 +173,9 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     ``params`` overrides the YAML's hyperparameters (:func:`parse_overrides`; the run folder's
     name then carries their digest, :func:`run_name`). ``tensorboard_log`` is SB3's TensorBoard
     folder; ``verbose`` 0 is silent, 1 prints each validation score, 2 adds SB3's own logs;
-    ``callbacks`` are SB3 callbacks run beside the validation scoring. ``torch_threads`` bounds
+    ``callbacks`` are SB3 callbacks run beside the validation scoring; ``report(timesteps,
+    score)`` is called after each scoring with the suite's aggregate metrics (a sweep reports
+    them to its tuner, :mod:`agents.sweep`). ``torch_threads`` bounds
     PyTorch's intra-op threads (default 1: the 64-unit MLPs run no faster on more, and seeds
     trained side by side then do not compete for the cores).
     """
@@ -191,7 +194,7 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     try:
         best = _train_into(run_dir, algo, env_id, hp, timesteps, seed, n_envs, progress_bar,
                            evaluations, suite, torch_threads, tensorboard_log, verbose,
-                           callbacks)
+                           callbacks, report)
         command = ["suspension-bench", "train", algo, env_id, f"--timesteps {timesteps}",
                    f"--seed {seed}", f"--n-envs {n_envs}", f"--evaluations {evaluations}",
                    f"--selection-suite {suite}", f"--torch-threads {torch_threads}"]
@@ -216,7 +219,8 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
 def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], timesteps: int,
                 seed: int, n_envs: int, progress_bar: bool, evaluations: int, suite: str,
                 torch_threads: int, tensorboard_log: Path | None, verbose: int,
-                callbacks: Sequence[BaseCallback]) -> int:
+                callbacks: Sequence[BaseCallback],
+                report: Callable[[int, Mapping[str, float]], None] | None) -> int:
     """The training itself, writing into ``run_dir``; returns the kept policy's timestep."""
     torch.set_num_threads(torch_threads)
     venv = _vec_env(env_id, n_envs, seed, hp)
@@ -226,7 +230,7 @@ def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], times
                                  tensorboard_log), **kwargs)
     scoring = _SuiteEvaluation(env_id, suite, hp, run_dir,
                                every=max(timesteps // (evaluations * n_envs), 1),
-                               verbose=verbose)
+                               verbose=verbose, report=report)
     model.learn(total_timesteps=timesteps, callback=CallbackList([scoring, *callbacks]),
                 progress_bar=progress_bar, tb_log_name=f"{algo}_{run_dir.parent.name}")
     scoring.evaluate_now()  # the final policy competes too
@@ -238,12 +242,14 @@ class _SuiteEvaluation(BaseCallback):
     on disk (see :func:`train`)."""
 
     def __init__(self, env_id: str, suite: str, hp: dict[str, Any], run_dir: Path,
-                 every: int, verbose: int = 0) -> None:
+                 every: int, verbose: int = 0,
+                 report: Callable[[int, Mapping[str, float]], None] | None = None) -> None:
         super().__init__(verbose)
         self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
-        self.every = every
+        self.every, self.report = every, report
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
-                                              "endstop_contacts": [], "rms_acc": []}
+                                              "endstop_contacts": [], "rms_acc": [],
+                                              "reference_endstop_contacts": []}
         self.best_key: tuple[float, float] | None = None
         self.best_timestep = 0
 
@@ -283,6 +289,8 @@ class _SuiteEvaluation(BaseCallback):
             if normalization is not None:
                 write_file_atomic(self.run_dir / "normalization.npz", normalization.save,
                                   ".npz")
+        if self.report is not None:
+            self.report(self.num_timesteps, score)
 
 
 def _plot_evaluations(run_dir: Path) -> None:
