@@ -12,6 +12,8 @@ def test_readme_python_examples_run():
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), re.S)
     assert blocks
     for block in blocks:
+        if "ray.rllib" in block:  # tests/test_rllib.py runs it where RLlib is installed
+            continue
         namespace: dict = {}
         exec(compile(block, str(README), "exec"), namespace)
         if "ref" in namespace:  # the reference hardware ran the whole 10 s episode

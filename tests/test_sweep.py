@@ -17,6 +17,7 @@ ENV_ID = "suspension/QuarterCar-v0"
 def local_ray():
     import ray
 
+    ray.shutdown()  # a Ray an earlier test left running (RLlib starts one)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()

@@ -26,8 +26,8 @@ def _run(*argv: str | Path, cwd: Path) -> str:
 
 @pytest.mark.slow
 def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
-    _run(sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", tmp_path / "dist",
-         ROOT, cwd=tmp_path)
+    _run(sys.executable, "-m", "build", "--wheel", "--outdir", tmp_path / "dist", ROOT,
+         cwd=tmp_path)
     (wheel,) = (tmp_path / "dist").glob("suspension_env-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
     for required in ("suspension_env/py.typed", "agents/hyperparams/ppo.yml",

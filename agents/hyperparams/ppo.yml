@@ -11,6 +11,10 @@
 # std 1 scored a_w 1.01-1.37 m/s² with 3-54 end-stop contacts at every evaluation to 600k
 # steps; with std 0.37, 0.73 m/s² and no contact from 30k steps on (300k steps).
 
+# env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
+# `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
+# history, then VecNormalize.
+
 suspension/TractorCabin-v0:
   n_timesteps: 600000
   policy: MlpPolicy
