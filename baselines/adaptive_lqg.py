@@ -84,7 +84,7 @@ Misprints of seed 001 handled here (see also DESIGN.md)
 * Eq (51) prints ``b_{f1}(z⁻¹)`` for ``b_{f1} z⁻¹`` (likewise for the other coefficients).
 * Eq (55): the middle case prints ``f_{s*} < u_s < f_s^*`` correctly but the first case
   ``f_s^* <= u_s`` gives ``f_s^*`` (the maximum) — it is a clip onto ``[f_{s*}, f_s^*]``, which the
-  env implements (:func:`suspension_env.actuators.cvd_project`).
+  env implements (:func:`suspension_env.devices.cvd_project`).
 * The weighting ``ρ`` of eqs (53)–(54) is not given; :data:`RHO_M_S2_PER_N` is a stated choice.
 """
 
@@ -99,7 +99,7 @@ import numpy as np
 import scipy.signal
 
 from baselines.base import Controller
-from suspension_env.actuators import CVD_V_FIT_HIGH, CVD_V_FIT_LOW, cvd_project
+from suspension_env.devices import CVD_V_FIT_HIGH, CVD_V_FIT_LOW, cvd_project
 from suspension_env.roads.iso8608 import N0_CPM, ROAD_CLASSES
 from suspension_env.roads.shaping_filter import (
     discretize_shaping_filter,

@@ -83,14 +83,7 @@ import numpy as np
 
 import suspension_env
 from baselines.base import Controller, suspension_env_of
-from suspension_env.actuators import (
-    CVD_SPAN_EPS,
-    SemiActiveDamperParams,
-    cvd_curves,
-    semi_active_coefficient,
-)
-from suspension_env.envs.core import damping_coefficient
-from suspension_env.envs.definitions import MacphersonDefinition
+from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.plants import full_car, macpherson
 
 Array = np.ndarray
@@ -346,32 +339,21 @@ def _observer_available(env_id: str, observation: str) -> set[str]:
 class SemiActiveHardware:
     """The env's controllable damper, for turning physical commands into actions.
 
-    Coefficient dampers (:class:`~suspension_env.actuators.SemiActiveDamper`, seed 000 eq 30–31)
-    and seed 001's CVD (Table 3 curves, eq 55; hardness ``h = (a + 1)/2``).
+    A thin front of the env's action map (:mod:`suspension_env.action_maps`, the arithmetic the
+    env applies): coefficient dampers (:class:`~suspension_env.action_maps.CoefficientMap`,
+    seed 000 eqs 30–31) and seed 001's CVD (:class:`~suspension_env.action_maps.HardnessMap`,
+    Table 3 curves, eq 55; hardness ``h = (a + 1)/2``).
     """
 
     def __init__(self, env: Any) -> None:
-        inner = suspension_env_of(env)
-        d = inner.definition
-        self.mode = inner.config.action_mode
-        self.cvd = isinstance(d, MacphersonDefinition)
-        self.force_ref_n = float(d.force_scale_n)
-        self.damper: SemiActiveDamperParams | None = None if self.cvd else d.damper
-        self._inner = inner
-
-    def curves(self, v_rel: Array) -> tuple[Array, Array]:
-        """CVD ``(hard, soft)`` forces (N, sprung-side sign ``f = −F_paper``) at ``v_rel``."""
-        return cvd_curves(v_rel)
+        self.map = suspension_env_of(env).action_map
+        self.mode = self.map.mode
+        self.force_ref_n = float(self.map.force_scale_n)
+        self.damper: SemiActiveDamperParams | None = getattr(self.map, "damper", None)
 
     def two_state(self, hard: Array, v_rel: Array) -> Array:
         """Action for the hardest (``hard`` true) or softest setting."""
-        if self.mode == "damping":  # c_max ↔ a = 1, c_min ↔ a = −1 (also h = 1, 0 on the CVD)
-            return np.where(hard, 1.0, -1.0)
-        if self.cvd:
-            f_hard, f_soft = self.curves(v_rel)
-            return np.where(hard, f_hard, f_soft) / self.force_ref_n
-        c = np.where(hard, self.damper.c_max, self.damper.c_min)
-        return -c * v_rel / self.force_ref_n
+        return self.map.two_state_action(hard, v_rel)
 
     def force(self, f_des: Array, v_rel: Array | None) -> Array:
         """Action asking for the desired force ``f_des`` (N) at stroke rate ``v_rel`` (m/s).
@@ -381,36 +363,16 @@ class SemiActiveHardware:
         dissipates (``f v < 0``, ``|v| > v_eps``), else ``c_min``; on the CVD the hardness whose
         force between the soft and hard curves is nearest ``f`` (``h = 0`` if it would inject).
         """
-        if self.mode == "force":
-            return f_des / self.force_ref_n
-        if self.cvd:
-            f_hard, f_soft = self.curves(v_rel)
-            span = f_hard - f_soft
-            defined = np.abs(span) > CVD_SPAN_EPS
-            h = np.where(defined, (f_des - f_soft) / np.where(defined, span, 1.0), 0.0)
-            h = np.where(f_des * v_rel < 0, np.clip(h, 0.0, 1.0), 0.0)
-            return 2.0 * h - 1.0
-        p = self.damper
-        passive = (f_des * v_rel < 0) & (np.abs(v_rel) > p.v_eps)
-        c_req = -f_des / np.where(passive, v_rel, 1.0)
-        c = np.where(passive, np.clip(c_req, p.c_min, p.c_max), p.c_min)
-        return self.coefficient_action(c)
-
-    def coefficient_action(self, c: Array) -> Array:
-        """Damping-mode action of coefficient ``c`` (N·s/m): the env's inverse log map."""
-        return np.asarray(self._inner.action_for_coefficient(c), dtype=float)
+        return self.map.action_for_force(f_des, v_rel)
 
     def realised_coefficient(self, action: Array, v_rel: Array, c_prev: Array) -> Array:
         """Coefficient (N·s/m) the env applies for ``action`` (no valve lag/delay assumed).
 
-        Damping mode: the log map of ``definitions.semi_active_command``. Force mode: the env's
-        passivity rule (:func:`~suspension_env.actuators.semi_active_coefficient`, seed 000 eq 31,
-        ``c_prev`` the previous target).
+        Damping mode: the log map; force mode: the env's passivity rule
+        (:func:`~suspension_env.action_maps.semi_active_coefficient`, seed 000 eq 31, ``c_prev``
+        the previous target).
         """
-        a = np.clip(action, -1.0, 1.0)
-        if self.mode == "damping":
-            return damping_coefficient(a, self.damper)
-        return semi_active_coefficient(a * self.force_ref_n, v_rel, c_prev, self.damper)[0]
+        return self.map.realised_coefficient(action, v_rel, c_prev)
 
 
 # ============================================================================ the controllers
@@ -517,7 +479,7 @@ class ConstantDamper(_ClassicController):
         if cvd:
             if not 0.0 <= setting <= 1.0 or not math.isfinite(setting):
                 raise ValueError(f"hardness must lie in [0, 1], got {setting!r}")
-            action = 2.0 * setting - 1.0
+            action = self.env.action_map.action_for_setting(setting)
         else:
             p = self.env.definition.damper
             if not p.c_min <= setting <= p.c_max:
@@ -556,13 +518,13 @@ class ConstantDamper(_ClassicController):
                             vectorization_mode="vector_entry_point", **env_kwargs)
         try:
             inner = envs.unwrapped
+            action_map = inner.action_map
             cvd = env_id == MACPHERSON
             if grid is None:
-                settings = ((actions + 1.0) / 2.0 if cvd else
-                            damping_coefficient(actions, inner.definition.damper))
+                settings = action_map.setting_for_action(actions)
             else:
                 settings = np.asarray(grid, dtype=float)
-                actions = 2.0 * settings - 1.0 if cvd else inner.action_for_coefficient(settings)
+                actions = action_map.action_for_setting(settings)
                 if np.any(np.abs(actions) > 1.0 + 1e-12):
                     raise ValueError(f"grid outside the damper's range: {list(grid)!r}")
             row_actions = np.repeat(actions, len(seeds))[:, None] * np.ones(

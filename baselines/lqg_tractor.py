@@ -61,7 +61,7 @@ then ``x̂_{k+1}⁻ = A_d x̂_k + B_d û_k``.
 **The force fed to the observer (``û_k``).** The env applies ``f = −c v_rel(t)`` over the step,
 with ``c`` from eq (31) at the true ``v_rel``; the observation only carries the previous
 *action*. By default (``observer_input="implied"``) the controller repeats the env's projection
-on its own estimate: ``c_k`` = :func:`~suspension_env.actuators.semi_active_coefficient` of
+on its own estimate: ``c_k`` = :func:`~suspension_env.action_maps.semi_active_coefficient` of
 the (clipped) desired force at ``v̂_rel = C_v x̂_k`` with the coefficient it held itself, and
 ``û_k = −c_k v̂_rel`` (held over the step). ``observer_input="commanded"`` feeds the desired force
 itself (what an active actuator would apply) — wrong whenever eq (31) intervenes, kept for
@@ -106,7 +106,8 @@ import scipy.linalg
 
 from baselines.base import Controller, episode_steps
 from suspension_env import metrics
-from suspension_env.actuators import SemiActiveDamperParams, semi_active_coefficient
+from suspension_env.action_maps import semi_active_coefficient
+from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.plants import tractor
 from suspension_env.roads import ROAD_CLASSES, kmh_to_mps
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM

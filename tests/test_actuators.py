@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from suspension_env.actuators import (
+from suspension_env.devices import (
     CVD,
     PASSENGER_CAR_C_MAX,
     PASSENGER_CAR_C_MIN,

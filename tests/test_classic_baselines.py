@@ -19,7 +19,7 @@ from baselines.classic import (
     Skyhook,
     SkyhookOnOff,
 )
-from suspension_env.actuators import CVD, PASSENGER_CAR_C_MAX, PASSENGER_CAR_C_MIN
+from suspension_env.devices import CVD, PASSENGER_CAR_C_MAX, PASSENGER_CAR_C_MIN
 from suspension_env.plants import full_car
 
 QC = "suspension/QuarterCarSemiActive-v0"

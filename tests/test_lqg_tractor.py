@@ -32,7 +32,7 @@ from baselines.lqg_tractor import (
     road_velocity_filter,
     road_velocity_intensity,
 )
-from suspension_env.actuators import tractor_rear_damper
+from suspension_env.devices import tractor_rear_damper
 from suspension_env.plants.tractor import OUTPUTS, TractorParams, linear_model
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, iso8608
 from suspension_env.sensors import LVDT_NOISE_STD_M

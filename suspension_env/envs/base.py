@@ -73,12 +73,19 @@ class _Common:
         acceleration record every metric is computed from."""
         return self.config.physics_dt
 
+    @property
+    def action_map(self) -> Any:
+        """The device's action map for this env's ``action_mode``: a frozen
+        :class:`~suspension_env.action_maps.CoefficientMap`, ``HardnessMap`` or ``ForceMap``,
+        the arithmetic the env applies to an action and a controller inverts."""
+        return self.definition.action_map
+
     def action_for_force(self, force_n: Any) -> Array:
         """The action (unclipped) asking for ``force_n`` (N per actuator); force mode only."""
         if self.config.action_mode != "force":
             raise ValueError(f"action_for_force needs action_mode='force', this env has "
                              f"{self.config.action_mode!r}")
-        return np.asarray(force_n, dtype=float) / self.definition.force_scale_n
+        return self.action_map.force_action(np.asarray(force_n, dtype=float))
 
     def action_for_coefficient(self, c_n_s_m: Any) -> Array:
         """The action (unclipped) setting damping ``c_n_s_m`` (N·s/m) on a semi-active damper."""

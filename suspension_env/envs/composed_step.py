@@ -46,11 +46,19 @@ class ComposedStep:
         Physics substeps per control step ``S``.
     dt_s : float
         Physics substep (s).
-    semi_active : bool
-        Forces from a held damping coefficient (else a held active force).
+    force_law : str
+        The device's :data:`~suspension_env.devices.ForceLaw`: ``"viscous"`` (forces from a
+        held damping coefficient) or ``"constant"`` (a held active force).
     """
 
-    def __init__(self, plant, substeps: int, dt_s: float, semi_active: bool) -> None:
+    #: The device force laws a composed step can hold (the CVD's curves are not linear).
+    FORCE_LAWS = ("viscous", "constant")
+
+    def __init__(self, plant, substeps: int, dt_s: float, force_law: str) -> None:
+        if force_law not in self.FORCE_LAWS:
+            raise ValueError(f"force_law must be one of {list(self.FORCE_LAWS)}, got "
+                             f"{force_law!r}")
+        semi_active = force_law == "viscous"
         M, K, Y = plant._step_matrix, plant._kinematics_matrix, plant._output_matrix
         n, k, w, S = M.shape[0], plant.n_actuators, plant.n_wheels, substeps
         self.n, self.k, self.S, self.semi_active = n, k, S, semi_active

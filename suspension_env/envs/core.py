@@ -37,13 +37,7 @@ from suspension_env._validation import (
     check_positive,
     check_range,
 )
-from suspension_env.actuators import (
-    CVD,
-    ActiveActuator,
-    ActuatorOutput,
-    SemiActiveDamper,
-    SemiActiveDamperParams,
-)
+from suspension_env.devices import ActuatorOutput, Device
 from suspension_env.envs.batched_plant import BatchedPlant, LinearBatchedPlant
 from suspension_env.envs.composed_step import ComposedStep
 from suspension_env.roads import (
@@ -297,19 +291,22 @@ class PlantDefinition(ABC):
         config's parameters or ``params``."""
 
     @abstractmethod
-    def make_device(self, hardware: str, num_envs: int) -> SemiActiveDamper | CVD | ActiveActuator:
+    def make_device(self, hardware: str, num_envs: int) -> Device:
         """The actuator: the controllable device, or the reference's fixed hardware."""
 
+    @property
     @abstractmethod
-    def command(self, device: Any, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        """Apply a scaled action (N, n_actuators) in [-1, 1]: ``(device output, force_cmd)``."""
+    def action_map(self) -> Any:
+        """The controllable device's action map for the config's ``action_mode``
+        (:mod:`suspension_env.action_maps`)."""
 
-    def reference_command(self, device: Any, v_rel: Array) -> tuple[ActuatorOutput, Array]:
+    def command(self, device: Device, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
+        """Apply a scaled action (N, n_actuators) in [-1, 1]: ``(device output, force_cmd)``."""
+        return self.action_map.apply(device, action, v_rel)
+
+    def reference_command(self, device: Device, v_rel: Array) -> tuple[ActuatorOutput, Array]:
         """The reference hardware's fixed setting: a constant damper, or no force at all."""
-        if isinstance(device, SemiActiveDamper):
-            out = device.step_coefficient(np.full(v_rel.shape, device.params.c_min), v_rel)
-        else:
-            out = device.step(np.zeros(v_rel.shape))
+        out = device.step_passive(v_rel)
         return out, out.force
 
     @abstractmethod
@@ -400,35 +397,6 @@ class PlantDefinition(ABC):
                                   wheelbase_m=self.wheelbase_m)
 
 
-def damping_coefficient(action: Array, damper: SemiActiveDamperParams) -> Array:
-    """The ``"damping"`` action's coefficient (N·s/m): ``c_min (c_max / c_min)^((a + 1) / 2)``.
-
-    Equal action steps are equal ratios of damping, and ``a = 0`` is the geometric mid-range.
-    """
-    return damper.c_min * (damper.c_max / damper.c_min) ** ((np.asarray(action) + 1.0) / 2.0)
-
-
-def damping_action(c: Array, damper: SemiActiveDamperParams) -> Array:
-    """Inverse of :func:`damping_coefficient`: the action giving coefficient ``c`` (N·s/m)."""
-    c = np.asarray(c, dtype=float)
-    return 2.0 * np.log(c / damper.c_min) / np.log(damper.c_max / damper.c_min) - 1.0
-
-
-def semi_active_command(
-    device: SemiActiveDamper, action: Array, v_rel: Array, mode: str, force_ref_n: float
-) -> tuple[ActuatorOutput, Array]:
-    """Semi-active action → device: a log-spaced coefficient, or a desired force.
-
-    ``"damping"``: the coefficient :func:`damping_coefficient`. ``"force"``: ``f_des = a ·
-    force_ref_n`` projected by the device's passivity rule (seed 000 eq 31).
-    """
-    if mode == "damping":
-        c = damping_coefficient(action, device.params)
-        return device.step_coefficient(c, v_rel), -c * v_rel
-    f_des = action * force_ref_n
-    return device.step_force(f_des, v_rel), f_des
-
-
 def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
     """Stiff bump/rebound stop: ``−k (s − clip(s, −limit, limit))`` (N), zero inside the travel."""
     return -stiffness_n_m * (np.maximum(stroke - limit_m, 0.0) + np.minimum(stroke + limit_m, 0.0))
@@ -512,10 +480,9 @@ class SuspensionCore:
         #: Use the composed control step where it applies (``False``: always the substep loop,
         #: the reference the tests compare it with).
         self.compose = True
-        self._composed = (ComposedStep(self.plant, S, c.physics_dt,
-                                       isinstance(self.device, SemiActiveDamper))
+        self._composed = (ComposedStep(self.plant, S, c.physics_dt, self.device.force_law)
                           if isinstance(self.plant, LinearBatchedPlant)
-                          and isinstance(self.device, SemiActiveDamper | ActiveActuator)
+                          and self.device.force_law in ComposedStep.FORCE_LAWS
                           else None)
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
@@ -596,9 +563,7 @@ class SuspensionCore:
             out, force_cmd = d.reference_command(self.device, v_rel)
         limit = d.travel_limit_m
         if self.compose and self._composed is not None:
-            setting = (self.device.coefficient if self._composed.semi_active
-                       else self.device.force)
-            step = self._composed.advance(self.x, self._v_prev, road, setting, limit)
+            step = self._composed.advance(self.x, self._v_prev, road, self.device.setting, limit)
             beyond = step.pop("beyond")
             if beyond.any():  # the end-stop acted in these rows: substep by substep there
                 again = self._substep_loop(self.x[beyond], self._v_prev[beyond], road[beyond],

@@ -10,27 +10,30 @@ damper reaches the end-stops on the roughest default class at the top speed.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import Any
 
 import control
 import numpy as np
 
-from suspension_env.actuators import (
+from suspension_env.action_maps import CoefficientMap, ForceMap, HardnessMap, damping_action
+from suspension_env.constants import STANDARD_GRAVITY_M_S2
+from suspension_env.devices import (
     CVD,
     ActiveActuator,
-    ActuatorOutput,
+    CVDParams,
+    Device,
     SemiActiveDamper,
     SemiActiveDamperParams,
     passenger_car_damper,
     tractor_rear_damper,
 )
-from suspension_env.constants import STANDARD_GRAVITY_M_S2
 from suspension_env.envs.batched_plant import (
     BatchedPlant,
     LinearBatchedPlant,
     MacphersonBatchedPlant,
 )
-from suspension_env.envs.core import PlantDefinition, damping_action, semi_active_command
+from suspension_env.envs.core import PlantDefinition
 from suspension_env.plants import full_car, macpherson, quarter_car, tractor
 from suspension_env.sensors import LVDT, Accelerometer, Gyroscope
 
@@ -43,7 +46,7 @@ class _SemiActiveMixin:
     action_modes = ("damping", "force")
     damper: SemiActiveDamperParams
 
-    def make_device(self, hardware: str, num_envs: int) -> Any:
+    def make_device(self, hardware: str, num_envs: int) -> Device:
         n = self.n_actuators_
         if hardware != "controlled":
             return _no_force(num_envs, n)
@@ -52,9 +55,10 @@ class _SemiActiveMixin:
         return SemiActiveDamper(p, num_envs=num_envs, n_actuators=n, lag_s=c.actuator_lag_s,
                                 delay_s=c.actuator_delay_s, dt_s=c.control_dt, c_initial=mid)
 
-    def command(self, device: Any, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        return semi_active_command(device, action, v_rel, self.config.action_mode,
-                                   self.force_ref_n)
+    @functools.cached_property
+    def action_map(self) -> CoefficientMap:
+        return CoefficientMap(mode=self.config.action_mode, force_scale_n=self.force_ref_n,
+                              damper=self.damper)
 
     def neutral_action(self) -> Array:
         return np.zeros(self.n_actuators_)
@@ -74,7 +78,7 @@ class _ActiveMixin:
     action_modes = ("force",)
     force_limit_n: float
 
-    def make_device(self, hardware: str, num_envs: int) -> Any:
+    def make_device(self, hardware: str, num_envs: int) -> Device:
         n = self.n_actuators_
         if hardware != "controlled":
             return _no_force(num_envs, n)
@@ -83,9 +87,9 @@ class _ActiveMixin:
                               lag_s=c.actuator_lag_s, delay_s=c.actuator_delay_s,
                               dt_s=c.control_dt)
 
-    def command(self, device: Any, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        f_des = action * self.force_limit_n
-        return device.step(f_des), f_des
+    @functools.cached_property
+    def action_map(self) -> ForceMap:
+        return ForceMap(force_scale_n=self.force_limit_n)
 
     def neutral_action(self) -> Array:
         return np.zeros(self.n_actuators_)
@@ -172,6 +176,7 @@ class MacphersonDefinition(PlantDefinition):
     random_road_classes = ("A", "B", "C", "D")  # public roads at 60 km/h
     default_speed_kmh = 60.0  # seed 001 Sect. 6
     n_actuators_ = 1
+    cvd = CVDParams()  # Table 3's fit range of seed 001 Sect. 4.5 (±1.4 m/s)
     #: m, strut travel ±: the softest CVD setting reaches it on class D at 60 km/h (0.109 m
     #: without stops), the mid setting stays clear on class C (0.044 m).
     travel_limit_m = 0.09
@@ -194,20 +199,18 @@ class MacphersonDefinition(PlantDefinition):
     def make_plant(self, hardware: str, params: Any = None) -> BatchedPlant:
         return MacphersonBatchedPlant(params or self.params, self.config.physics_dt)
 
-    def make_device(self, hardware: str, num_envs: int) -> Any:
+    def make_device(self, hardware: str, num_envs: int) -> Device:
         c = self.config
         if hardware == "controlled":
-            return CVD(num_envs=num_envs, lag_s=c.actuator_lag_s, delay_s=c.actuator_delay_s,
-                       dt_s=c.control_dt, h_initial=0.5)
+            return CVD(self.cvd, num_envs=num_envs, lag_s=c.actuator_lag_s,
+                       delay_s=c.actuator_delay_s, dt_s=c.control_dt, h_initial=0.5)
         cp = self.params.c_passive
         return SemiActiveDamper(SemiActiveDamperParams(c_min=cp, c_max=cp), num_envs=num_envs)
 
-    def command(self, device: Any, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        if self.config.action_mode == "damping":
-            out = device.step_hardness((action + 1.0) / 2.0, v_rel)
-            return out, out.force
-        f_des = action * self.force_ref_n
-        return device.step_force(f_des, v_rel), f_des
+    @functools.cached_property
+    def action_map(self) -> HardnessMap:
+        return HardnessMap(mode=self.config.action_mode, force_scale_n=self.force_ref_n,
+                           cvd=self.cvd)
 
     def neutral_action(self) -> Array:
         return np.zeros(1)

@@ -74,7 +74,7 @@ class QuarterCarSemiActiveEnv(SuspensionEnv):
     ## Action Space
     ``Box(-1, 1, (1,), float32)``. ``action_mode="damping"`` (default): coefficient
     ``c = c_min (c_max / c_min)^((a + 1) / 2)`` with ``[c_min, c_max] = [500, 7000] N·s/m``
-    (:func:`~suspension_env.actuators.passenger_car_damper`); ``action_mode="force"``: desired
+    (:func:`~suspension_env.devices.passenger_car_damper`); ``action_mode="force"``: desired
     force ``a · 3000 N``. Finite actions outside [-1, 1] are clipped; NaN/inf or a wrong shape
     raise ``ValueError``.
 

@@ -23,7 +23,7 @@ class TractorCabinEnv(SuspensionEnv):
     ``Box(-1, 1, (1,), float32)``. ``action_mode="damping"`` (default): the coefficient
     ``c = c_min (c_max / c_min)^((a + 1) / 2)`` with ``[c_min, c_max] = [167, 13 354] N·s/m``
     (0.1–8 × critical damping of the rear mount mode,
-    :func:`~suspension_env.actuators.tractor_rear_damper`);
+    :func:`~suspension_env.devices.tractor_rear_damper`);
     ``a = 0`` is the geometric mid-range 1493 N·s/m. ``action_mode="force"``: desired force
     ``a · 2000 N``. Finite actions outside [-1, 1] are clipped; NaN/inf or a wrong shape raise
     ``ValueError``.

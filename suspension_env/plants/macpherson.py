@@ -11,7 +11,7 @@ State ``x = [z_s, z_s_dot, theta, theta_dot]`` (SI units: m, m/s, rad, rad/s). I
 force ``f_s`` [N] along the strut, **positive when it pushes body and arm apart** (upward on the
 body), and the road displacement ``z_r`` [m] under the tyre, up positive.
 
-Sign convention (shared with the other plants and :mod:`suspension_env.actuators`): the stroke and
+Sign convention (shared with the other plants and :mod:`suspension_env.devices`): the stroke and
 the strut velocity are **positive in extension** (body moving away from the arm), the force is
 positive pushing apart, so a passive damper gives ``f_s = -c_p * strut_velocity`` and a
 semi-active device satisfies ``f_s * strut_velocity <= 0``. Bump (``theta_dot > 0``) shortens the
