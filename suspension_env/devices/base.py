@@ -272,8 +272,8 @@ class SettingDevice(ABC):
     command and the velocity history: every setting in the range gives a passive force.
 
     Subclasses define ``setting_label``, ``force_law``, the parameter names ``_initial_name``
-    and ``_command_name`` (for error messages), :meth:`_range_text`, :meth:`_command_violation`,
-    :meth:`_at_rate` and :meth:`_force`.
+    and ``_command_name`` (for error messages), :meth:`_range_text`, :meth:`_target_for_force`,
+    :meth:`_command_violation`, :meth:`_at_rate` and :meth:`_force`.
     """
 
     setting_label: ClassVar[tuple[str, str]]
@@ -334,6 +334,13 @@ class SettingDevice(ABC):
         saturated = ~violation & ((cmd < lo) | (cmd > hi))
         return self._apply(np.clip(cmd, lo, hi), self._at_rate(v), violation, saturated)
 
+    def step_force(self, f_des: ArrayLike, v_rel: ArrayLike) -> ActuatorOutput:
+        """Track a desired force ``f_des`` (N) at stroke rate ``v_rel`` (m/s) by the device's
+        rule (:meth:`_target_for_force`)."""
+        f_des = batch("f_des", f_des, self.shape)
+        v = batch("v_rel", v_rel, self.shape)
+        return self._apply(*self._target_for_force(f_des, v))
+
     def step_passive(self, v_rel: ArrayLike) -> ActuatorOutput:
         """One step at the softest setting (``low``): what the reference hardware holds."""
         return self.step_setting(np.full(np.shape(v_rel), self.setting_range[0]), v_rel)
@@ -355,6 +362,12 @@ class SettingDevice(ABC):
         """
         setting = self._setting if rows is None else self._setting[rows]
         return self._force(self._at_rate(np.asarray(v_rel, dtype=float)), setting)
+
+    @abstractmethod
+    def _target_for_force(self, f_des: FloatArray, v: FloatArray
+                          ) -> tuple[FloatArray, Any, BoolArray, BoolArray]:
+        """The target setting for ``f_des`` at ``v``, :meth:`_at_rate` of ``v``, and the
+        passivity-violation and saturation flags."""
 
     @abstractmethod
     def _command_violation(self, command: FloatArray, v: FloatArray) -> BoolArray:

@@ -23,7 +23,6 @@ from suspension_env.devices.base import (
     FloatArray,
     ForceLaw,
     SettingDevice,
-    batch,
     batch_shape,
 )
 
@@ -245,33 +244,28 @@ class CVD(SettingDevice):
         shape = batch_shape(num_envs, n_actuators)
         check_range("h_initial", h_initial, 0.0, 1.0)
         super().__init__(0.0, 1.0, float(h_initial), shape, lag_s, delay_s, dt_s)
+        self.h_initial = self.initial  # the hardness of a default reset
 
     def _range_text(self) -> str:
         return "[0.0, 1.0]"
 
-    @property
-    def h_initial(self) -> float:
-        """Hardness before the first step and after a default reset."""
-        return self.initial
-
-    @property
-    def hardness(self) -> FloatArray:
-        """Hardness applied in the last step (a copy)."""
-        return self.setting
+    #: Hardness applied in the last step (a copy).
+    hardness = SettingDevice.setting
 
     def reset(self, h_initial: ArrayLike | None = None, mask: ArrayLike | None = None) -> None:
         """Steady state at ``h_initial`` (default: the constructor's) for the rows in ``mask``."""
         super().reset(h_initial, mask)
 
-    def step_force(self, f_des: ArrayLike, v_rel: ArrayLike) -> ActuatorOutput:
-        """Track a desired force ``f_des`` (N) at stroke rate ``v_rel`` (m/s) (eq (55))."""
-        f_des = batch("f_des", f_des, self.shape)
-        v = batch("v_rel", v_rel, self.shape)
+    def _target_for_force(self, f_des: FloatArray, v: FloatArray
+                          ) -> tuple[FloatArray, tuple[FloatArray, FloatArray], BoolArray,
+                                     BoolArray]:
+        """Eq (55): the projection onto the Table 3 curves, then the hardness that produces it
+        (the previous target where the curves meet)."""
         curves = cvd_curves(v, self.params)
         hard, soft = curves
         f_proj, violation, saturated = project_force(f_des, v, *_ordered(hard, soft))
         h = cvd_hardness(f_proj, hard, soft, self._target)
-        return self._apply(np.clip(h, 0.0, 1.0), curves, violation, saturated)
+        return np.clip(h, 0.0, 1.0), curves, violation, saturated
 
     def step_hardness(self, h_cmd: ArrayLike, v_rel: ArrayLike) -> ActuatorOutput:
         """Apply a hardness command ``h_cmd`` (0 softest … 1 hardest), clipped to [0, 1].

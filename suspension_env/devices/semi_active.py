@@ -25,7 +25,6 @@ from suspension_env.devices.base import (
     FloatArray,
     ForceLaw,
     SettingDevice,
-    batch,
     batch_shape,
 )
 
@@ -127,31 +126,25 @@ class SemiActiveDamper(SettingDevice):
         super().__init__(params.c_min, params.c_max,
                          params.c_min if c_initial is None else c_initial,
                          batch_shape(num_envs, n_actuators), lag_s, delay_s, dt_s)
+        self.c_initial = self.initial  # N·s/m, the coefficient of a default reset
 
     def _range_text(self) -> str:
         lo, hi = self.setting_range
         return f"[c_min, c_max] = [{lo}, {hi}] N·s/m"
 
-    @property
-    def c_initial(self) -> float:
-        """Coefficient before the first step and after a default reset, N·s/m."""
-        return self.initial
-
-    @property
-    def coefficient(self) -> FloatArray:
-        """Coefficient applied in the last step, N·s/m (a copy)."""
-        return self.setting
+    #: Coefficient applied in the last step, N·s/m (a copy).
+    coefficient = SettingDevice.setting
 
     def reset(self, c_initial: ArrayLike | None = None, mask: ArrayLike | None = None) -> None:
         """Steady state at ``c_initial`` (default: the constructor's) for the rows in ``mask``."""
         super().reset(c_initial, mask)
 
-    def step_force(self, f_des: ArrayLike, v_rel: ArrayLike) -> ActuatorOutput:
-        """Track a desired force ``f_des`` (N) at stroke rate ``v_rel`` (m/s) (eq (31))."""
-        f_des = batch("f_des", f_des, self.shape)
-        v = batch("v_rel", v_rel, self.shape)
+    def _target_for_force(self, f_des: FloatArray, v: FloatArray
+                          ) -> tuple[FloatArray, FloatArray, BoolArray, BoolArray]:
+        """Eq (31): :func:`~suspension_env.action_maps.semi_active_coefficient`, ``c_pre`` the
+        previous target."""
         c_cmd, violation, saturated = semi_active_coefficient(f_des, v, self._target, self.params)
-        return self._apply(c_cmd, v, violation, saturated)
+        return c_cmd, v, violation, saturated
 
     def step_coefficient(self, c_cmd: ArrayLike, v_rel: ArrayLike) -> ActuatorOutput:
         """Apply a coefficient command ``c_cmd`` (N·s/m), clipped to ``[c_min, c_max]``.
