@@ -625,7 +625,7 @@ class AccelerationDrivenDamper(_TwoStateLaw):
     def _reset_rows(self, rows: Array) -> None:
         super()._reset_rows(rows)
         p = self.hardware.damper
-        self._c[rows] = math.sqrt(p.c_min * p.c_max)  # definitions._semi_active_device
+        self._c[rows] = math.sqrt(p.c_min * p.c_max)  # the env device's c_initial (definitions)
 
     def act(self, observation: Array) -> Array:
         sig = self.observer(observation)
