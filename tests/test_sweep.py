@@ -42,6 +42,13 @@ def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys):
     keys = [(not r["admissible"], r["a_w"]) for r in rows]
     assert keys == sorted(keys)
     assert "wrote" in capsys.readouterr().out
+    # the trials' run folders feed the leaderboard
+    cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
+              *(arg for r in rows for arg in ("--run", r["run_dir"])),
+              "--out", str(tmp_path / "board"), "--json", str(tmp_path / "board.json")])
+    ranked = {r["controller"]: r for r in json.loads((tmp_path / "board.json").read_text())}
+    for row in rows:
+        assert ranked[f"PPO ({row['run_dir']})"]["kind"] == "user"
 
 
 def test_tune_receives_every_validation_score(local_ray, tmp_path):
