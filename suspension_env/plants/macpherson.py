@@ -331,14 +331,21 @@ def make_dynamics(params: MacphersonParams | None = None) -> Callable[[Array, Ar
 
     ``x`` has shape (N, 4); ``u = [f_s (N), z_r (m)]`` has shape (N, 2). The parameters are
     checked once here; ``f`` computes what :func:`dynamics` does, without re-checking ``x``.
+    ``f`` is a module-level callable object, so it pickles (an env holding it can be pickled
+    and sent to another process).
     """
-    derivative = _strut(params).derivative
+    return _Dynamics(_strut(params))
 
-    def f(x: Array, u: Array) -> Array:
+
+class _Dynamics:
+    """The callable of :func:`make_dynamics`: eqs (1)–(2) of one :class:`_Strut`."""
+
+    def __init__(self, strut: _Strut) -> None:
+        self.derivative = strut.derivative
+
+    def __call__(self, x: Array, u: Array) -> Array:
         u = np.asarray(u, dtype=float)
-        return derivative(x, u[:, 0], u[:, 1])
-
-    return f
+        return self.derivative(x, u[:, 0], u[:, 1])
 
 
 def make_kinematics(
@@ -347,14 +354,20 @@ def make_kinematics(
     """``g(x) -> (stroke, strut_vel)``, each (N,), for a state ``x`` of shape (N, 4).
 
     :func:`strut_extension` and :func:`strut_velocity` of ``x``'s ``theta`` and ``theta_dot``,
-    with the parameters checked once here and the strut length computed once per call.
+    with the parameters checked once here and the strut length computed once per call; ``g``
+    pickles, as the ``f`` of :func:`make_dynamics`.
     """
-    kinematics = _strut(params).kinematics
+    return _Kinematics(_strut(params))
 
-    def g(x: Array) -> tuple[Array, Array]:
-        return kinematics(x[:, 2], x[:, 3])
 
-    return g
+class _Kinematics:
+    """The callable of :func:`make_kinematics`."""
+
+    def __init__(self, strut: _Strut) -> None:
+        self.kinematics = strut.kinematics
+
+    def __call__(self, x: Array) -> tuple[Array, Array]:
+        return self.kinematics(x[:, 2], x[:, 3])
 
 
 def outputs(
