@@ -4,8 +4,9 @@
 :class:`~suspension_env.envs.base.SuspensionVectorEnv`, stepped together, with exactly what
 ``make_vec_env`` (a ``DummyVecEnv`` of ``Monitor``-wrapped single envs) returns for the same
 seeds: observations, float32 rewards, dones, every per-step info key of the single env, the
-episode's ``metrics``, ``terminal_observation``, ``TimeLimit.truncated`` and Monitor's
-``episode``. :func:`make_sb3_vec_env` is the ``make_vec_env`` counterpart.
+episode's ``metrics`` (in the step that ends it: the single env's running metrics of the other
+steps are left out, as in the batched env), ``terminal_observation``, ``TimeLimit.truncated``
+and Monitor's ``episode``. :func:`make_sb3_vec_env` is the ``make_vec_env`` counterpart.
 
 SB3 restarts a finished episode within the step that ended it, whereas the Gymnasium vector
 env restarts it on the following ``step()`` (next-step autoreset). So the adapter does not call
@@ -37,11 +38,10 @@ from suspension_env.envs.base import SuspensionVectorEnv, row_infos
 class SuspensionSB3VecEnv(VecEnv):
     """SB3 ``VecEnv`` whose ``num_envs`` rows are those of one batched ``SuspensionVectorEnv``.
 
-    Row ``i`` is the single env (``gym.make``, time limit included) wrapped in SB3's
+    Row ``i`` is the single env (``gym.make``, ``max_episode_steps`` included) wrapped in SB3's
     ``Monitor``, reset with seed ``s + i`` after ``seed(s)`` as in ``DummyVecEnv``. Episodes only
-    truncate (time limit), so every done is a ``TimeLimit.truncated`` one, with the episode's
-    ``metrics`` (also when a ``max_episode_steps`` shorter than the episode ends it, where
-    ``gym.make``'s ``TimeLimit`` cuts the single env without them).
+    truncate (``duration_s``, or a shorter ``max_episode_steps``), so every done is a
+    ``TimeLimit.truncated`` one, with the episode's ``metrics``.
 
     ``get_attr``/``env_method`` read the batched env, whose attributes (spaces, ``params``,
     ``control_dt``, …) are those of every row (single-env-only ones such as ``episode_params``

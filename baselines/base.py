@@ -23,8 +23,8 @@ Array = np.ndarray
 
 def episode_steps(env_id: str, **env_kwargs: Any) -> int:
     """Control steps of an episode of ``env_id`` made with ``env_kwargs``: its ``duration_s``
-    at its ``control_dt`` (defaults included, the env's own rounding). ``gym.make`` needs it as
-    ``max_episode_steps`` for an episode longer than the registered limit (10 s at 10 ms)."""
+    at its ``control_dt`` (defaults included, the env's own rounding): where the env truncates
+    itself (no ``max_episode_steps`` is registered, so ``gym.make`` needs none)."""
     definition = load_env_creator(gym.spec(env_id).entry_point).definition_type
     return make_config(definition, **env_kwargs).n_steps
 

@@ -13,14 +13,17 @@ id                                   plant                                 actua
 ``suspension/FullCar-v0``            7-DOF full car (seed 002)             four active forces
 ``suspension/FullCarSemiActive-v0``  same                                  four semi-active dampers
 ==================================== ===================================== =====================
+
+An episode lasts ``duration_s`` (default 10 s): the env truncates itself after
+``round(duration_s / control_dt)`` control steps, so no ``max_episode_steps`` is registered.
+``gymnasium.make(id, max_episode_steps=m)`` can still end it earlier (Gymnasium's
+``TimeLimit``); the single env's ``info["metrics"]`` holds the episode's metrics at every step
+(the episode so far), so they are there whichever of the two ends it.
 """
 
 from gymnasium.envs.registration import register
 
 __version__ = "0.1.0"
-
-#: Control steps of a default episode: 10 s at control_dt = 0.01 s.
-DEFAULT_MAX_EPISODE_STEPS = 1000
 
 ENV_IDS = (
     "suspension/TractorCabin-v0",
@@ -39,9 +42,10 @@ for _env_id, _module, _cls in (
     (ENV_IDS[4], "full_car", "FullCar"),
     (ENV_IDS[5], "full_car", "FullCarSemiActive"),
 ):
+    # No registered max_episode_steps: an episode lasts ``duration_s`` (the env truncates
+    # itself after round(duration_s / control_dt) steps), whatever control_dt.
     register(
         id=_env_id,
         entry_point=f"suspension_env.envs.{_module}:{_cls}Env",
         vector_entry_point=f"suspension_env.envs.{_module}:{_cls}VectorEnv",
-        max_episode_steps=DEFAULT_MAX_EPISODE_STEPS,
     )

@@ -3,6 +3,7 @@ states and a substep integration that is stable for the parameters it is given."
 
 from __future__ import annotations
 
+import math
 import pickle
 
 import gymnasium as gym
@@ -10,8 +11,86 @@ import numpy as np
 import pytest
 
 import suspension_env
+from suspension_env import metrics
 
 ENV_IDS = suspension_env.ENV_IDS
+
+
+def _run_to_end(env, seed=0, action=None):
+    """Step ``env`` from ``reset(seed)`` until it ends: (steps, last info, acc record)."""
+    env.reset(seed=seed)
+    a = np.zeros(env.action_space.shape) if action is None else action
+    acc, n = [], 0
+    while True:
+        _, _, terminated, truncated, info = env.step(a)
+        n += 1
+        acc.append(info["acc_substeps"])
+        if terminated or truncated:
+            return n, info, np.concatenate(acc)
+
+
+# ------------------------------------------------------------------------ episode length
+def test_nothing_registers_a_time_limit():
+    for env_id in ENV_IDS:
+        assert gym.spec(env_id).max_episode_steps is None
+        assert not isinstance(gym.make(env_id), gym.wrappers.TimeLimit)
+
+
+@pytest.mark.parametrize(("kwargs", "steps"), [
+    ({"duration_s": 10.5}, 1050),  # longer than the 1000 steps that used to be registered
+    ({"duration_s": 0.2, "control_dt": 0.005}, 40),  # a faster control rate, the same 0.2 s
+    ({"duration_s": 0.3, "control_dt": 0.02, "physics_dt": 0.002}, 15),
+])
+def test_duration_s_is_the_episode_length_single_and_vector(kwargs, steps):
+    env_id = "suspension/QuarterCar-v0"
+    n, info, acc = _run_to_end(gym.make(env_id, **kwargs))
+    assert n == steps and info["metrics"]["steps"] == steps
+    # The physics-rate record spans duration_s exactly.
+    physics_dt = kwargs.get("physics_dt", 0.001)
+    assert len(acc) * physics_dt == pytest.approx(kwargs["duration_s"], rel=1e-12)
+    vec = gym.make_vec(env_id, num_envs=2, vectorization_mode="vector_entry_point", **kwargs)
+    vec.reset(seed=0)
+    for k in range(1, steps + 1):
+        *_, truncated, v_info = vec.step(np.zeros(vec.action_space.shape))
+        assert truncated.all() == (k == steps) and truncated.any() == (k == steps)
+    assert np.all(v_info["metrics"]["steps"] == steps)
+    assert v_info["metrics"]["a_w"][0] == info["metrics"]["a_w"]
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_a_time_limit_truncation_carries_the_episode_metrics(env_id):
+    limit = 17
+    env = gym.make(env_id, duration_s=0.5, max_episode_steps=limit)
+    action = np.full(env.action_space.shape, 0.3)
+    n, info, acc = _run_to_end(env, seed=3, action=action)
+    assert n == limit and info["metrics"]["steps"] == limit
+    m = info["metrics"]
+    # Against the whole-record functions of metrics.py on the record the steps returned.
+    fs = 1.0 / env.unwrapped.physics_dt
+    assert m["rms_acc"] == pytest.approx(math.sqrt(np.mean(acc**2)), rel=1e-9)
+    assert m["peak_acc"] == pytest.approx(np.max(np.abs(acc)), rel=1e-12)
+    weighted = metrics.frequency_weighted(acc, fs, "Wk")
+    assert m["a_w"] == pytest.approx(math.sqrt(np.mean(weighted**2)), rel=1e-9)
+    # The vector env applies the same limit itself: the same episode, the same metrics.
+    vec = gym.make_vec(env_id, num_envs=1, vectorization_mode="vector_entry_point",
+                       duration_s=0.5, max_episode_steps=limit)
+    vec.reset(seed=3)
+    for _ in range(limit):
+        *_, truncated, v_info = vec.step(action[None])
+    assert truncated[0] and v_info["_metrics"][0]
+    assert {k: v[0] for k, v in v_info["metrics"].items()} == m
+
+
+def test_metrics_are_the_episode_so_far_at_every_step():
+    env = gym.make("suspension/TractorCabin-v0", duration_s=0.3)
+    env.reset(seed=1)
+    acc = []
+    for k in range(1, 31):
+        *_, info = env.step(np.array([0.5]))
+        acc.append(info["acc_substeps"])
+        assert info["metrics"]["steps"] == k
+        assert info["metrics"]["rms_acc"] == pytest.approx(
+            math.sqrt(np.mean(np.concatenate(acc) ** 2)), rel=1e-9)
 
 
 # ------------------------------------------------------------------------------- pickling

@@ -50,7 +50,7 @@ def test_every_environment_of_the_mission_is_registered():
     assert len(ENV_IDS) == 6
     for env_id in ENV_IDS:
         spec = gym.spec(env_id)
-        assert spec.max_episode_steps == 1000 and spec.vector_entry_point is not None
+        assert spec.max_episode_steps is None and spec.vector_entry_point is not None
         assert gym.make(env_id).unwrapped.env_id == env_id
         vec = gym.make_vec(env_id, num_envs=2, vectorization_mode="vector_entry_point")
         assert vec.env_id == env_id

@@ -29,11 +29,11 @@ def _pair(env_id, kwargs, seed=11, n=N):
 
 
 def _assert_same_info(a, b):
-    if "metrics" in a and "metrics" not in b:
-        # gym.make's TimeLimit cut the single env's episode before its own horizon, so it gave
-        # no metrics (the batched env applies max_episode_steps itself and scores the episode).
-        assert a["metrics"]["steps"] == a["episode"]["l"]
-        a = {k: v for k, v in a.items() if k != "metrics"}
+    if "metrics" not in a:
+        # The single env reports its running metrics at every step; the adapter, as the
+        # batched env, only in the step that ends the episode.
+        assert "episode" not in b
+        b = {k: v for k, v in b.items() if k != "metrics"}
     assert a.keys() == b.keys()
     for key in a:
         if key == "metrics":  # ride metrics: the last bit may differ between batch sizes

@@ -118,6 +118,12 @@ def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
 class SuspensionEnv(_Common, gym.Env):
     """Base of the single environments; see the subclasses for the user documentation.
 
+    An episode is ``duration_s`` long: the env truncates itself after ``config.n_steps =
+    round(duration_s / control_dt)`` steps (nothing registers a ``max_episode_steps``).
+    ``info["metrics"]`` holds the episode's ride metrics so far at every step (the running sums
+    of :class:`~suspension_env.envs.core.SuspensionCore`, about 10 µs a step), so the step that
+    ends the episode carries its metrics whether the env truncated it or a ``TimeLimit`` did.
+
     ``render_mode="rgb_array"`` makes :meth:`render` return the side view of
     :mod:`~suspension_env.envs.rendering` as an (H, W, 3) uint8 array; ``"human"`` shows it in
     a Matplotlib window after every step (an interactive backend is needed). Frames come at the
@@ -146,9 +152,6 @@ class SuspensionEnv(_Common, gym.Env):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
               ) -> tuple[Array, dict[str, Any]]:
         super().reset(seed=seed)
-        # A shorter registered time limit ends the episode here too, with its metrics.
-        limit = getattr(self.spec, "max_episode_steps", None)
-        self.core.horizon = min(self.config.n_steps, limit or self.config.n_steps)
         obs = self.core.reset_rows(np.ones(1, dtype=bool), [self.np_random], [options or {}])
         self._last_output = None
         if self._view is not None:
@@ -172,8 +175,10 @@ class SuspensionEnv(_Common, gym.Env):
         a = _check_action(action, self.action_space.shape)
         obs, reward, truncated, info = self.core.step(a[None])
         out = row_infos(info, 1)[0]
-        if truncated[0]:
-            out["metrics"] = self.core.episode_metrics(0)
+        # The episode so far, at every step: Gymnasium's TimeLimit (gym.make(...,
+        # max_episode_steps=m)) truncates after this method returns, without telling the env,
+        # so the metrics must already be here on whichever step ends the episode.
+        out["metrics"] = self.core.episode_metrics(0)
         if self._view is not None:
             self._view.record(out["acc_substeps"])
             self._last_output = (info["force"][0], info["setting"][0], bool(out["endstop"]))
@@ -231,7 +236,13 @@ class SuspensionEnv(_Common, gym.Env):
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):
-    """Batched NumPy version of a :class:`SuspensionEnv`; sub-env ``i`` is seeded ``seed + i``."""
+    """Batched NumPy version of a :class:`SuspensionEnv`; sub-env ``i`` is seeded ``seed + i``.
+
+    Episodes last ``duration_s``, or ``max_episode_steps`` control steps if that is shorter
+    (the vector env applies it itself; ``gymnasium.make_vec`` passes it on). The rows that end
+    in a step carry their episode's ``info["metrics"]`` (masked by ``info["_metrics"]``), equal
+    to the single env's on that step; the single env also reports them on the other steps.
+    """
 
     metadata: ClassVar[dict[str, Any]] = {"autoreset_mode": AutoresetMode.NEXT_STEP}
 

@@ -478,8 +478,8 @@ class SuspensionCore:
         self.config = c = definition.config
         self.num_envs = num_envs
         self.hardware = hardware
-        #: Control steps after which an episode is truncated (the front ends may shorten it to
-        #: a registered ``max_episode_steps``).
+        #: Control steps after which an episode is truncated: ``duration_s / control_dt`` (the
+        #: vector env shortens it to its ``max_episode_steps``).
         self.horizon = c.n_steps
         self.plant = d.make_plant(hardware)
         self.device = d.make_device(hardware, num_envs)

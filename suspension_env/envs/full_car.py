@@ -26,8 +26,9 @@ _COMMON = """
     Static equilibrium on the drawn road (the four wheels' road heights at t = 0).
 
     ## Episode End
-    No termination; truncation after ``duration_s`` (default 10 s = 1000 steps). The last step's
-    ``info["metrics"]`` holds the episode's ride metrics (see ``suspension/TractorCabin-v0``).
+    No termination; truncation after ``duration_s`` (default 10 s = 1000 steps, at
+    any ``control_dt``). Every step's ``info["metrics"]`` holds the episode's ride metrics so
+    far, the last step's the whole episode's (see ``suspension/TractorCabin-v0``).
 
     ## Arguments
     As ``suspension/TractorCabin-v0``; ``road="random"`` draws a class from A–D for two

@@ -59,17 +59,19 @@ class TractorCabinEnv(SuspensionEnv):
     The damper starts at the mid-range coefficient.
 
     ## Episode End
-    No termination. Truncation after ``duration_s`` (default 10 s = 1000 steps, the registered
-    ``max_episode_steps``; pass ``max_episode_steps`` to ``gymnasium.make`` too when you change
-    ``duration_s`` or ``control_dt``). The last step's ``info["metrics"]`` holds the episode's
-    ride metrics, every one over the physics-rate record (all substeps, 1 kHz by default; never
-    one sample per control step, which would alias the held action's intersample motion into
-    Wk's 4–8 Hz band): RMS, peak, ISO 2631-1 a_w (Wk at the physics rate), VDV, MTVV and crest
-    factor of the cabin acceleration, RMS and max stroke, RMS dynamic tyre load ratio, RMS
-    force, end-stop contacts, passivity violations (substeps where the device's power
-    ``f · v_rel`` was positive: zero for semi-active hardware, a physics check) and infeasible
-    commands (control steps whose command would have injected power and was replaced by the
-    device's rule).
+    No termination. Truncation after ``duration_s``, i.e. ``round(duration_s / control_dt)``
+    steps (default 10 s = 1000 steps; nothing registers a ``max_episode_steps``, so
+    ``duration_s=20`` runs 20 s at any ``control_dt``). ``gymnasium.make(...,
+    max_episode_steps=m)`` may end it earlier. Every step's ``info["metrics"]`` holds the
+    episode's ride metrics so far, so the step that ends it carries the whole episode's
+    (whichever limit ended it). Every metric is over the physics-rate record (all substeps,
+    1 kHz by default; never one sample per control step, which would alias the held action's
+    intersample motion into Wk's 4–8 Hz band): RMS, peak, ISO 2631-1 a_w (Wk at the physics
+    rate), VDV, MTVV and crest factor of the cabin acceleration, RMS and max stroke, RMS
+    dynamic tyre load ratio, RMS force, end-stop contacts, passivity violations (substeps where
+    the device's power ``f · v_rel`` was positive: zero for semi-active hardware, a physics
+    check) and infeasible commands (control steps whose command would have injected power and
+    was replaced by the device's rule).
 
     ## Arguments
     ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
