@@ -464,6 +464,11 @@ class SemiActiveDamper:
         with np.errstate(over="ignore"):
             return -c * np.asarray(v_rel, dtype=float)
 
+    def damping_slope_range(self) -> tuple[float, float]:
+        """Least and greatest ``−∂f/∂v_rel`` (N·s/m) the device can present: ``[c_min, c_max]``
+        (the envs check the stability of their substep integration over it)."""
+        return float(self.params.c_min), float(self.params.c_max)
+
 
 # Tractor rear mount (seed 000, Table 2) -----------------------------------------------------
 
@@ -832,6 +837,15 @@ class CVD:
         force = (1.0 - self._h) * soft + self._h * hard
         return np.clip(force, *_ordered(hard, soft))
 
+    def damping_slope_range(self) -> tuple[float, float]:
+        """Least and greatest ``−∂f/∂v_rel`` (N·s/m) of any hardness at any stroke rate: the
+        slopes of the Table 3 curves (``f`` interpolates them, so its slope lies between
+        theirs) over the fit range, beyond which they continue along their end tangents."""
+        edges = (_V_B_COMP, 0.0, np.nextafter(0.0, 1.0), _V_B_EXT, np.nextafter(_V_B_EXT, 1.0))
+        v = np.r_[np.linspace(self.params.v_fit_low, self.params.v_fit_high, 4001), edges]
+        slopes = _table3(v)[1]  # paper sign: ∂F/∂Δl̇ = −∂f/∂v_rel
+        return float(slopes.min()), float(slopes.max())
+
 
 # --------------------------------------------------------------------------------------------
 # Active actuator
@@ -905,6 +919,10 @@ class ActiveActuator:
     def force(self) -> FloatArray:
         """Force held over the current step, N (a copy)."""
         return self._force.copy()
+
+    def damping_slope_range(self) -> tuple[float, float]:
+        """``−∂f/∂v_rel`` (N·s/m): an active force does not depend on the stroke rate."""
+        return 0.0, 0.0
 
     def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
         """Force (N) of the last step of every row or of the rows selected by ``rows``: an

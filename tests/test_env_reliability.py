@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import re
 
 import gymnasium as gym
 import numpy as np
@@ -12,6 +13,10 @@ import pytest
 
 import suspension_env
 from suspension_env import metrics
+from suspension_env.actuators import tractor_rear_damper
+from suspension_env.envs import base, stability
+from suspension_env.plants.quarter_car import QuarterCarParams
+from suspension_env.plants.tractor import TractorParams
 
 ENV_IDS = suspension_env.ENV_IDS
 
@@ -118,3 +123,81 @@ def test_vector_env_pickles_and_the_copy_steps_identically():
     copy = pickle.loads(pickle.dumps(vec))
     for a in np.random.default_rng(1).uniform(-1, 1, (25, 3, 1)):  # across an autoreset
         np.testing.assert_equal(copy.step(a), vec.step(a))
+
+
+# ------------------------------------------------- stability of the substep integration
+def _bound(message, name):
+    """The accepted bound the error message states for ``name`` (e.g. 'params.m_c >= 14.9')."""
+    match = re.search(rf"{re.escape(name)} (>=|<=) ([0-9.e+-]+)", message)
+    assert match, message
+    return match.group(1), float(match.group(2))
+
+
+def _tractor_error(**kwargs):
+    with pytest.raises(ValueError) as excinfo:
+        gym.make("suspension/TractorCabin-v0", **kwargs)
+    return str(excinfo.value)
+
+
+@pytest.mark.parametrize("m_c", [1.0, 5.0, 13.8])
+def test_a_light_tractor_cabin_is_refused_at_make_with_the_accepted_range(m_c):
+    message = _tractor_error(params=TractorParams(m_c=m_c))
+    side, bound = _bound(message, "params.m_c")
+    assert side == ">=" and "suspension/TractorCabin-v0" in message
+    # Closed form (module docstring of envs/stability.py): the rear damper at c_max on the
+    # cabin's mass at the rear corner, (1/m_c + L_cr²/I_c)⁻¹, is Adams–Bashforth 2 on
+    # v̇ = −(c/m) v, stable for c·dt/m < 1; the mounts' springs move the bound by a few %.
+    p, c_max = TractorParams(), tractor_rear_damper().c_max
+    closed_form = 1.0 / (1.0 / (c_max * 0.001) - p.L_cr**2 / p.I_c)
+    assert bound == pytest.approx(closed_form, rel=0.06)
+    gym.make("suspension/TractorCabin-v0", params=TractorParams(m_c=1.01 * bound))
+    _tractor_error(params=TractorParams(m_c=0.99 * bound))
+    # The other way out it names: a smaller physics_dt.
+    side, dt_bound = _bound(message, "physics_dt")
+    assert side == "<=" and dt_bound < 0.001
+    substeps = math.ceil(0.01 / dt_bound)
+    gym.make("suspension/TractorCabin-v0", params=TractorParams(m_c=m_c),
+             physics_dt=0.01 / substeps)
+
+
+def test_the_stated_bound_is_where_the_simulation_really_diverges(monkeypatch):
+    bound = _bound(_tractor_error(params=TractorParams(m_c=5.0)), "params.m_c")[1]
+    monkeypatch.setattr(base, "check_substep_stability", lambda definition: None)
+    hard = np.ones(1)  # c_max, the worst case
+    # Below the bound (the check bypassed), the state grows until the step refuses it ...
+    env = gym.make("suspension/TractorCabin-v0", params=TractorParams(m_c=0.7 * bound),
+                   road="A", speed_kmh=10.0, duration_s=4.0)
+    with pytest.raises(FloatingPointError, match=r"diverged in step \d+ .*state 'x\d'"):
+        _run_to_end(env, action=hard)
+    # ... above it, on the roughest default road, it stays a ride.
+    env = gym.make("suspension/TractorCabin-v0", params=TractorParams(m_c=1.1 * bound),
+                   road="E", speed_kmh=10.0, duration_s=4.0)
+    n, info, acc = _run_to_end(env, action=hard)
+    assert n == 400 and np.all(np.isfinite(acc)) and info["metrics"]["max_stroke"] < 1.0
+
+
+def test_the_extreme_randomised_draw_is_checked_too():
+    bound = _bound(_tractor_error(params=TractorParams(m_c=5.0)), "params.m_c")[1]
+    params = TractorParams(m_c=1.2 * bound)
+    gym.make("suspension/TractorCabin-v0", params=params, randomize={"mass": 0.1})
+    message = _tractor_error(params=params, randomize={"mass": 0.5})
+    assert "extreme draw of randomize (mass × 0.5)" in message
+
+
+def test_a_light_wheel_is_refused_on_the_semi_active_cars():
+    with pytest.raises(ValueError, match=r"params\.m_u >= [0-9.]+ \(given 2\)"):
+        gym.make("suspension/QuarterCarSemiActive-v0", params=QuarterCarParams(m_u=2.0))
+
+
+def test_every_default_env_is_stable_with_margin_of_its_own():
+    for env_id in ENV_IDS:
+        d = gym.make(env_id).unwrapped.definition
+        assert stability._worst(d, d.params).radius < 1.0
+
+
+def test_a_non_finite_state_raises_naming_the_state():
+    env = gym.make("suspension/QuarterCar-v0", duration_s=0.5)
+    env.reset(seed=0)
+    env.unwrapped.core.x[0, 1] = np.nan
+    with pytest.raises(FloatingPointError, match=r"QuarterCar-v0: .*step 1 .*state 'z_s' = nan"):
+        env.step(np.zeros(1))

@@ -16,6 +16,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from suspension_env.envs.core import PlantDefinition, SuspensionCore, make_config
+from suspension_env.envs.stability import check_substep_stability
 
 Array = np.ndarray
 
@@ -38,6 +39,7 @@ class _Common:
     def _setup(self, num_envs: int, kwargs: dict[str, Any]) -> None:
         config = make_config(self.definition_type, **kwargs)
         self.definition = self.definition_type(config)
+        check_substep_stability(self.definition)
         self.core = SuspensionCore(self.definition, num_envs)
         self.config = config
         k = self.core.n_actuators

@@ -72,6 +72,9 @@ DEFAULT_REWARD_WEIGHTS = {"comfort": 1.0, "stroke": 0.1, "tire": 0.1, "effort": 
 COMFORT_CAP = 25.0
 #: Substep counts must be whole: control_dt / physics_dt within this relative tolerance.
 _RATIO_TOL = 1e-9
+#: No suspension state (m, m/s, rad, rad/s) reaches this: beyond it (or NaN) the simulation
+#: has diverged, and the step raises before any observation or reward shows it.
+STATE_LIMIT = 1e6
 
 
 @dataclass(frozen=True)
@@ -609,8 +612,8 @@ class SuspensionCore:
             step = self._substep_loop(self.x, self._v_prev, road, stroke, v_rel)
         self.x, self._v_prev = step["x"], step["v_prev"]
         contact = np.any(step["peak"] > limit, axis=1)
-        if not np.all(np.isfinite(self.x)):
-            raise FloatingPointError("the plant state diverged (non-finite); reduce physics_dt")
+        if not np.abs(self.x).max() <= STATE_LIMIT:  # one reduction; NaN fails it too
+            self._diverged()
         ep.t = ep.t + 1
         # Signals at the end of every substep (N, S, …); the last is the control instant.
         sub = self._signals_over(step["record"], step["stroke"], step["stroke_rate"],
@@ -668,6 +671,22 @@ class SuspensionCore:
                         for name in REWARD_COMPONENTS},
         }
         return obs, reward, truncated, info
+
+    def _diverged(self) -> None:
+        """Raise ``FloatingPointError`` naming the row, step and state that left
+        :data:`STATE_LIMIT` (checked after every step: one reduction over the state)."""
+        bad = ~(np.abs(self.x) <= STATE_LIMIT)
+        row, state = (int(i) for i in np.argwhere(bad)[0])
+        c = self.config
+        raise FloatingPointError(
+            f"{self.definition.env_id}: the simulation diverged in step {int(self.ep.t[row]) + 1}"
+            f" (row {row}, {self.hardware} hardware): state {self.plant.state_names[state]!r} = "
+            f"{float(self.x[row, state]):.6g}, beyond any vehicle's ±{STATE_LIMIT:g} (m, m/s, "
+            f"rad). The substep integration was checked stable at make for the nominal parameters "
+            f"(envs/stability.py), so the cause lies outside that check: a randomised draw "
+            f"(randomize={dict(c.randomize)}), the nonlinear strut far from its equilibrium, "
+            f"or non-finite inputs; a smaller physics_dt (now {c.physics_dt:g} s) or milder "
+            f"parameters avoid it.")
 
     def _substep_loop(self, x: Array, v_prev: Array, road: Array, stroke: Array, v_rel: Array,
                       rows: Array | None = None) -> dict[str, Array]:
