@@ -6,10 +6,12 @@ from __future__ import annotations
 import dataclasses
 
 import control
+import gymnasium as gym
 import numpy as np
 import pytest
 import scipy.linalg
 
+import suspension_env  # noqa: F401  (registers the envs)
 from suspension_env.plants import quarter_car
 from suspension_env.plants.full_car import (
     ACTUATOR_INPUTS,
@@ -326,3 +328,29 @@ def test_unknown_field_and_wrong_type_rejected():
         FullCarParams(k_s=1.0)  # type: ignore[call-arg]
     with pytest.raises(TypeError, match="FullCarParams"):
         linear_model(quarter_car.QuarterCarParams())  # type: ignore[arg-type]
+
+
+def test_passivity_violations_count_substeps_once_whatever_the_number_of_actuators():
+    """``passivity_violations`` = physics substeps at which at least one of the four
+    actuators injected power (f · v_rel > 0), counted here from the substep record itself."""
+    env = gym.make("suspension/FullCar-v0", duration_s=2.0).unwrapped
+    core, records = env.core, []
+    signals_over = core._signals_over
+
+    def spy(*args):
+        sig = signals_over(*args)
+        records.append((sig["device_force"].copy(), sig["stroke_rate"].copy()))
+        return sig
+
+    core._signals_over = spy
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    truncated = False
+    while not truncated:
+        *_, truncated, info = env.step(rng.uniform(-1, 1, 4))
+    force = np.concatenate([f for f, _ in records], axis=1)[0]  # (T·S, 4)
+    rate = np.concatenate([v for _, v in records], axis=1)[0]
+    injecting = force * rate > 1e-9  # (T·S, 4): per actuator and substep
+    count = info["metrics"]["passivity_violations"]
+    assert count == int(injecting.any(axis=1).sum()) <= 2000  # 200 steps × 10 substeps
+    assert count < int(injecting.sum())  # not per actuator

@@ -783,9 +783,9 @@ class SuspensionCore:
             "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_tire_ratio_sq[row] / (m * w)),
             "rms_force": math.sqrt(ep.sum_force_sq[row] / (m * k)),
             "endstop_contacts": int(ep.contacts[row]),
-            # The device's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps:
-            # never, for semi-active hardware; commands the device had to replace are counted
-            # apart, in control steps.
+            # Some actuator's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps (a
+            # substep once, however many actuators inject): never, for semi-active hardware;
+            # commands the device had to replace are counted apart, in control steps.
             "passivity_violations": int(ep.passivity_violations[row]),
             "infeasible_commands": int(ep.infeasible[row]),
             "steps": n,

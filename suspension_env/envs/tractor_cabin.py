@@ -68,10 +68,11 @@ class TractorCabinEnv(SuspensionEnv):
     1 kHz by default; never one sample per control step, which would alias the held action's
     intersample motion into Wk's 4–8 Hz band): RMS, peak, ISO 2631-1 a_w (Wk at the physics
     rate), VDV, MTVV and crest factor of the cabin acceleration, RMS and max stroke, RMS
-    dynamic tyre load ratio, RMS force, end-stop contacts, passivity violations (substeps where
-    the device's power ``f · v_rel`` was positive: zero for semi-active hardware, a physics
-    check) and infeasible commands (control steps whose command would have injected power and
-    was replaced by the device's rule).
+    dynamic tyre load ratio, RMS force, end-stop contacts, passivity violations (physics
+    substeps at which some actuator's power ``f · v_rel`` was positive, each substep counted
+    once however many actuators inject, so at most the episode's substeps on every env: zero
+    for semi-active hardware, a physics check) and infeasible commands (control steps at which
+    some actuator's command would have injected power and was replaced by the device's rule).
 
     ## Arguments
     ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
