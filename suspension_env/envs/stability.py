@@ -50,8 +50,8 @@ Array = np.ndarray
 
 #: Probe sizes of the central differences: state units (m, m/s, rad) and N.
 _H_STATE, _H_FORCE = 1e-6, 1.0
-#: Bisection steps for the accepted ranges in the error message (relative precision 2^-30).
-_BISECTIONS = 30
+#: Bisection steps for the accepted ranges in the error message (log scale: about 1e-5 relative).
+_BISECTIONS = 20
 #: Configurations found stable (building the plants costs milliseconds; tests make hundreds
 #: of envs): keyed by what the check depends on, see :func:`_cache_key`.
 _STABLE: set[tuple[Any, ...]] = set()
