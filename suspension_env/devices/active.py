@@ -110,3 +110,7 @@ class ActiveActuator:
         if shape == force.shape:
             return force.copy()
         return force + np.zeros(shape)  # cheaper than np.broadcast_to on small arrays
+
+    def damping_slope_range(self) -> tuple[float, float]:
+        """``−∂f/∂v_rel`` (N·s/m): an active force does not depend on the stroke rate."""
+        return 0.0, 0.0

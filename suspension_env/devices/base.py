@@ -104,6 +104,11 @@ class Device(Protocol):
         ``rows``; ``v_rel`` may carry leading axes (substeps)."""
         ...
 
+    def damping_slope_range(self) -> tuple[float, float]:
+        """Least and greatest ``−∂f/∂v_rel`` (N·s/m) the device can present (the envs check
+        the stability of their substep integration over it, ``envs/stability.py``)."""
+        ...
+
 
 # --------------------------------------------------------------------------------------------
 # Input handling

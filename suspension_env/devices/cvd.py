@@ -287,3 +287,12 @@ class CVD(SettingDevice):
         # Written as a convex combination so the result stays inside [f_low, f_high] in floats.
         force = (1.0 - setting) * soft + setting * hard
         return np.clip(force, *_ordered(hard, soft))
+
+    def damping_slope_range(self) -> tuple[float, float]:
+        """Least and greatest ``−∂f/∂v_rel`` (N·s/m) of any hardness at any stroke rate: the
+        slopes of the Table 3 curves (``f`` interpolates them, so its slope lies between
+        theirs) over the fit range, beyond which they continue along their end tangents."""
+        edges = (_V_B_COMP, 0.0, np.nextafter(0.0, 1.0), _V_B_EXT, np.nextafter(_V_B_EXT, 1.0))
+        v = np.r_[np.linspace(self.params.v_fit_low, self.params.v_fit_high, 4001), edges]
+        slopes = _table3(v)[1]  # paper sign: ∂F/∂Δl̇ = −∂f/∂v_rel
+        return float(slopes.min()), float(slopes.max())
