@@ -167,6 +167,11 @@ class SemiActiveDamper(SettingDevice):
         with np.errstate(over="ignore"):
             return -setting * at_rate
 
+    def damping_slope_range(self) -> tuple[float, float]:
+        """Least and greatest ``−∂f/∂v_rel`` (N·s/m) the device can present: ``[c_min, c_max]``
+        (the envs check the stability of their substep integration over it)."""
+        return float(self.params.c_min), float(self.params.c_max)
+
 
 # Tractor rear mount (seed 000, Table 2) -----------------------------------------------------
 
