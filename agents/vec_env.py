@@ -9,9 +9,9 @@ episode's ``metrics``, ``terminal_observation``, ``TimeLimit.truncated`` and Mon
 
 SB3 restarts a finished episode within the step that ended it, whereas the Gymnasium vector
 env restarts it on the following ``step()`` (next-step autoreset). So the adapter does not call
-the vector env's ``reset``/``step``: it drives the env's :class:`SuspensionCore` itself
-(``reset_rows``, ``step``, ``episode_metrics``) as :class:`SuspensionEnv` does for its one
-row, restarting the rows that truncated right after the step, from each row's own Generator.
+the vector env's ``reset``/``step``: it drives the rows itself through the env's row-level
+methods (``reset_rows``, ``step_rows``, ``episode_metrics``) as :class:`SuspensionEnv` does for
+its one row, restarting the rows that truncated right after the step, from each row's own Generator.
 """
 
 from __future__ import annotations
@@ -55,7 +55,6 @@ class SuspensionSB3VecEnv(VecEnv):
         if not isinstance(venv, SuspensionVectorEnv):
             raise TypeError(f"venv must be a SuspensionVectorEnv, got {type(venv).__name__}")
         self.venv = venv
-        self.core = venv.core
         n = venv.num_envs
         super().__init__(n, venv.single_observation_space, venv.single_action_space)
         self._rngs = [seeding.np_random(None)[0] for _ in range(n)]
@@ -74,7 +73,7 @@ class SuspensionSB3VecEnv(VecEnv):
                 self._rngs[i] = seeding.np_random(s)[0]
         rows = np.ones(self.num_envs, dtype=bool)
         options = [dict(o) if o else {} for o in self._options]
-        obs = self.core.reset_rows(rows, self._rngs, options)
+        obs = self.venv.reset_rows(rows, self._rngs, options)
         self._restarted(rows)
         self._reset_seeds()
         self._reset_options()
@@ -85,7 +84,7 @@ class SuspensionSB3VecEnv(VecEnv):
         self._returns[rows] = 0.0
         self._lengths[rows] = 0
         for i in np.flatnonzero(rows):
-            scenario = self.core.ep.scenarios[i]
+            scenario = self.venv.row_scenario(i)
             self.reset_infos[i] = {"road_profile": scenario.road,
                                    "speed_kmh": scenario.speed_kmh}
 
@@ -96,11 +95,11 @@ class SuspensionSB3VecEnv(VecEnv):
     def step_wait(self) -> VecEnvStepReturn:
         if self._actions is None:
             raise RuntimeError("call step_async() before step_wait()")
-        if self.core.ep.scenarios[0] is None:
+        if self.venv.row_scenario(0) is None:
             raise RuntimeError("call reset() before step()")
         action = _check_actions(self._actions, (self.num_envs, *self.action_space.shape))
         self._actions = None
-        obs, reward, truncated, info = self.core.step(action)
+        obs, reward, truncated, info = self.venv.step_rows(action)
         obs = obs.astype(np.float32)
         self._returns += reward
         self._lengths += 1
@@ -111,13 +110,13 @@ class SuspensionSB3VecEnv(VecEnv):
             now = time.time()
             for i in np.flatnonzero(truncated):
                 row = infos[i]
-                row["metrics"] = self.core.episode_metrics(i)
+                row["metrics"] = self.venv.episode_metrics(i)
                 row["episode"] = {"r": round(float(self._returns[i]), 6),
                                   "l": int(self._lengths[i]),
                                   "t": round(now - self._t_start, 6)}
                 row["terminal_observation"] = obs[i].copy()
             # SB3's same-step autoreset: the finished rows start again now.
-            restart = self.core.reset_rows(truncated, self._rngs, [{}] * self.num_envs)
+            restart = self.venv.reset_rows(truncated, self._rngs, [{}] * self.num_envs)
             obs[truncated] = restart[truncated]
             self._restarted(truncated)
         return obs, reward.astype(np.float32), truncated.copy(), infos

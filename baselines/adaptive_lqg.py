@@ -521,7 +521,7 @@ class AdaptiveLQG(Controller):
                  force_error_std_n: float = FORCE_ERROR_STD_N, adaptive: bool = True,
                  fixed_gd_n0_m3: float = INITIAL_ROUGHNESS_M3) -> None:
         super().__init__(env)
-        config = self.env.config
+        config = self.spec
         for key, value in (("rho", rho), ("force_error_std_n", force_error_std_n),
                            ("fixed_gd_n0_m3", fixed_gd_n0_m3)):
             if isinstance(value, bool) or not isinstance(value, int | float) or not (
@@ -534,10 +534,10 @@ class AdaptiveLQG(Controller):
             raise ValueError(f"{self.name} is designed for one speed; the env draws speed_kmh "
                              f"from {config.speed_kmh}")
         self.speed_mps = low / 3.6
-        self.dt = float(self.env.control_dt)
-        lin = self.env.linear_model
-        self.force_scale_n = float(self.env.action_for_force(1.0) ** -1)
-        travel = float(self.env.definition.travel_limit_m)
+        self.dt = float(self.spec.control_dt)
+        lin = self.spec.linear_model
+        self.force_scale_n = float(self.spec.action_map.force_action(np.asarray(1.0)) ** -1)
+        travel = float(self.spec.travel_limit_m)
         self.adaptive = adaptive
         grid = ROUGHNESS_GRID_M3 if adaptive else (float(fixed_gd_n0_m3),) * 2
         self.designs = [design_lqg(lin, self.dt, g, self.speed_mps, travel_m=travel, rho=rho,

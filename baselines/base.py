@@ -1,7 +1,8 @@
 """The interface every reference controller implements: stable-baselines3's ``predict``.
 
-A controller is built from an environment (its linear model, parameters, control period,
-observation mode and action scaling — never from copied constants) and then acts on that env's
+A controller is built from an environment — from its :class:`~suspension_env.envs.spec.
+ControllerSpec` (``self.spec``: its linear model, parameters, control period, observation mode
+and action map — never from copied constants nor the env's internals) and then acts on that env's
 observations, single ``(d,)`` or batched ``(N, d)``, so ``stable_baselines3.common.evaluation.
 evaluate_policy`` and the project's own evaluation rank baselines and agents alike.
 """
@@ -13,20 +14,12 @@ from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
-from gymnasium.envs.registration import load_env_creator
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
-from suspension_env.envs.core import make_config
+from suspension_env.envs.spec import ControllerSpec
+from suspension_env.rollout import episode_steps  # noqa: F401  (re-exported, public name)
 
 Array = np.ndarray
-
-
-def episode_steps(env_id: str, **env_kwargs: Any) -> int:
-    """Control steps of an episode of ``env_id`` made with ``env_kwargs``: its ``duration_s``
-    at its ``control_dt`` (defaults included, the env's own rounding). ``gym.make`` needs it as
-    ``max_episode_steps`` for an episode longer than the registered limit (10 s at 10 ms)."""
-    definition = load_env_creator(gym.spec(env_id).entry_point).definition_type
-    return make_config(definition, **env_kwargs).n_steps
 
 
 def suspension_env_of(env: Any) -> SuspensionEnv | SuspensionVectorEnv:
@@ -36,6 +29,11 @@ def suspension_env_of(env: Any) -> SuspensionEnv | SuspensionVectorEnv:
         raise TypeError(f"env must be a suspension-env environment (gymnasium.make('suspension/"
                         f"…')), got {type(env).__name__}")
     return inner
+
+
+def spec_of(env: Any) -> ControllerSpec:
+    """The :class:`~suspension_env.envs.spec.ControllerSpec` of ``env`` (wrappers removed)."""
+    return suspension_env_of(env).controller_spec
 
 
 class Controller(ABC):
@@ -76,8 +74,11 @@ class Controller(ABC):
 
     def __init__(self, env: Any) -> None:
         self.env = suspension_env_of(env)
-        self.env_id = self.env.env_id
-        config = self.env.config
+        #: What the controller may know about its env (:class:`~suspension_env.envs.spec.
+        #: ControllerSpec`): names, action mode and map, periods, linear model, bounds.
+        self.spec: ControllerSpec = self.env.controller_spec
+        self.env_id = self.spec.env_id
+        config = self.spec
         if self.needs_state and config.observation != "state":
             raise ValueError(f"{self.name} reads the full state: make the env with "
                              f"observation='state' (got {config.observation!r})")
@@ -88,7 +89,7 @@ class Controller(ABC):
             raise ValueError(f"{self.name} does not apply to {self.env_id} with observation="
                              f"{config.observation!r}, action_mode={config.action_mode!r}; it "
                              f"is designed for {list(self.env_ids or [])}")
-        self.n_actuators = self.env.single_action_space.shape[0]
+        self.n_actuators = self.spec.n_actuators
         self._batch: int | None = None
 
     def reset(self) -> None:

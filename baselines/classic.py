@@ -82,9 +82,10 @@ import gymnasium as gym
 import numpy as np
 
 import suspension_env
-from baselines.base import Controller, suspension_env_of
+from baselines.base import Controller, spec_of, suspension_env_of
 from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.plants import full_car, macpherson
+from suspension_env.rollout import ConstantPolicy, rollout
 
 Array = np.ndarray
 
@@ -176,26 +177,25 @@ def velocity_rows(env: Any) -> VelocityRows:
     - Macpherson (seed 001 eqs 1–2): ``z_s_dot``; wheel velocity = rate of ``tire_defl``; strut
       velocity = rate of ``stroke`` (linearised; :class:`StateObserver` uses the exact geometry).
     """
-    inner = suspension_env_of(env)
-    env_id = env_id_of(inner)
-    model = inner.linear_model
-    states = list(inner.core.plant.state_names)
-    n, k = len(states), inner.core.n_actuators
+    spec = spec_of(env)
+    model = spec.linear_model
+    states = list(spec.state_names)
+    n, k = len(states), spec.n_actuators
     A, B = np.asarray(model.A), np.asarray(model.B)
     B_u, B_r = B[:, :k], B[:, k:]
 
     def unit(name: str) -> Array:
         return np.eye(n)[states.index(name)]
 
-    if env_id in (QUARTER_CAR, QUARTER_CAR_SEMI_ACTIVE):
+    if spec.plant == "quarter_car":
         sprung, _ = _rows(model, ["vel_s"])
         unsprung, _ = _rows(model, ["vel_u"])
         rate, _ = _rows(model, ["stroke_rate"])
-    elif env_id in (FULL_CAR, FULL_CAR_SEMI_ACTIVE):
+    elif spec.plant == "full_car":
         rate = _rate_rows(model, [f"stroke_{c}" for c in full_car.CORNERS], k)
         unsprung = _rate_rows(model, [f"tire_defl_{c}" for c in full_car.CORNERS], k)
         sprung = rate + unsprung
-    elif env_id == TRACTOR:
+    elif spec.plant == "tractor":
         sprung = unit("x4")[None]
         rate = _rate_rows(model, ["defl_rear"], k)
         unsprung = sprung - rate
@@ -214,15 +214,15 @@ class StateObserver:
     """Signals from ``observation="state"`` (the plant state followed by the previous action)."""
 
     def __init__(self, env: Any) -> None:
-        inner = suspension_env_of(env)
-        self.rows = velocity_rows(inner)
-        self.n_states = len(inner.core.plant.state_names)
-        self._macpherson = env_id_of(inner) == MACPHERSON
+        spec = spec_of(env)
+        self.rows = velocity_rows(env)
+        self.n_states = len(spec.state_names)
+        self._macpherson = spec.plant == "macpherson"
         if self._macpherson:
-            states = list(inner.core.plant.state_names)
+            states = list(spec.state_names)
             self._theta = states.index("theta")
             self._theta_dot = states.index("theta_dot")
-            self._params = inner.params
+            self._params = spec.params
         self.available = {"v_s", "v_u", "v_rel"} | (set() if self.rows.acc_x is None
                                                    else {"acc"})
 
@@ -269,10 +269,9 @@ class SensorObserver:
     """
 
     def __init__(self, env: Any, corner_hz: float = LEAKY_INTEGRATOR_CORNER_HZ) -> None:
-        inner = suspension_env_of(env)
-        names = list(inner.observation_names)
-        env_id = env_id_of(inner)
-        self.pole, self.gain = leaky_integrator_coefficients(corner_hz, inner.control_dt)
+        spec = spec_of(env)
+        names = list(spec.observation_names)
+        self.pole, self.gain = leaky_integrator_coefficients(corner_hz, spec.control_dt)
         self.corner_hz = float(corner_hz)
         self._acc = names.index("body_acc_m_s2") if "body_acc_m_s2" in names else None
         self._rate = [i for i, s in enumerate(names) if s.startswith("stroke_rate")]
@@ -286,9 +285,9 @@ class SensorObserver:
             if not self._gyro:
                 self.available.add("acc")  # the body accelerometer is the corner's
         self._geometry = None
-        if env_id in (FULL_CAR, FULL_CAR_SEMI_ACTIVE):
-            model = inner.linear_model
-            rows = velocity_rows(inner).sprung
+        if spec.plant == "full_car":
+            model = spec.linear_model
+            rows = velocity_rows(env).sprung
             basis, _ = _rows(model, ["heave_vel", "roll_rate", "pitch_rate"])
             geometry, *_ = np.linalg.lstsq(basis.T, rows.T, rcond=None)
             if not np.allclose(geometry.T @ basis, rows):
@@ -346,7 +345,7 @@ class SemiActiveHardware:
     """
 
     def __init__(self, env: Any) -> None:
-        self.map = suspension_env_of(env).action_map
+        self.map = spec_of(env).action_map
         self.mode = self.map.mode
         self.force_ref_n = float(self.map.force_scale_n)
         self.damper: SemiActiveDamperParams | None = getattr(self.map, "damper", None)
@@ -430,16 +429,6 @@ def _check_training_seeds(seeds: Sequence[int]) -> tuple[int, ...]:
 CONSTANT_GRID_POINTS = 17
 
 
-def _config_kwargs(env: Any) -> dict[str, Any]:
-    """The keyword arguments that rebuild ``env``'s configuration (for tuning on it)."""
-    c = suspension_env_of(env).config
-    return {"road": c.road, "speed_kmh": c.speed_kmh, "duration_s": c.duration_s,
-            "control_dt": c.control_dt, "physics_dt": c.physics_dt, "sensor_noise": c.sensor_noise,
-            "actuator_lag_s": c.actuator_lag_s, "actuator_delay_s": c.actuator_delay_s,
-            "reward_weights": dict(c.reward_weights), "comfort_weighting": c.comfort_weighting,
-            "params": c.params, "randomize": dict(c.randomize) or None}
-
-
 _TUNING_CACHE: dict[str, TuningResult] = {}
 
 
@@ -472,20 +461,20 @@ class ConstantDamper(_ClassicController):
         if not cvd and hardness is not None:
             raise ValueError(f"{self.env_id} has a coefficient damper: give coefficient (N·s/m)")
         if coefficient is None and hardness is None:
-            result = self.tune(self.env_id, seeds=seeds, **_config_kwargs(self.env))
+            result = self.tune(self.env_id, seeds=seeds, **self.spec.env_kwargs)
             setting = result.best
         else:
             setting = float(hardness if cvd else coefficient)
         if cvd:
             if not 0.0 <= setting <= 1.0 or not math.isfinite(setting):
                 raise ValueError(f"hardness must lie in [0, 1], got {setting!r}")
-            action = self.env.action_map.action_for_setting(setting)
+            action = self.spec.action_map.action_for_setting(setting)
         else:
-            p = self.env.definition.damper
+            p = self.spec.damper
             if not p.c_min <= setting <= p.c_max:
                 raise ValueError(f"coefficient must lie in [c_min, c_max] = [{p.c_min}, "
                                  f"{p.c_max}] N·s/m, got {setting!r}")
-            action = float(self.env.action_for_coefficient(setting))
+            action = float(self.spec.action_map.action_for_setting(setting))
         self.setting = setting
         self._action = np.full(self.n_actuators, action)
 
@@ -517,8 +506,8 @@ class ConstantDamper(_ClassicController):
         envs = gym.make_vec(env_id, num_envs=n_settings * len(seeds),
                             vectorization_mode="vector_entry_point", **env_kwargs)
         try:
-            inner = envs.unwrapped
-            action_map = inner.action_map
+            spec = spec_of(envs)
+            action_map = spec.action_map
             cvd = env_id == MACPHERSON
             if grid is None:
                 settings = action_map.setting_for_action(actions)
@@ -528,12 +517,9 @@ class ConstantDamper(_ClassicController):
                 if np.any(np.abs(actions) > 1.0 + 1e-12):
                     raise ValueError(f"grid outside the damper's range: {list(grid)!r}")
             row_actions = np.repeat(actions, len(seeds))[:, None] * np.ones(
-                (1, inner.single_action_space.shape[0]))
-            envs.reset(seed=[s for _ in range(n_settings) for s in seeds])
-            while True:
-                *_, truncated, info = envs.step(row_actions)
-                if np.all(truncated):
-                    break
+                (1, spec.n_actuators))
+            info = rollout(envs, ConstantPolicy(row_actions),
+                           seed=[s for _ in range(n_settings) for s in seeds]).info
             a_w = info["metrics"]["a_w"].reshape(n_settings, len(seeds)).mean(axis=1)
             contacts = info["metrics"]["endstop_contacts"].reshape(n_settings, len(seeds)).sum(
                 axis=1).astype(int)
@@ -565,7 +551,7 @@ class _SemiActiveLaw(_ClassicController):
     def __init__(self, env: Any) -> None:
         super().__init__(env)
         self.hardware = SemiActiveHardware(self.env)
-        self.observer = (StateObserver(self.env) if self.env.config.observation == "state"
+        self.observer = (StateObserver(self.env) if self.spec.observation == "state"
                          else SensorObserver(self.env))
 
     def _allocate(self, n: int) -> None:
@@ -673,10 +659,10 @@ def default_gain(env: Any) -> float:
     end-stop contacts below 5000 (1 at 3000, 9 at 1000); the tuned constant damper scores 1.29
     there.
     """
-    inner = suspension_env_of(env)
-    if env_id_of(inner) == MACPHERSON:
+    spec = spec_of(env)
+    if spec.device == "cvd":
         return 6700.0  # N·s/m, seed 001 Table 3, −0.1 < Δl̇ < 0: 6700 Δl̇ + … (hard curve)
-    return float(inner.definition.damper.c_max)
+    return float(spec.damper.c_max)
 
 
 class Skyhook(_ContinuousLaw):
@@ -761,7 +747,8 @@ def conventional_skyhook(env: Any, *, c_sky: float | None = None) -> Skyhook:
     velocity comes from the leaky integrator; with ``observation="state"`` from ``z_s_dot``.
     """
     inner = suspension_env_of(env)
-    if env_id_of(inner) != MACPHERSON or inner.config.action_mode != "force":
+    spec = inner.controller_spec
+    if spec.env_id != MACPHERSON or spec.action_mode != "force":
         raise ValueError("conventional_skyhook drives suspension/Macpherson-v0 with "
                          "action_mode='force' (seed 001 eq 55 realises the desired force)")
     return Skyhook(inner, c_sky=c_sky)

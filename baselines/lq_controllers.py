@@ -1,10 +1,11 @@
 """Seed 002's LQR and LQ static-output-feedback controllers as :class:`Controller` policies.
 
 Each controller takes its gains from :mod:`baselines.lq_design`, designed on the env's nominal
-parameters (``env.unwrapped.params``; with ``randomize`` the episode's vehicle differs from the
+parameters (``controller_spec.params``; with ``randomize`` the episode's vehicle differs from the
 design, as a real car's differs from its model) and the Table 2 Bryson weights, and commands the
-active force through ``env.unwrapped.action_for_force`` (the env clips it at its force limit;
-seed 002 assumes an ideal actuator, so saturation is a departure from the paper's setting).
+active force through the env's action map (``controller_spec.action_map``; the env clips it at
+its force limit; seed 002 assumes an ideal actuator, so saturation is a departure from the
+paper's setting).
 
 =============  ===================  ===========================  =============================
 name           env                  feedback                     observation
@@ -76,10 +77,10 @@ class _LQController(Controller):
         super().__init__(env)
         if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
             raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
-        self.design = lq_design.design(self.design_name, self.env.params, seed=int(seed))
+        self.design = lq_design.design(self.design_name, self.spec.params, seed=int(seed))
         states = quarter_car.STATES if self.plant == "quarter_car" else full_car.STATES
         self._n_states = len(states)
-        names = self.env.observation_names
+        names = self.spec.observation_names
         self._prev_action = [names.index(f"previous_action_{i}")
                              for i in range(self.n_actuators)]
 
@@ -92,7 +93,7 @@ class _LQController(Controller):
         return observation[:, : self._n_states] @ self.design.F.T
 
     def act(self, observation: Array) -> Array:
-        return np.asarray(self.env.action_for_force(self._forces(observation)), dtype=float)
+        return np.asarray(self.spec.action_map.force_action(self._forces(observation)), dtype=float)
 
 
 class _LQR(_LQController):
@@ -107,9 +108,9 @@ class _SOF(_LQController):
 
     def __init__(self, env: Any, *, seed: int = 1) -> None:
         super().__init__(env, seed=seed)
-        self._sensors = self.env.config.observation == "sensors"
+        self._sensors = self.spec.observation == "sensors"
         if self._sensors:
-            names = self.env.observation_names
+            names = self.spec.observation_names
             missing = [o for o in self.design.outputs if SENSOR_OF_OUTPUT[o] not in names]
             if missing:
                 raise ValueError(f"{self.name} needs the outputs {missing}, not among the env's "
@@ -117,7 +118,7 @@ class _SOF(_LQController):
             self._columns = [names.index(SENSOR_OF_OUTPUT[o]) for o in self.design.outputs]
             self._K = np.asarray(self.design.gain)
             if self.plant == "quarter_car":
-                D = lq_design.quarter_sof_output(self.design_name, self.env.params)[1]
+                D = lq_design.quarter_sof_output(self.design_name, self.spec.params)[1]
             else:
                 D = np.zeros((len(self.design.outputs), self.n_actuators))
             self._D = D
@@ -128,7 +129,7 @@ class _SOF(_LQController):
         if not self._sensors:
             return super()._forces(observation)  # u = V x, eq (28)
         y = observation[:, self._columns]
-        u_prev = observation[:, self._prev_action] * self.env.definition.force_scale_n
+        u_prev = observation[:, self._prev_action] * self.spec.force_scale_n
         return (y - u_prev @ self._D.T) @ self._K.T @ self._loop.T
 
 

@@ -100,17 +100,17 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import control
-import gymnasium as gym
 import numpy as np
 import scipy.linalg
 
-from baselines.base import Controller, episode_steps
+from baselines.base import Controller
 from suspension_env import metrics
 from suspension_env.action_maps import semi_active_coefficient
 from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.plants import tractor
 from suspension_env.roads import ROAD_CLASSES, kmh_to_mps
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM
+from suspension_env.rollout import ConstantPolicy, make_env, rollout
 from suspension_env.sensors import LVDT_NOISE_STD_M
 
 Array = np.ndarray
@@ -364,13 +364,13 @@ class TractorLQR(Controller):
                  q10: float | None = None, r: float | None = None) -> None:
         super().__init__(env)
         self.weights = _weights_from(q, q9, q10, r)
-        self.model = self.env.linear_model
+        self.model = self.spec.linear_model
         self.G, self.P, self.closed_loop_poles = design_lqr(self.model, self.weights)
 
     def act(self, observation: Array) -> Array:
         x = observation[:, :8]
         force = -x @ self.G.T
-        return self.env.action_for_force(force)
+        return self.spec.action_map.force_action(np.asarray(force, dtype=float))
 
 
 class TractorLQG(Controller):
@@ -411,7 +411,7 @@ class TractorLQG(Controller):
                  road_model: str = "band_limited", force_error_std_n: float = FORCE_ERROR_STD_N,
                  observer_input: str = "implied") -> None:
         super().__init__(env)
-        config = self.env.config
+        config = self.spec
         if observer_input not in ("implied", "commanded"):
             raise ValueError(f"observer_input must be 'implied' or 'commanded', got "
                              f"{observer_input!r}")
@@ -426,15 +426,15 @@ class TractorLQG(Controller):
         self.speed_kmh = float(speed_kmh)
         self.observer_input = observer_input
         self.weights = _weights_from(q, q9, q10, r)
-        self.model = self.env.linear_model
+        self.model = self.spec.linear_model
         self.G, self.P, self.closed_loop_poles = design_lqr(self.model, self.weights)
-        self.observer = design_observer(self.model, self.env.control_dt, road_class,
+        self.observer = design_observer(self.model, self.spec.control_dt, road_class,
                                         kmh_to_mps(self.speed_kmh),
                                         LVDT_NOISE_STD_M * config.sensor_noise, road_model,
                                         force_error_std_n)
         self.c_rel_vel = np.asarray(self.model.C)[_REL_VEL]
-        self.damper: SemiActiveDamperParams = self.env.definition.damper
-        self.force_scale_n = float(self.env.definition.force_scale_n)
+        self.damper: SemiActiveDamperParams = self.spec.damper
+        self.force_scale_n = float(self.spec.force_scale_n)
         self._c_initial = math.sqrt(self.damper.c_min * self.damper.c_max)  # the env's start
         self._allocate(1)
 
@@ -462,14 +462,14 @@ class TractorLQG(Controller):
         self.force_estimate = (-self._c_pre * v_hat if self.observer_input == "implied"
                                else self._u_prev.copy())
         force = -x @ self.G[0]
-        if self.env.config.action_mode == "damping":
+        if self.spec.action_mode == "damping":
             # Eq (31) here, on the estimated stroke rate: the coefficient is then known exactly.
             c, _, _ = semi_active_coefficient(force, v_hat, self._c_pre, self.damper)
             self._c_pre = c
             u = -c * v_hat
-            action = np.asarray(self.env.action_for_coefficient(c), dtype=float)
+            action = np.asarray(self.spec.action_map.action_for_setting(c), dtype=float)
         else:
-            action = np.asarray(self.env.action_for_force(force), dtype=float)
+            action = np.asarray(self.spec.action_map.force_action(force), dtype=float)
             f_des = np.clip(action, -1.0, 1.0) * self.force_scale_n  # what the env will ask for
             if self.observer_input == "implied":
                 c, _, _ = semi_active_coefficient(f_des, v_hat, self._c_pre, self.damper)
@@ -510,27 +510,39 @@ def observer_accuracy(road: str = "A", seed: int = 0, *, speed_kmh: float = 5.0,
     """
     kwargs = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s,
               "action_mode": action_mode, "sensor_noise": sensor_noise}
-    env = gym.make(ENV_ID, max_episode_steps=episode_steps(ENV_ID, **kwargs), **kwargs)
-    inner = env.unwrapped
+    env = make_env(ENV_ID, **kwargs)
     ctrl = TractorLQG(env, **controller_kwargs)
     C = np.asarray(ctrl.model.C)
     D = np.asarray(ctrl.model.D)[:, 0]  # only acc has a force feedthrough (eq 36)
     rows = [_DEFL, _REL_VEL, _CABIN_VEL, _ACC]
-    true = np.zeros((4, inner.config.n_steps))
-    est = np.zeros_like(true)
-    obs, _ = env.reset(seed=seed)
-    action, _ = ctrl.predict(obs, episode_start=np.ones(1, dtype=bool))
-    for k in range(inner.config.n_steps):
-        obs, _, _, _, info = env.step(action)
-        # The filtered estimate at t_{k+1} comes with y_{k+1}, in the next predict.
-        action, _ = ctrl.predict(obs)
-        x_true = inner.core.x[0]
-        true[:3, k] = C[rows[:3]] @ x_true
-        true[3, k] = info["acc"]
-        est[:, k] = C[rows] @ ctrl.estimate[0] + D[rows] * ctrl.force_estimate[0]
+    estimates = _EstimateRecorder(ctrl, C[rows], D[rows])
+    run = rollout(env, estimates, seed=seed, record=("state", "acc"))
+    estimates.predict(run.observation)  # the estimate at the last sample comes with y_n
     env.close()
+    true = np.zeros((4, run.steps))
+    est = np.zeros_like(true)
+    for k in range(run.steps):
+        true[:3, k] = C[rows[:3]] @ run.records["state"][k]
+        true[3, k] = run.records["acc"][k]
+        # The filtered estimate at t_{k+1} comes with y_{k+1}, in the next predict.
+        est[:, k] = estimates.values[k + 1]
     return dict(zip(TABLE3_SIGNALS, (float(a) for a in metrics.accuracy_index(true, est)),
                     strict=True))
+
+
+class _EstimateRecorder:
+    """A :class:`TractorLQG` that keeps, after each ``predict``, its estimate of the Table 3
+    signals ``C x̂ + D û`` (the rows ``C``, ``D`` of the signals, eq 34)."""
+
+    def __init__(self, ctrl: TractorLQG, C: Array, D: Array) -> None:
+        self.ctrl, self.C, self.D = ctrl, C, D
+        self.values: list[Array] = []
+
+    def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[Array, Any]:
+        action, state = self.ctrl.predict(observation, state, episode_start, deterministic)
+        self.values.append(self.C @ self.ctrl.estimate[0] + self.D * self.ctrl.force_estimate[0])
+        return action, state
 
 
 def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_kmh: float = 5.0,
@@ -553,10 +565,9 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
       mid-range coefficient (damping-mode actions −1 and 0).
     """
     common = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s}
-    n_steps = episode_steps(ENV_ID, **common)
     rubber = []
     for i in range(num_envs):
-        env = gym.make(ENV_ID, max_episode_steps=n_steps, **common)
+        env = make_env(ENV_ID, **common)
         env.reset(seed=seed + i)
         rubber.append(env.unwrapped.reference_metrics())
         env.close()
@@ -566,26 +577,18 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
         "lqg_force": ({"action_mode": "force"}, lambda e: TractorLQG(e, **controller_kwargs)),
         "lqr": ({"action_mode": "force", "observation": "state"},
                 lambda e: TractorLQR(e, **weights)),
-        "c_min": ({"action_mode": "damping"}, -1.0),
-        "c_mid": ({"action_mode": "damping"}, 0.0),
+        "c_min": ({"action_mode": "damping"}, ConstantPolicy(np.full((num_envs, 1), -1.0,
+                                                                    dtype=np.float32))),
+        "c_mid": ({"action_mode": "damping"}, ConstantPolicy(np.full((num_envs, 1), 0.0,
+                                                                    dtype=np.float32))),
     }
     keys = ("rms_acc", "peak_acc", "max_stroke", "passivity_violations", "infeasible_commands")
     out = {"rubber": {k: np.array([m[k] for m in rubber]) for k in keys}}
     for name, (kwargs, policy) in runs.items():
-        env = gym.make_vec(ENV_ID, num_envs=num_envs,
-                           vectorization_mode="vector_entry_point", max_episode_steps=n_steps,
-                           **common, **kwargs)
-        ctrl = policy(env) if callable(policy) else None
-        obs, _ = env.reset(seed=seed)
-        start = np.ones(num_envs, dtype=bool)
-        for _ in range(n_steps):
-            if ctrl is None:
-                action = np.full((num_envs, 1), policy, dtype=np.float32)
-            else:
-                action, _ = ctrl.predict(obs, episode_start=start)
-                start = None
-            obs, _, _, _, info = env.step(action)
-        env.close()
+        build = {"policy": policy} if isinstance(policy, ConstantPolicy) else {
+            "make_policy": policy}
+        info = rollout(ENV_ID, num_envs=num_envs, env_kwargs={**common, **kwargs}, seed=seed,
+                       **build).info
         out[name] = {k: np.asarray(info["metrics"][k]) for k in keys}
         for index in ("rms", "peak"):
             out[name][f"{index}_reduction"] = metrics.reduction_ratio(

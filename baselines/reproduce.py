@@ -26,7 +26,6 @@ import numpy as np
 import suspension_env  # noqa: F401  (registers the environments)
 from baselines import lq_design
 from baselines.adaptive_lqg import AdaptiveLQG
-from baselines.base import episode_steps
 from baselines.classic import Skyhook, conventional_skyhook
 from baselines.lq_controllers import LQRfq, LQRq, LQSOFfq4, LQSOFfq6
 from baselines.lqg_tractor import (
@@ -38,6 +37,7 @@ from baselines.lqg_tractor import (
 from suspension_env import evaluation, metrics
 from suspension_env.envs.definitions import MacphersonDefinition
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
+from suspension_env.rollout import ConstantPolicy, make_env, rollout
 from suspension_env.sensors import LVDT_NOISE_STD_M
 
 Array = np.ndarray
@@ -117,13 +117,8 @@ def _tractor_skyhook(road: str, speed_kmh: float, budget: Budget) -> Array:
     env's episode metrics: over every physics substep)."""
     kwargs = {"road": road, "speed_kmh": speed_kmh, "duration_s": budget.tractor_s,
               "observation": "state"}
-    n = episode_steps("suspension/TractorCabin-v0", **kwargs)
-    env = gym.make_vec("suspension/TractorCabin-v0", num_envs=budget.tractor_seeds,
-                       vectorization_mode="vector_entry_point", max_episode_steps=n, **kwargs)
-    policy = Skyhook(env)
-    obs, _ = env.reset(seed=REPORT_SEED)
-    for _ in range(n):
-        obs, _, _, _, info = env.step(policy.predict(obs)[0])
+    info = rollout("suspension/TractorCabin-v0", make_policy=Skyhook,
+                   num_envs=budget.tractor_seeds, env_kwargs=kwargs, seed=REPORT_SEED).info
     return np.asarray(info["metrics"]["rms_acc"])
 
 
@@ -184,23 +179,16 @@ RUN_CLASSES = {"": MacphersonDefinition.default_paved_unpaved_classes, "_EF": ("
 def _macpherson_env(budget: Budget, classes: tuple[str, str]) -> gym.Env:
     kwargs = {"road": "paved_unpaved", "speed_kmh": 60.0, "duration_s": budget.macpherson_s,
               "action_mode": "force", "paved_unpaved_classes": classes}
-    return gym.make("suspension/Macpherson-v0",
-                    max_episode_steps=episode_steps("suspension/Macpherson-v0", **kwargs),
-                    **kwargs)
+    return make_env("suspension/Macpherson-v0", **kwargs)
 
 
 def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
                     classes: tuple[str, str]) -> Array:
     """Body acceleration (m/s²) at every physics substep of ``policy(env)`` over seed 001's run
     (the report's road seed)."""
-    env = _macpherson_env(budget, classes)
-    obs, _ = env.reset(seed=REPORT_SEED)
-    controller = policy(env)
-    acc = []
-    for _ in range(env.unwrapped.core.horizon):
-        obs, _, _, _, info = env.step(controller.predict(obs)[0])
-        acc.append(info["acc_substeps"])
-    return np.concatenate(acc)
+    run = rollout(_macpherson_env(budget, classes), make_policy=policy, seed=REPORT_SEED,
+                  record=("acc_substeps",))
+    return run.records["acc_substeps"].reshape(-1)
 
 
 def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
@@ -261,11 +249,13 @@ class _CornerSOF:
 
     def __init__(self, env: Any, name: str) -> None:
         self.env = env
-        self.V = lq_design.corner_sof_state_feedback(name, env.params)
+        self.spec = env.unwrapped.controller_spec
+        self.V = lq_design.corner_sof_state_feedback(name, self.spec.params)
 
-    def predict(self, observation: Array) -> tuple[Array, None]:
+    def predict(self, observation: Array, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[Array, Any]:
         x = np.asarray(observation)[: self.V.shape[1]]
-        return np.asarray(self.env.action_for_force(self.V @ x), dtype=float), None
+        return np.asarray(self.spec.action_map.force_action(self.V @ x), dtype=float), state
 
 
 #: On the full car the paper's quarter-car designs act per corner (Sect. IV): LQRq as LQRfq
@@ -307,27 +297,24 @@ def _bump_episode(controller: Callable[[Any], Any] | None, **env_kwargs: Any
     front-left stroke, tyre deflection and force at every control instant."""
     kwargs = {"road": "bump", "speed_kmh": BUMP_SPEED_KMH, "duration_s": BUMP_DURATION_S,
               "observation": "state", "sensor_noise": 0.0, **env_kwargs}
-    env = gym.make("suspension/FullCar-v0", max_episode_steps=episode_steps(
-        "suspension/FullCar-v0", **kwargs), **kwargs).unwrapped
-    obs, _ = env.reset(seed=0)
-    policy = None if controller is None else controller(env)
-    theta = env.core.plant.state_names.index("theta")
-    record: dict[str, list[Any]] = {c: [] for c in TABLE45_COLUMNS}
-    for _ in range(env.config.n_steps):
-        action = np.zeros(4) if policy is None else policy.predict(obs)[0]
-        obs, _, _, _, info = env.step(action)
-        record["acc"].append(info["acc_substeps"])
-        # The env reports pitch, stroke and tyre deflection at the control instants only (the
-        # physics-rate values stay inside the core): these records are sampled every
-        # control_dt (physics-rate with the "/1ms" rows). They are smooth — the body's and the
-        # wheel's own motion, no feed-through of the held force — so the sampled peak-to-peak
-        # and RMS are close to the physics-rate ones. The force is exact: the ideal actuator
-        # holds each control step's force, which the end-of-step sample reports.
-        record["pitch_deg"].append([math.degrees(obs[theta])])
-        record["stroke"].append([info["stroke"][0]])  # front-left corner (the text of Sect. IV.B)
-        record["tire_defl"].append([info["tire_defl"][0]])
-        record["force"].append([info["force"][0]])
-    return {k: np.concatenate(v) for k, v in record.items()}
+    env = make_env("suspension/FullCar-v0", **kwargs).unwrapped
+    theta = env.controller_spec.state_names.index("theta")
+    build = ({"policy": ConstantPolicy(np.zeros(4))} if controller is None
+             else {"make_policy": controller})
+    run = rollout(env, seed=0, record=("acc_substeps", "observation", "stroke", "tire_defl",
+                                       "force"), **build)
+    rec = run.records
+    # The env reports pitch, stroke and tyre deflection at the control instants only (the
+    # physics-rate values stay inside the core): these records are sampled every control_dt
+    # (physics-rate with the "/1ms" rows). They are smooth — the body's and the wheel's own
+    # motion, no feed-through of the held force — so the sampled peak-to-peak and RMS are
+    # close to the physics-rate ones. The force is exact: the ideal actuator holds each
+    # control step's force, which the end-of-step sample reports. Stroke, tyre deflection and
+    # force of the front-left corner (the text of Sect. IV.B).
+    return {"acc": rec["acc_substeps"].reshape(-1),
+            "pitch_deg": np.array([math.degrees(v) for v in rec["observation"][:, theta]]),
+            "stroke": rec["stroke"][:, 0], "tire_defl": rec["tire_defl"][:, 0],
+            "force": rec["force"][:, 0]}
 
 
 def seed002_tables45(budget: Budget = FULL) -> list[Row]:

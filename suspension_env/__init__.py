@@ -15,6 +15,8 @@ id                                   plant                                 actua
 ==================================== ===================================== =====================
 """
 
+from typing import Any
+
 from gymnasium.envs.registration import register
 
 __version__ = "0.1.0"
@@ -45,3 +47,16 @@ for _env_id, _module, _cls in (
         vector_entry_point=f"suspension_env.envs.{_module}:{_cls}VectorEnv",
         max_episode_steps=DEFAULT_MAX_EPISODE_STEPS,
     )
+
+
+def controller_spec(env: Any) -> Any:
+    """The :class:`~suspension_env.envs.spec.ControllerSpec` of a suspension-env environment
+    (single or vector, wrapped or not): everything a controller may know about the env it drives.
+    """
+    from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+
+    inner = getattr(env, "unwrapped", env)
+    if not isinstance(inner, SuspensionEnv | SuspensionVectorEnv):
+        raise TypeError(f"env must be a suspension-env environment (gymnasium.make('suspension/"
+                        f"…')), got {type(env).__name__}")
+    return inner.controller_spec

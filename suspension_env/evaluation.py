@@ -24,6 +24,7 @@ import numpy as np
 import suspension_env
 from suspension_env import metrics
 from suspension_env._validation import check_choice
+from suspension_env.rollout import make_env, rollout
 
 #: Seed ranges (DESIGN.md: evaluation seeds disjoint from training).
 TRAINING_SEEDS = range(0, 10_000)
@@ -136,11 +137,6 @@ def _typed(key: str, value: Any) -> int | float:
     return int(value) if METRIC_UNITS.get(key) == "count" else float(value)
 
 
-def _steps(duration_s: float, kwargs: Mapping[str, Any]) -> int:
-    """Control steps of an episode of ``duration_s`` with the env arguments ``kwargs``."""
-    return round(duration_s / kwargs.get("control_dt", 0.01))
-
-
 def evaluate(
     policy: Any,
     env_id: str,
@@ -204,25 +200,15 @@ def _rollout(env_id: str, scenarios: list[Scenario], kwargs: Mapping[str, Any],
     ``road="random"`` and their speed range, so a controller built from it (``make_policy``) is
     not told the test roads. Returns the last step's ``info`` and the comfort acceleration at
     every physics substep (m/s², shape (steps · substeps, rows))."""
-    n_steps = _steps(scenarios[0].duration_s, kwargs)
     speeds = [s.speed_kmh for s in scenarios]
-    env = gym.make_vec(env_id, num_envs=len(scenarios), vectorization_mode="vector_entry_point",
-                       road="random", speed_kmh=(min(speeds), max(speeds)),
-                       duration_s=scenarios[0].duration_s, max_episode_steps=n_steps, **kwargs)
-    agent = make_policy(env)
-    obs, _ = env.reset(seed=[s.seed for s in scenarios],
-                       options={"road": [s.road for s in scenarios], "speed_kmh": speeds})
-    state, start, acc = None, np.ones(len(scenarios), dtype=bool), []
-    for _ in range(n_steps):
-        action, state = agent.predict(obs, state=state, episode_start=start,
-                                      deterministic=deterministic)
-        start = np.zeros(len(scenarios), dtype=bool)
-        obs, _, _, truncated, info = env.step(action)
-        acc.append(info["acc_substeps"].T)
-    env.close()
-    if not truncated.all():
-        raise RuntimeError(f"{env_id} episodes did not end after {n_steps} steps")
-    return info, np.concatenate(acc)
+    run = rollout(env_id, make_policy=make_policy, num_envs=len(scenarios),
+                  env_kwargs={"road": "random", "speed_kmh": (min(speeds), max(speeds)),
+                              "duration_s": scenarios[0].duration_s, **kwargs},
+                  seed=[s.seed for s in scenarios],
+                  options={"road": [s.road for s in scenarios], "speed_kmh": speeds},
+                  record=("acc_substeps",), deterministic=deterministic)
+    acc = run.records["acc_substeps"]  # (steps, rows, substeps)
+    return run.info, acc.transpose(0, 2, 1).reshape(-1, len(scenarios))
 
 
 def acceleration_records(
@@ -237,9 +223,8 @@ def acceleration_records(
     (1 kHz at the default ``physics_dt``)."""
     out = {label: _rollout(env_id, [scenario], env_kwargs, make_policy, True)[1][:, 0]
            for label, (env_kwargs, make_policy) in policies.items()}
-    env = gym.make(env_id, road=scenario.road, speed_kmh=scenario.speed_kmh,
-                   duration_s=scenario.duration_s,
-                   max_episode_steps=_steps(scenario.duration_s, {}))
+    env = make_env(env_id, road=scenario.road, speed_kmh=scenario.speed_kmh,
+                   duration_s=scenario.duration_s)
     env.reset(seed=scenario.seed)
     out["reference"] = env.unwrapped.reference_episode()["acc"]
     return out
@@ -274,8 +259,7 @@ def _cached_reference(env_id: str, s: Scenario, physics: tuple) -> tuple:
 
 
 def _run_reference(env_id: str, s: Scenario, kwargs: Mapping[str, Any]) -> dict[str, float]:
-    n_steps = _steps(s.duration_s, kwargs)
-    env = gym.make(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
-                   max_episode_steps=n_steps, **kwargs)
+    env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
+                   **kwargs)
     env.reset(seed=s.seed)
     return env.unwrapped.reference_metrics()

@@ -103,7 +103,7 @@ def test_seed_reset_and_options_follow_dummy_vec_env():
 
 def test_attributes_wrappers_and_errors():
     venv = make_sb3_vec_env("suspension/QuarterCar-v0", N, seed=0, env_kwargs=SHORT)
-    assert isinstance(venv.venv.core, type(venv.core))
+    assert venv.venv.num_envs == N and venv.get_attr("num_envs") == [N] * N
     assert venv.get_attr("control_dt") == [0.01] * N
     assert venv.get_attr("env_id", indices=[1]) == ["suspension/QuarterCar-v0"]
     assert venv.get_attr("render_mode") == [None] * N and venv.render_mode is None

@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
@@ -16,6 +17,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from suspension_env.envs.core import PlantDefinition, SuspensionCore, make_config
+from suspension_env.envs.spec import ControllerSpec, build_spec
 
 Array = np.ndarray
 
@@ -102,6 +104,13 @@ class _Common:
                 else self.definition.sensor_names)
         return (*head, *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
 
+    @functools.cached_property
+    def controller_spec(self) -> ControllerSpec:
+        """What a controller may know about this env, frozen (:mod:`~suspension_env.envs.spec`):
+        plant, device, names, action mode and map, periods, noise, linear model, bounds."""
+        return build_spec(self.definition, self.config, tuple(self.core.plant.state_names),
+                          self.observation_names, self.core.n_actuators)
+
 
 def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
     """Split the core's batched step info into each row's single-env info: Python scalars
@@ -172,6 +181,12 @@ class SuspensionEnv(_Common, gym.Env):
     def episode_params(self) -> Any:
         """The current episode's parameters: ``params``, or their draw when ``randomize`` is set."""
         return self.core.ep.params[0]
+
+    @property
+    def plant_state(self) -> Array:
+        """A copy of the true plant state now, ``controller_spec.state_names`` order (the
+        oracle's view, e.g. to score an observer's estimate against)."""
+        return self.core.x[0].copy()
 
     def step(self, action: Any) -> tuple[Array, float, bool, bool, dict[str, Any]]:
         if self.core.ep.scenarios[0] is None or self.core.ep.t[0] >= self.core.horizon:
@@ -294,6 +309,11 @@ class SuspensionVectorEnv(_Common, VectorEnv):
                     row[key] = value
         return out
 
+    @property
+    def plant_state(self) -> Array:
+        """A copy of every row's true plant state now, (num_envs, n_states)."""
+        return self.core.x.copy()
+
     def _reset_info(self, rows: Array) -> dict[str, Any]:
         scenarios = self.core.ep.scenarios
         return {"road_profile": np.array([s.road for s in scenarios], dtype=object),
@@ -324,6 +344,29 @@ class SuspensionVectorEnv(_Common, VectorEnv):
         self._needs_reset = truncated.copy()
         terminated = np.zeros(self.num_envs, dtype=bool)
         return obs.astype(np.float32), reward, terminated, truncated, info
+
+    # ----------------------------------------------------------- row-level access (adapters)
+    # For adapters with another autoreset rule (SB3's same-step autoreset, agents/vec_env.py):
+    # the rows advanced and restarted directly, with no autoreset of their own.
+    def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
+                   options: list[dict[str, Any]]) -> Array:
+        """Start the episodes of ``rows`` (bool mask), row ``i`` drawing from ``rngs[i]`` with
+        reset options ``options[i]``; returns every row's observation (float64)."""
+        return self.core.reset_rows(rows, rngs, options)
+
+    def step_rows(self, actions: Array) -> tuple[Array, Array, Array, dict[str, Any]]:
+        """Advance every row one control step with ``actions`` (already checked and clipped),
+        without autoreset: ``(obs, reward, truncated, info)``, the batched step info."""
+        return self.core.step(actions)
+
+    def row_scenario(self, row: int) -> Any:
+        """Row ``row``'s current road and speed (``.road``, ``.speed_kmh``), ``None`` before
+        its first reset."""
+        return self.core.ep.scenarios[row]
+
+    def episode_metrics(self, row: int) -> dict[str, float]:
+        """Ride metrics of row ``row``'s episode so far (``info["metrics"]`` at its end)."""
+        return self.core.episode_metrics(row)
 
     @staticmethod
     def _mask_info(info: dict[str, Any], valid: Array) -> dict[str, Any]:

@@ -222,7 +222,7 @@ def draw_params(params: Any, randomize: Mapping[str, float], rng: np.random.Gene
 
 
 @dataclass(frozen=True)
-class Scenario:
+class EpisodeRoad:
     """One episode's road: a class letter or an event, at a constant speed."""
 
     road: str
@@ -342,7 +342,7 @@ class PlantDefinition(ABC):
         return sig["stroke"], np.ones(sig["stroke"].shape[1], dtype=bool)
 
     # ----------------------------------------------------------------- scenario and road
-    def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> Scenario:
+    def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> EpisodeRoad:
         """The episode's road and speed: the config's, or drawn, or overridden by ``options``."""
         unknown = sorted(set(options) - {"road", "speed_kmh"})
         if unknown:
@@ -357,9 +357,9 @@ class PlantDefinition(ABC):
         else:
             low, high = self.config.speed_kmh
             speed = low if low == high else float(rng.uniform(low, high))
-        return Scenario(road, float(speed))
+        return EpisodeRoad(road, float(speed))
 
-    def comfort_scale(self, scenario: Scenario) -> float:
+    def comfort_scale(self, scenario: EpisodeRoad) -> float:
         """The episode's comfort scale (m/s²): ``acc_ref_m_s2`` moved to the episode's road.
 
         On an ISO 8608 class the road velocity is white with intensity ∝ G_d(n0)·v, so a linear
@@ -375,7 +375,7 @@ class PlantDefinition(ABC):
         return self.acc_ref_m_s2 * 2.0**octaves * math.sqrt(
             scenario.speed_kmh / self.acc_ref_speed_kmh)
 
-    def make_road(self, scenario: Scenario, rng: np.random.Generator) -> RoadTimeSeries:
+    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadTimeSeries:
         """Road under each wheel at the physics step for the whole episode."""
         c = self.config
         speed = kmh_to_mps(scenario.speed_kmh)
@@ -426,7 +426,7 @@ class _Episode:
     contacts: Array  # (N,) end-stop contact events
     in_contact: Array  # (N,) bool
     infeasible: Array  # (N,) steps whose command would have injected power (replaced)
-    scenarios: list[Scenario | None] = field(default_factory=list)
+    scenarios: list[EpisodeRoad | None] = field(default_factory=list)
     params: list[Any] = field(default_factory=list)  # each row's (randomised) parameters
 
     def clear_sums(self, rows: Array) -> None:

@@ -44,6 +44,7 @@ class _SemiActiveMixin:
     """A controllable damper per actuator (``action_mode`` ``"damping"`` or ``"force"``)."""
 
     action_modes = ("damping", "force")
+    device_kind = "semi_active"  # ControllerSpec.device
     damper: SemiActiveDamperParams
 
     def make_device(self, hardware: str, num_envs: int) -> Device:
@@ -76,6 +77,7 @@ class _ActiveMixin:
     """A force actuator per corner in parallel with the passive spring and damper."""
 
     action_modes = ("force",)
+    device_kind = "active"  # ControllerSpec.device
     force_limit_n: float
 
     def make_device(self, hardware: str, num_envs: int) -> Device:
@@ -109,6 +111,7 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     """Seed 000 tractor, rear semi-active cabin mount; reference: the rubber rear mount."""
 
     env_id = "suspension/TractorCabin-v0"
+    plant_name = "tractor"  # ControllerSpec.plant
 
     params_type = tractor.TractorParams
     damper = tractor_rear_damper(rule="hold")  # eq (31)
@@ -170,6 +173,8 @@ class MacphersonDefinition(PlantDefinition):
     """Seed 001 Macpherson strut with its CVD; reference: the passive damper c_p = 2000 N·s/m."""
 
     env_id = "suspension/Macpherson-v0"
+    plant_name = "macpherson"
+    device_kind = "cvd"
 
     params_type = macpherson.MacphersonParams
     action_modes = ("damping", "force")
@@ -241,6 +246,7 @@ class MacphersonDefinition(PlantDefinition):
 
 # ---------------------------------------------------------------------------- quarter car
 class _QuarterCarBase(PlantDefinition):
+    plant_name = "quarter_car"  # ControllerSpec.plant
     params_type = quarter_car.QuarterCarParams
     random_road_classes = ("A", "B", "C", "D")  # public roads
     default_speed_kmh = (30.0, 90.0)
@@ -329,6 +335,7 @@ _CORNER_OUTPUTS = {
 
 
 class _FullCarBase(PlantDefinition):
+    plant_name = "full_car"  # ControllerSpec.plant
     params_type = full_car.FullCarParams
     random_road_classes = ("A", "B", "C", "D")
     default_speed_kmh = (30.0, 90.0)

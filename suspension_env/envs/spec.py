@@ -1,0 +1,123 @@
+"""What a controller may know about the env it drives: one frozen, typed description.
+
+A controller (a :mod:`baselines` law, an observer, a tuning run) is built from an env. Everything
+it needs to know about that env — which plant and device it is, the state, observation and action
+names, the action mode and its :mod:`~suspension_env.action_maps` map, the control and physics
+periods, the sensor noise scale, the linear model, the device bounds, the travel limit and force
+scale, the plant parameters, the road and speed it draws — is in :class:`ControllerSpec`, read
+with ``env.unwrapped.controller_spec`` or :func:`suspension_env.controller_spec` (any single or
+vector env, wrapped or not). Nothing else of the env's internals is part of the controller
+interface; the true plant state, which oracle and diagnostic controllers compare with, is
+``observation="state"`` or ``env.unwrapped.plant_state``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any
+
+from suspension_env.devices import CVDParams, SemiActiveDamperParams
+
+#: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
+PLANTS = ("tractor", "macpherson", "quarter_car", "full_car")
+#: Values of :attr:`ControllerSpec.device`: seed 000's semi-active damper (eqs 29–31), seed
+#: 001's continuously variable damper (Table 3, eq 55), or an active force within ±f_max.
+DEVICES = ("semi_active", "cvd", "active")
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """The env as a controller sees it (SI units; names as the env reports them).
+
+    Identity: ``env_id``, ``plant`` (one of :data:`PLANTS`), ``device`` (one of :data:`DEVICES`),
+    ``n_actuators``.
+
+    Signals: ``state_names`` (the plant state, the head of an ``observation="state"``
+    observation), ``observation_names`` (every observation entry, with unit, the previous actions
+    last), ``observation`` (``"sensors"`` or ``"state"``), ``sensor_noise`` (the noise scale,
+    1 = the datasheet values of :mod:`suspension_env.sensors`).
+
+    Commands: ``action_mode`` (``"damping"`` or ``"force"``) and ``action_map`` (the frozen map the
+    env applies to an action: :class:`~suspension_env.action_maps.CoefficientMap`,
+    ``HardnessMap`` or ``ForceMap``), ``force_scale_n`` (N per unit action in force mode),
+    ``damper`` (the coefficient range and passivity rule of a semi-active damper, seed 000 eqs
+    29–31; ``None`` otherwise), ``cvd`` (seed 001's Table 3 curves; ``None`` otherwise),
+    ``actuator_lag_s`` and ``actuator_delay_s``.
+
+    Timing: ``control_dt`` and ``physics_dt`` (s), ``duration_s`` and ``n_steps`` (control steps of
+    an episode).
+
+    Plant: ``params`` (the nominal parameter dataclass), ``randomize`` (the domain randomisation,
+    category → relative half-range), ``linear_model`` (continuous ``control.StateSpace`` with named
+    states, inputs and outputs; the Macpherson strut linearised), ``travel_limit_m`` (± stroke
+    beyond which the end-stop acts).
+
+    Scenario: ``road`` and ``speed_kmh`` (low, high), what ``reset`` draws;
+    ``reward_weights`` and ``comfort_weighting`` as configured.
+    """
+
+    env_id: str
+    plant: str
+    device: str
+    n_actuators: int
+    state_names: tuple[str, ...]
+    observation_names: tuple[str, ...]
+    observation: str
+    sensor_noise: float
+    action_mode: str
+    action_map: Any
+    force_scale_n: float
+    damper: SemiActiveDamperParams | None
+    cvd: CVDParams | None
+    actuator_lag_s: float
+    actuator_delay_s: float
+    control_dt: float
+    physics_dt: float
+    duration_s: float
+    n_steps: int
+    params: Any
+    randomize: Mapping[str, float]
+    linear_model: Any
+    travel_limit_m: float
+    road: str
+    speed_kmh: tuple[float, float]
+    reward_weights: Mapping[str, float]
+    comfort_weighting: str | None
+
+    @property
+    def env_kwargs(self) -> dict[str, Any]:
+        """Keyword arguments that make an env of the same physics, road, sensing and timing
+        (``observation`` and ``action_mode`` left out: the caller chooses them), e.g. to tune a
+        controller on training roads of this env's configuration."""
+        return {"road": self.road, "speed_kmh": self.speed_kmh, "duration_s": self.duration_s,
+                "control_dt": self.control_dt, "physics_dt": self.physics_dt,
+                "sensor_noise": self.sensor_noise, "actuator_lag_s": self.actuator_lag_s,
+                "actuator_delay_s": self.actuator_delay_s,
+                "reward_weights": dict(self.reward_weights),
+                "comfort_weighting": self.comfort_weighting, "params": self.params,
+                "randomize": dict(self.randomize) or None}
+
+
+def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
+               observation_names: tuple[str, ...], n_actuators: int) -> ControllerSpec:
+    """The :class:`ControllerSpec` of an env built on ``definition`` with ``config``."""
+    return ControllerSpec(
+        env_id=definition.env_id, plant=definition.plant_name, device=definition.device_kind,
+        n_actuators=int(n_actuators), state_names=tuple(state_names),
+        observation_names=tuple(observation_names), observation=config.observation,
+        sensor_noise=float(config.sensor_noise), action_mode=config.action_mode,
+        action_map=definition.action_map, force_scale_n=float(definition.force_scale_n),
+        damper=getattr(definition, "damper", None), cvd=getattr(definition, "cvd", None),
+        actuator_lag_s=config.actuator_lag_s, actuator_delay_s=config.actuator_delay_s,
+        control_dt=config.control_dt, physics_dt=config.physics_dt,
+        duration_s=config.duration_s, n_steps=config.n_steps, params=config.params,
+        randomize=MappingProxyType(dict(config.randomize)),
+        linear_model=definition.linear_model(), travel_limit_m=float(definition.travel_limit_m),
+        road=config.road, speed_kmh=tuple(config.speed_kmh),
+        reward_weights=MappingProxyType(dict(config.reward_weights)),
+        comfort_weighting=config.comfort_weighting)
+
+
+__all__ = ["DEVICES", "PLANTS", "ControllerSpec", "build_spec"]
