@@ -78,21 +78,11 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
             modes = [m for m in cls.action_modes if cls.applies_to(env_id, observation, m)]
             if modes:
                 label = name if observation == "sensors" else f"{name} (state)"
-                kwargs = _constant_setting(env_id) if name == "constant" else {}
+                kwargs = cls.tuned_kwargs(env_id)
                 entries.append(Entry(label, {"observation": observation, "action_mode": modes[0]},
                                      lambda env, n=name, k=kwargs: baselines.make(n, env, **k)))
                 break
     return entries
-
-
-def _constant_setting(env_id: str) -> dict[str, float]:
-    """The constant damper's setting, tuned once on the env's default (random) training roads:
-    the suite's scenarios must not tune it to their own road class."""
-    from baselines.classic import ConstantDamper
-
-    result = ConstantDamper.tune(env_id)
-    name = "hardness" if result.setting_name == "hardness" else "coefficient"
-    return {name: result.best}
 
 
 #: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench

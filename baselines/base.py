@@ -72,6 +72,13 @@ class Controller(ABC):
         """Finer applicability than ``env_ids`` / ``needs_state`` / ``action_modes``."""
         return True
 
+    @classmethod
+    def tuned_kwargs(cls, env_id: str) -> dict[str, Any]:
+        """Keyword arguments of ``make`` tuned for ``env_id`` on training roads (never on an
+        evaluation suite), which the leaderboard passes when it builds the controller; ``{}``
+        for a controller with nothing to tune (see :mod:`baselines.tuning`)."""
+        return {}
+
     def __init__(self, env: Any) -> None:
         self.env = suspension_env_of(env)
         #: What the controller may know about its env (:class:`~suspension_env.envs.spec.

@@ -43,23 +43,9 @@ References
 
 Signals
 -------
-``observation="state"`` — from the state vector through the env's linear model
-(:func:`velocity_rows`): the stroke rate is the rate of the stroke output, ``C_stroke A x``, the
-unsprung (wheel) velocity the rate of the wheel height, ``C_tyre A x`` (the tyre deflection plus
-the road, whose rate the state holds), the sprung corner velocity their sum (cars) or the state
-the plant names (tractor ``x4 = ż_cr``, Macpherson ``z_s_dot``), the sprung corner acceleration
-the rate of that velocity, ``S (A x + B f)``. These rows are kinematic, so they stay exact under
-domain randomisation of masses, stiffnesses and damping. Exception: the Macpherson strut velocity
-is read from the nonlinear geometry (:func:`suspension_env.plants.macpherson.strut_velocity`, what
-the env's damper sees) rather than from its linearisation (within a few % of it).
-
-``observation="sensors"`` — from what a car measures (:class:`SensorObserver`): the stroke rate
-from the LVDT channel, the body velocity from the body accelerometer through a leaky integrator
-(corner frequency :data:`LEAKY_INTEGRATOR_CORNER_HZ`), for the full car combined with the two
-gyro rates by the linear model's corner geometry; the wheel velocity as ``v_s − v_rel``. The
-tractor's one LVDT gives no cabin velocity and the Macpherson accelerometer no strut velocity,
-so there the laws that need them require ``observation="state"``
-(Macpherson sensors: only the continuous laws in force mode, which need ``v_s`` alone).
+From :mod:`baselines.observers`: the state (:class:`~baselines.observers.StateObserver`) or what
+a car measures (:class:`~baselines.observers.SensorObserver`); where neither gives a law its
+signals, the law does not apply. The constant damper's tuning is in :mod:`baselines.tuning`.
 
 Output
 ------
@@ -75,48 +61,41 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any, ClassVar
 
-import gymnasium as gym
 import numpy as np
 
-import suspension_env
 from baselines.base import Controller, spec_of, suspension_env_of
+from baselines.env_ids import (
+    ACTIVE_IDS,
+    FULL_CAR,
+    FULL_CAR_SEMI_ACTIVE,
+    MACPHERSON,
+    QUARTER_CAR,
+    QUARTER_CAR_SEMI_ACTIVE,
+    SEMI_ACTIVE_IDS,
+    TRACTOR,
+    WHEEL_IDS,
+)
+from baselines.observers import (
+    LEAKY_INTEGRATOR_CORNER_HZ,
+    SensorObserver,
+    StateObserver,
+    VelocityRows,
+    leaky_integrator_coefficients,
+    observer_available,
+    velocity_rows,
+)
+from baselines.tuning import (
+    CONSTANT_GRID_POINTS,
+    EVALUATION_SEED_START,
+    TUNING_SEEDS,
+    TuningResult,
+    tune_constant,
+)
 from suspension_env.devices import SemiActiveDamperParams
-from suspension_env.plants import full_car, macpherson
-from suspension_env.rollout import ConstantPolicy, rollout
 
 Array = np.ndarray
-
-TRACTOR, MACPHERSON, QUARTER_CAR, QUARTER_CAR_SEMI_ACTIVE, FULL_CAR, FULL_CAR_SEMI_ACTIVE = (
-    suspension_env.ENV_IDS)
-ACTIVE_IDS = (QUARTER_CAR, FULL_CAR)
-SEMI_ACTIVE_IDS = (TRACTOR, MACPHERSON, QUARTER_CAR_SEMI_ACTIVE, FULL_CAR_SEMI_ACTIVE)
-#: Semi-active envs whose damper stands on a wheel (groundhook and hybrid need one; the
-#: tractor's rear mount stands on the 2.5 t tractor body, not on a wheel).
-WHEEL_IDS = (MACPHERSON, QUARTER_CAR_SEMI_ACTIVE, FULL_CAR_SEMI_ACTIVE)
-
-#: Training seeds: controllers are tuned on ``reset(seed=s)`` for these (DESIGN.md, "Training
-#: roads are drawn from reset(seed=…)"); the evaluation suites use seeds from
-#: :data:`EVALUATION_SEED_START` up, so no tuned setting has seen an evaluation road.
-TRAINING_SEEDS = tuple(range(10))
-#: First seed of the evaluation range; tuning refuses seeds from here up.
-EVALUATION_SEED_START = 10_000
-
-#: Hz, corner of the leaky integrator turning body acceleration into body velocity,
-#: ``H(s) = 1 / (s + 2π f_c)``. Assumption: 0.2 Hz sits a factor 5–7 under the body modes of the
-#: cars (1.2–1.4 Hz: seed 002 Table 1, seed 001 Table 1), where it leads the phase by
-#: atan(0.2/1.3) ≈ 9° and keeps 99 % of the gain, while it bounds the drift of an integrated
-#: accelerometer: white noise of σ_a = 0.021 m/s² per 0.01 s sample (sensors.py) gives
-#: σ_v = σ_a √(dt / (2 ω_c)) ≈ 1.3 mm/s, and road undulations below 0.2 Hz (wavelengths over
-#: 80 m at 60 km/h), which the body simply follows, are not fought by the skyhook. Measured on
-#: the training seeds 0–9 (default random roads, sensors, damping mode; a_w over the
-#: physics-rate record), the continuous skyhook's mean a_w on QuarterCarSemiActive-v0 is
-#: 1.67 / 1.54 / 1.26 / 1.22 m/s² at 0.05 / 0.1 / 0.2 / 0.4 Hz (FullCarSemiActive-v0: 0.82 /
-#: 0.76 / 0.62 / 0.61): most of the gain is reached at 0.2 Hz, with half the phase lead of
-#: 0.4 Hz.
-LEAKY_INTEGRATOR_CORNER_HZ = 0.2
 
 #: Blend of the hybrid law (1 = skyhook, 0 = groundhook). Assumption: equal weights, the middle
 #: of the range Ahmadian & Pare (2000) sweep.
@@ -126,212 +105,6 @@ HYBRID_ALPHA = 0.5
 def env_id_of(env: Any) -> str:
     """The registered id of a suspension-env environment (single or vector, wrapped or not)."""
     return suspension_env_of(env).env_id
-
-
-# ============================================================================== state signals
-@dataclass(frozen=True)
-class VelocityRows:
-    """Rows mapping the plant state to per-actuator signals, each (k, n_states).
-
-    ``sprung``/``unsprung``: absolute vertical velocity (m/s) of the sprung and unsprung sides at
-    each damper; ``rate``: stroke rate (m/s, positive in extension); ``acc_x``/``acc_u``:
-    sprung-side acceleration (m/s²) ``= acc_x x + acc_u f`` with ``f`` the damper forces (N), or
-    ``None`` where the road enters it (Macpherson: the wheel mass couples the tyre force into
-    ``z̈_s``, eq (1)).
-    """
-
-    sprung: Array
-    unsprung: Array
-    rate: Array
-    acc_x: Array | None
-    acc_u: Array | None
-
-
-def _rows(model: Any, names: Sequence[str]) -> tuple[Array, Array]:
-    """``C`` and ``D`` rows of named outputs of a ``control.StateSpace``."""
-    labels = list(model.output_labels)
-    idx = [labels.index(n) for n in names]
-    return np.asarray(model.C)[idx], np.asarray(model.D)[idx]
-
-
-def _rate_rows(model: Any, names: Sequence[str], k: int) -> Array:
-    """Rows of the time derivative of position outputs: ``C A`` (requires ``C B = 0``, no
-    feedthrough, and ``C L = 0``: a position's rate is a state combination)."""
-    C, D = _rows(model, names)
-    A, B = np.asarray(model.A), np.asarray(model.B)
-    if np.any(D[:, :k]) or not np.allclose(C @ B, 0.0, atol=1e-12 * np.abs(B).max()):
-        raise ValueError(f"outputs {list(names)} are not positions of the state")
-    return C @ A
-
-
-def velocity_rows(env: Any) -> VelocityRows:
-    """Sprung/unsprung velocity, stroke rate and sprung acceleration rows of ``env``'s plant.
-
-    Built from the env's ``linear_model`` (named outputs) and its state names, per plant:
-
-    - quarter car (seed 002 eq 4): ``vel_s``, ``vel_u``, ``stroke_rate`` outputs;
-    - full car (seed 002 eqs 13, 38): stroke rate = rate of ``stroke_i``, wheel velocity = rate of
-      ``tire_defl_i`` (+ road), body corner velocity = their sum (``z_si = stroke_i + z_ui``);
-    - tractor (seed 000 eqs 23–27): cabin rear corner velocity ``x4 = ż_cr``, stroke rate = rate of
-      ``defl_rear = x2``, the body under the mount ``ż_br = x4 − ẋ2``;
-    - Macpherson (seed 001 eqs 1–2): ``z_s_dot``; wheel velocity = rate of ``tire_defl``; strut
-      velocity = rate of ``stroke`` (linearised; :class:`StateObserver` uses the exact geometry).
-    """
-    spec = spec_of(env)
-    model = spec.linear_model
-    states = list(spec.state_names)
-    n, k = len(states), spec.n_actuators
-    A, B = np.asarray(model.A), np.asarray(model.B)
-    B_u, B_r = B[:, :k], B[:, k:]
-
-    def unit(name: str) -> Array:
-        return np.eye(n)[states.index(name)]
-
-    if spec.plant == "quarter_car":
-        sprung, _ = _rows(model, ["vel_s"])
-        unsprung, _ = _rows(model, ["vel_u"])
-        rate, _ = _rows(model, ["stroke_rate"])
-    elif spec.plant == "full_car":
-        rate = _rate_rows(model, [f"stroke_{c}" for c in full_car.CORNERS], k)
-        unsprung = _rate_rows(model, [f"tire_defl_{c}" for c in full_car.CORNERS], k)
-        sprung = rate + unsprung
-    elif spec.plant == "tractor":
-        sprung = unit("x4")[None]
-        rate = _rate_rows(model, ["defl_rear"], k)
-        unsprung = sprung - rate
-    else:
-        sprung = unit("z_s_dot")[None]
-        unsprung = _rate_rows(model, ["tire_defl"], k)
-        rate = _rate_rows(model, ["stroke"], k)
-    # The sprung acceleration is the rate of the sprung velocity when the road does not enter it.
-    acc_x = acc_u = None
-    if np.allclose(sprung @ B_r, 0.0):
-        acc_x, acc_u = sprung @ A, sprung @ B_u
-    return VelocityRows(sprung, unsprung, rate, acc_x, acc_u)
-
-
-class StateObserver:
-    """Signals from ``observation="state"`` (the plant state followed by the previous action)."""
-
-    def __init__(self, env: Any) -> None:
-        spec = spec_of(env)
-        self.rows = velocity_rows(env)
-        self.n_states = len(spec.state_names)
-        self._macpherson = spec.plant == "macpherson"
-        if self._macpherson:
-            states = list(spec.state_names)
-            self._theta = states.index("theta")
-            self._theta_dot = states.index("theta_dot")
-            self._params = spec.params
-        self.available = {"v_s", "v_u", "v_rel"} | (set() if self.rows.acc_x is None
-                                                   else {"acc"})
-
-    def allocate(self, n: int) -> None:
-        """Stateless."""
-
-    def reset_rows(self, rows: Array) -> None:
-        """Stateless."""
-
-    def __call__(self, obs: Array) -> dict[str, Array]:
-        x = obs[:, : self.n_states]
-        out = {"v_s": x @ self.rows.sprung.T, "v_u": x @ self.rows.unsprung.T}
-        if self._macpherson:  # the damper's own (nonlinear) strut velocity, eq (2) geometry
-            out["v_rel"] = macpherson.strut_velocity(
-                self._params, x[:, self._theta], x[:, self._theta_dot])[:, None]
-        else:
-            out["v_rel"] = x @ self.rows.rate.T
-        return out
-
-    def acceleration(self, obs: Array, force: Array) -> Array:
-        """Sprung acceleration at each damper (m/s²) with damper forces ``force`` (N)."""
-        x = obs[:, : self.n_states]
-        return x @ self.rows.acc_x.T + force @ self.rows.acc_u.T
-
-
-def leaky_integrator_coefficients(corner_hz: float, dt_s: float) -> tuple[float, float]:
-    """Tustin discretisation of ``1 / (s + ω_c)``: ``v[k] = pole v[k−1] + gain (a[k] + a[k−1])``.
-
-    ``pole = (1 − ω_c dt/2) / (1 + ω_c dt/2)``, ``gain = (dt/2) / (1 + ω_c dt/2)`` (s); the
-    trapezoidal rule has no phase error of its own at the body modes (≪ Nyquist).
-    """
-    w = 2.0 * math.pi * corner_hz
-    return (1.0 - 0.5 * w * dt_s) / (1.0 + 0.5 * w * dt_s), 0.5 * dt_s / (1.0 + 0.5 * w * dt_s)
-
-
-class SensorObserver:
-    """Signals from ``observation="sensors"``: LVDT stroke rates, integrated body acceleration.
-
-    The body accelerometer (seed 002 eq 23, seed 001 Sect. 1) passes through
-    :func:`leaky_integrator_coefficients` at :data:`LEAKY_INTEGRATOR_CORNER_HZ`; the first sample
-    after a reset primes it (the episode starts at rest, ``v = 0``). Full car: the integrated CG
-    heave velocity and the measured roll and pitch rates (eqs 48–49) give each corner's velocity
-    by the linear model's geometry ``ż_si = G_i [ż_c, φ̇, θ̇]`` (eq 13).
-    """
-
-    def __init__(self, env: Any, corner_hz: float = LEAKY_INTEGRATOR_CORNER_HZ) -> None:
-        spec = spec_of(env)
-        names = list(spec.observation_names)
-        self.pole, self.gain = leaky_integrator_coefficients(corner_hz, spec.control_dt)
-        self.corner_hz = float(corner_hz)
-        self._acc = names.index("body_acc_m_s2") if "body_acc_m_s2" in names else None
-        self._rate = [i for i, s in enumerate(names) if s.startswith("stroke_rate")]
-        self._gyro = [names.index(s) for s in ("roll_rate_rad_s", "pitch_rate_rad_s")
-                      if s in names]
-        self.available: set[str] = set()
-        if self._acc is not None:
-            self.available.add("v_s")
-            if self._rate:
-                self.available |= {"v_u", "v_rel"}
-            if not self._gyro:
-                self.available.add("acc")  # the body accelerometer is the corner's
-        self._geometry = None
-        if spec.plant == "full_car":
-            model = spec.linear_model
-            rows = velocity_rows(env).sprung
-            basis, _ = _rows(model, ["heave_vel", "roll_rate", "pitch_rate"])
-            geometry, *_ = np.linalg.lstsq(basis.T, rows.T, rcond=None)
-            if not np.allclose(geometry.T @ basis, rows):
-                raise ValueError("corner velocities are not heave, roll and pitch rates")
-            self._geometry = geometry  # (3, 4): [ż_c, φ̇, θ̇] → corner velocities
-        self.allocate(1)
-
-    def allocate(self, n: int) -> None:
-        self._v = np.zeros(n)
-        self._a_prev = np.zeros(n)
-        self._primed = np.zeros(n, dtype=bool)
-
-    def reset_rows(self, rows: Array) -> None:
-        self._v[rows] = 0.0
-        self._a_prev[rows] = 0.0
-        self._primed[rows] = False
-
-    def __call__(self, obs: Array) -> dict[str, Array]:
-        out: dict[str, Array] = {}
-        if self._acc is None:
-            return out
-        a = obs[:, self._acc]
-        a_prev = np.where(self._primed, self._a_prev, a)
-        self._v = np.where(self._primed, self.pole * self._v + self.gain * (a + a_prev), 0.0)
-        self._a_prev, self._primed = a.copy(), np.ones_like(self._primed)
-        if self._geometry is not None:
-            body = np.column_stack([self._v, obs[:, self._gyro]])
-            out["v_s"] = body @ self._geometry
-        else:
-            out["v_s"] = self._v[:, None]
-            out["acc"] = a[:, None]
-        if self._rate:
-            out["v_rel"] = obs[:, self._rate]
-            out["v_u"] = out["v_s"] - out["v_rel"]
-        return out
-
-
-def _observer_available(env_id: str, observation: str) -> set[str]:
-    """Signals an observer offers on ``env_id`` (without building an env)."""
-    if observation == "state":
-        return {"v_s", "v_u", "v_rel"} | (set() if env_id == MACPHERSON else {"acc"})
-    return {TRACTOR: set(), MACPHERSON: {"v_s"},
-            QUARTER_CAR_SEMI_ACTIVE: {"v_s", "v_u", "v_rel", "acc"},
-            FULL_CAR_SEMI_ACTIVE: {"v_s", "v_u", "v_rel"}}.get(env_id, set())
 
 
 # ================================================================================== hardware
@@ -397,41 +170,6 @@ class Passive(_ClassicController):
         return np.zeros((observation.shape[0], self.n_actuators))
 
 
-@dataclass(frozen=True)
-class TuningResult:
-    """A grid search of a constant damper on training roads.
-
-    ``setting_name`` is ``"coefficient_n_s_m"`` (N·s/m) or ``"hardness"`` (CVD, 0 soft … 1 hard);
-    ``mean_a_w`` (m/s², ISO 2631-1 Wk) and ``endstop_contacts`` (summed over the seeds) are per
-    grid point; ``best`` the chosen setting.
-    """
-
-    env_id: str
-    setting_name: str
-    grid: tuple[float, ...]
-    seeds: tuple[int, ...]
-    mean_a_w: tuple[float, ...]
-    endstop_contacts: tuple[int, ...]
-    best: float
-
-
-def _check_training_seeds(seeds: Sequence[int]) -> tuple[int, ...]:
-    seeds = tuple(int(s) for s in seeds)
-    if not seeds or any(s < 0 or s >= EVALUATION_SEED_START for s in seeds):
-        raise ValueError(f"training seeds must be non-empty and in [0, {EVALUATION_SEED_START}) "
-                         f"(the evaluation range starts there), got {seeds!r}")
-    return seeds
-
-
-#: Default grid of the constant-damper search: 17 equally spaced damping-mode actions, i.e.
-#: coefficients in equal ratios (c_max/c_min)^(1/16) from c_min to c_max (≈ 18 % steps on the
-#: cars, 32 % on the tractor), or CVD hardness in steps of 1/16.
-CONSTANT_GRID_POINTS = 17
-
-
-_TUNING_CACHE: dict[str, TuningResult] = {}
-
-
 class ConstantDamper(_ClassicController):
     """The semi-active hardware held at one setting — the honest floor every controller must beat.
 
@@ -439,8 +177,10 @@ class ConstantDamper(_ClassicController):
     leaderboard shows what control adds beyond softer hardware". The setting is a coefficient
     ``coefficient`` (N·s/m, in the damper's ``[c_min, c_max]``) or, on the Macpherson CVD, a
     hardness ``hardness`` in [0, 1] (seed 001 Table 3 curves interpolated). Without one, the
-    setting is tuned (:meth:`tune`) on :data:`TRAINING_SEEDS` of the env's own configuration
-    (its roads and speeds; the default is the env's random roads) and cached per configuration.
+    setting is tuned (:meth:`tune`) on :data:`~baselines.tuning.TUNING_SEEDS` of the env's own
+    configuration (its roads and speeds; the default is the env's random roads) and cached per
+    configuration; the leaderboard passes the one tuned on the default roads
+    (:meth:`tuned_kwargs`).
 
     Damping mode only (a constant coefficient is a damping command); any observation.
     """
@@ -451,7 +191,7 @@ class ConstantDamper(_ClassicController):
 
     def __init__(self, env: Any, *, coefficient: float | None = None,
                  hardness: float | None = None,
-                 seeds: Sequence[int] = TRAINING_SEEDS) -> None:
+                 seeds: Sequence[int] = TUNING_SEEDS) -> None:
         super().__init__(env)
         cvd = self.env_id == MACPHERSON
         if coefficient is not None and hardness is not None:
@@ -483,56 +223,17 @@ class ConstantDamper(_ClassicController):
 
     @classmethod
     def tune(cls, env_id: str, *, grid: Sequence[float] | None = None,
-             seeds: Sequence[int] = TRAINING_SEEDS, **env_kwargs: Any) -> TuningResult:
-        """Pick the setting with the lowest mean ISO 2631 a_w and no end-stop contact.
+             seeds: Sequence[int] = TUNING_SEEDS, **env_kwargs: Any) -> TuningResult:
+        """The grid search of :func:`baselines.tuning.tune_constant` (its arguments)."""
+        return tune_constant(env_id, grid=grid, seeds=seeds, **env_kwargs)
 
-        Every grid point (coefficients in N·s/m, or CVD hardness; default
-        :data:`CONSTANT_GRID_POINTS` equal steps of the damping action) runs on every training
-        seed (default roads of ``env_id`` with ``env_kwargs``) in one vector env. Among the
-        settings without any end-stop contact on any seed the lowest mean a_w wins; if every
-        setting hits the stops, the fewest contacts, then the lowest a_w. Deterministic: the same
-        seeds give the same choice. Results are cached per arguments.
-        """
-        if env_id not in cls.env_ids:
-            raise ValueError(f"constant applies to {list(cls.env_ids)}, got {env_id!r}")
-        seeds = _check_training_seeds(seeds)
-        env_kwargs = {**env_kwargs, "action_mode": "damping", "observation": "state"}
-        key = repr((env_id, None if grid is None else tuple(grid), seeds, sorted(
-            env_kwargs.items())))
-        if key in _TUNING_CACHE:
-            return _TUNING_CACHE[key]
-        actions = np.linspace(-1.0, 1.0, CONSTANT_GRID_POINTS)
-        n_settings = len(actions) if grid is None else len(grid)
-        envs = gym.make_vec(env_id, num_envs=n_settings * len(seeds),
-                            vectorization_mode="vector_entry_point", **env_kwargs)
-        try:
-            spec = spec_of(envs)
-            action_map = spec.action_map
-            cvd = env_id == MACPHERSON
-            if grid is None:
-                settings = action_map.setting_for_action(actions)
-            else:
-                settings = np.asarray(grid, dtype=float)
-                actions = action_map.action_for_setting(settings)
-                if np.any(np.abs(actions) > 1.0 + 1e-12):
-                    raise ValueError(f"grid outside the damper's range: {list(grid)!r}")
-            row_actions = np.repeat(actions, len(seeds))[:, None] * np.ones(
-                (1, spec.n_actuators))
-            info = rollout(envs, ConstantPolicy(row_actions),
-                           seed=[s for _ in range(n_settings) for s in seeds]).info
-            a_w = info["metrics"]["a_w"].reshape(n_settings, len(seeds)).mean(axis=1)
-            contacts = info["metrics"]["endstop_contacts"].reshape(n_settings, len(seeds)).sum(
-                axis=1).astype(int)
-        finally:
-            envs.close()
-        order = np.lexsort((a_w, contacts))  # fewest contacts first, then lowest a_w
-        result = TuningResult(
-            env_id=env_id, setting_name="hardness" if cvd else "coefficient_n_s_m",
-            grid=tuple(float(s) for s in settings), seeds=seeds,
-            mean_a_w=tuple(float(v) for v in a_w),
-            endstop_contacts=tuple(int(v) for v in contacts), best=float(settings[order[0]]))
-        _TUNING_CACHE[key] = result
-        return result
+    @classmethod
+    def tuned_kwargs(cls, env_id: str) -> dict[str, Any]:
+        """The setting tuned once on ``env_id``'s default (random) training roads: an evaluation
+        suite's scenarios must not tune it to their own road class."""
+        result = cls.tune(env_id)
+        name = "hardness" if result.setting_name == "hardness" else "coefficient"
+        return {name: result.best}
 
 
 class _SemiActiveLaw(_ClassicController):
@@ -546,7 +247,7 @@ class _SemiActiveLaw(_ClassicController):
     @classmethod
     def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
         need = cls.requires | (cls.requires_damping if action_mode == "damping" else set())
-        return need <= _observer_available(env_id, observation)
+        return need <= observer_available(env_id, observation)
 
     def __init__(self, env: Any) -> None:
         super().__init__(env)
@@ -769,8 +470,10 @@ def applicable(env_id: str, observation: str = "sensors",
 
 
 __all__ = [
-    "ACTIVE_IDS", "CONTROLLERS", "EVALUATION_SEED_START", "HYBRID_ALPHA",
-    "LEAKY_INTEGRATOR_CORNER_HZ", "SEMI_ACTIVE_IDS", "TRAINING_SEEDS", "WHEEL_IDS",
+    "ACTIVE_IDS", "CONSTANT_GRID_POINTS", "CONTROLLERS", "EVALUATION_SEED_START", "FULL_CAR",
+    "FULL_CAR_SEMI_ACTIVE", "HYBRID_ALPHA", "LEAKY_INTEGRATOR_CORNER_HZ", "MACPHERSON",
+    "QUARTER_CAR", "QUARTER_CAR_SEMI_ACTIVE", "SEMI_ACTIVE_IDS", "TRACTOR", "TUNING_SEEDS",
+    "WHEEL_IDS",
     "AccelerationDrivenDamper", "ConstantDamper", "Groundhook", "Hybrid", "Passive",
     "SemiActiveHardware", "SensorObserver", "Skyhook", "SkyhookOnOff", "StateObserver",
     "TuningResult", "VelocityRows", "applicable", "conventional_skyhook", "default_gain",

@@ -39,7 +39,7 @@ import numpy as np
 
 from baselines import lq_design
 from baselines.base import Controller
-from suspension_env.envs.definitions import FullCarDefinition, QuarterCarDefinition
+from baselines.env_ids import FULL_CAR, QUARTER_CAR
 from suspension_env.plants import full_car, quarter_car
 
 Array = np.ndarray
@@ -56,7 +56,7 @@ SENSOR_OF_OUTPUT = {
 }
 
 
-_ENV_OF_PLANT = {"quarter_car": QuarterCarDefinition.env_id, "full_car": FullCarDefinition.env_id}
+_ENV_OF_PLANT = {"quarter_car": QUARTER_CAR, "full_car": FULL_CAR}
 
 
 class _LQController(Controller):

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import suspension_env  # noqa: F401 - registers the environments
-from baselines import classic
+from baselines import classic, tuning
 from baselines.classic import (
     AccelerationDrivenDamper,
     ConstantDamper,
@@ -96,7 +96,7 @@ def test_constant_cvd_hardness_is_the_env_at_that_hardness():
 def test_tuned_constant_is_reproducible_and_its_bookkeeping_right():
     kwargs = {"duration_s": 1.0}
     first = ConstantDamper.tune(QC, seeds=(0, 1, 2), **kwargs)
-    classic._TUNING_CACHE.clear()
+    tuning._TUNING_CACHE.clear()
     second = ConstantDamper.tune(QC, seeds=(0, 1, 2), **kwargs)
     assert first == second and first is not second
     # The rule: lowest mean a_w among the settings without end-stop contacts.
@@ -376,3 +376,35 @@ def test_passive_is_zero_force():
     action, state = Passive(env).predict(obs)
     np.testing.assert_array_equal(action, np.zeros(4))
     assert state is None
+
+
+def test_baselines_declare_their_own_tuning(monkeypatch):
+    """The leaderboard asks every baseline for its tuned arguments (``tuned_kwargs``), by no
+    name: the constant damper's tuned setting, nothing for the others, and whatever a baseline
+    declares reaches the controller it builds."""
+    import baselines
+    from agents import leaderboard
+
+    assert all(cls.tuned_kwargs(QC) == {} for name, cls in baselines.REGISTRY.items()
+               if name != "constant")
+    fake = tuning.TuningResult(QC, "coefficient_n_s_m", (900.0, 1500.0), (0,), (1.0, 0.9),
+                               (0, 0), 1500.0)
+    monkeypatch.setattr(ConstantDamper, "tune", classmethod(lambda cls, env_id: fake))
+    assert ConstantDamper.tuned_kwargs(QC) == {"coefficient": 1500.0}
+    cvd = tuning.TuningResult("suspension/Macpherson-v0", "hardness", (0.0, 1.0), (0,),
+                              (1.0, 0.9), (0, 0), 0.25)
+    monkeypatch.setattr(ConstantDamper, "tune", classmethod(lambda cls, env_id: cvd))
+    assert ConstantDamper.tuned_kwargs("suspension/Macpherson-v0") == {"hardness": 0.25}
+    monkeypatch.setattr(Skyhook, "tuned_kwargs", classmethod(lambda cls, env_id: {"c_sky": 1234.0}))
+    (entry,) = leaderboard.baseline_entries(QC, ["skyhook"])
+    assert entry.make_policy(gym.make(QC, **entry.env_kwargs)).c_sky == 1234.0
+
+
+def test_tuning_refuses_evaluation_seeds():
+    from suspension_env import evaluation
+
+    with pytest.raises(ValueError, match=r"in \[0, 10000\)"):
+        ConstantDamper.tune(QC, seeds=(3, 10_000))
+    with pytest.raises(ValueError, match="non-empty"):
+        tuning.check_tuning_seeds(())
+    assert tuning.EVALUATION_SEED_START == 10_000 == evaluation.TEST_SEED_START
