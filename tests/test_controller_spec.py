@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import pathlib
+import pickle
 import re
 
 import gymnasium as gym
@@ -61,6 +62,13 @@ def test_spec_is_frozen_and_shared_by_single_and_vector_envs() -> None:
         single.control_dt = 0.02  # type: ignore[misc]
     with pytest.raises(TypeError):
         single.reward_weights["comfort"] = 0.0  # type: ignore[index]
+    again = pickle.loads(pickle.dumps(single))
+    assert again == dataclasses.replace(single, linear_model=again.linear_model)
+    for name in ("A", "B", "C", "D", "state_labels", "input_labels", "output_labels"):
+        assert np.array_equal(getattr(again.linear_model, name),
+                              getattr(single.linear_model, name))
+    with pytest.raises(TypeError):
+        again.reward_weights["comfort"] = 0.0  # type: ignore[index]
     for field in dataclasses.fields(ControllerSpec):
         if field.name not in ("linear_model", "action_map"):
             assert getattr(single, field.name) == getattr(vec, field.name), field.name

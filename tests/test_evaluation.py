@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import gymnasium as gym
 import numpy as np
 import pytest
 
 import baselines
 import suspension_env
 from suspension_env import evaluation, metrics
+from suspension_env.rollout import make_env
 
 
 class ConstantPolicy:
@@ -43,11 +43,11 @@ def test_evaluation_equals_single_env_episodes_and_their_reference():
     assert len(result.per_scenario) == len(result.scenarios)
     # every scenario (random roads at two speeds and the bump, batched by duration)
     for s, m in zip(result.scenarios, result.per_scenario, strict=True):
-        env = gym.make(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
-                       max_episode_steps=round(s.duration_s / 0.01))
+        env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s)
         env.reset(seed=s.seed)
-        for _ in range(round(s.duration_s / 0.01)):
-            *_, info = env.step(np.array([0.3], dtype=np.float32))
+        truncated = False
+        while not truncated:  # a hand-written loop, independent of the rollout
+            *_, truncated, info = env.step(np.array([0.3], dtype=np.float32))
         assert m["rms_acc"] == info["metrics"]["rms_acc"]
         assert m["a_w"] == info["metrics"]["a_w"]
         ref = env.unwrapped.reference_metrics()

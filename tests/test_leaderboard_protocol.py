@@ -6,12 +6,12 @@ from __future__ import annotations
 import csv
 import json
 
-import gymnasium as gym
 import numpy as np
 import pytest
 
 from agents import leaderboard
 from suspension_env import evaluation
+from suspension_env.rollout import make_env
 
 ENV_ID = "suspension/QuarterCar-v0"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -65,8 +65,7 @@ def test_evaluate_reports_the_reference_hardware_on_the_same_scenario():
 
     result = evaluation.evaluate(HalfForce(), ENV_ID, "smoke")
     (s,), (m,) = result.scenarios, result.per_scenario
-    env = gym.make(ENV_ID, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
-                   max_episode_steps=round(s.duration_s / 0.01))
+    env = make_env(ENV_ID, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s)
     env.reset(seed=s.seed)
     ref = env.unwrapped.reference_metrics()
     assert m["reference_endstop_contacts"] == ref["endstop_contacts"]

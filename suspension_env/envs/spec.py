@@ -18,6 +18,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
+import control
+
 from suspension_env.devices import CVDParams, SemiActiveDamperParams
 
 #: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
@@ -86,6 +88,28 @@ class ControllerSpec:
     reward_weights: Mapping[str, float]
     comfort_weighting: str | None
 
+    # Pickled as plain data (an env that holds its spec stays picklable): the read-only
+    # mappings as dicts, the linear model as its matrices and labels (python-control's
+    # StateSpace holds a local function).
+    def __getstate__(self) -> dict[str, Any]:
+        state = {k: dict(v) if isinstance(v, MappingProxyType) else v
+                 for k, v in self.__dict__.items()}
+        m = self.linear_model
+        state["linear_model"] = {
+            "A": m.A, "B": m.B, "C": m.C, "D": m.D, "dt": m.dt, "name": m.name,
+            "states": list(m.state_labels), "inputs": list(m.input_labels),
+            "outputs": list(m.output_labels)}
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        for k, v in state.items():
+            if k in _MAPPINGS:
+                v = MappingProxyType(v)
+            elif k == "linear_model":
+                v = control.ss(v["A"], v["B"], v["C"], v["D"], v["dt"], name=v["name"],
+                               states=v["states"], inputs=v["inputs"], outputs=v["outputs"])
+            object.__setattr__(self, k, v)
+
     @property
     def env_kwargs(self) -> dict[str, Any]:
         """Keyword arguments that make an env of the same physics, road, sensing and timing
@@ -98,6 +122,10 @@ class ControllerSpec:
                 "reward_weights": dict(self.reward_weights),
                 "comfort_weighting": self.comfort_weighting, "params": self.params,
                 "randomize": dict(self.randomize) or None}
+
+
+#: The fields held as read-only mappings.
+_MAPPINGS = ("randomize", "reward_weights")
 
 
 def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
