@@ -21,6 +21,8 @@ An episode lasts ``duration_s`` (default 10 s): the env truncates itself after
 (the episode so far), so they are there whichever of the two ends it.
 """
 
+from typing import Any
+
 from gymnasium.envs.registration import register
 
 __version__ = "0.1.0"
@@ -49,3 +51,16 @@ for _env_id, _module, _cls in (
         entry_point=f"suspension_env.envs.{_module}:{_cls}Env",
         vector_entry_point=f"suspension_env.envs.{_module}:{_cls}VectorEnv",
     )
+
+
+def controller_spec(env: Any) -> Any:
+    """The :class:`~suspension_env.envs.spec.ControllerSpec` of a suspension-env environment
+    (single or vector, wrapped or not): everything a controller may know about the env it drives.
+    """
+    from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+
+    inner = getattr(env, "unwrapped", env)
+    if not isinstance(inner, SuspensionEnv | SuspensionVectorEnv):
+        raise TypeError(f"env must be a suspension-env environment (gymnasium.make('suspension/"
+                        f"…')), got {type(env).__name__}")
+    return inner.controller_spec
