@@ -132,6 +132,21 @@ def _generalisation(args: argparse.Namespace) -> None:
     generalisation.main(args.env, args.suite, args.shifts, args.controllers, args.out)
 
 
+def _add_run_arguments(parser: argparse.ArgumentParser, what: str) -> None:
+    """The arguments ``train`` and ``sweep`` share: what to train, how long, how it is scored."""
+    parser.add_argument("algo", choices=("ppo", "sac"))
+    parser.add_argument("env_id")
+    parser.add_argument("--timesteps", type=int, help="default: the YAML's n_timesteps")
+    parser.add_argument("--n-envs", type=int, help="default: the YAML's n_envs")
+    parser.add_argument("--evaluations", type=int, default=10,
+                        help=f"times the policy of {what} is scored on the selection suite; "
+                        "the best is kept (default 10)")
+    parser.add_argument("--selection-suite", default="validation",
+                        choices=("validation", "smoke"),
+                        help="suite the policy is scored and selected on (default: validation; "
+                        "smoke: quick checks)")
+
+
 def main(argv: list[str] | None = None) -> None:
     import suspension_env
 
@@ -152,18 +167,10 @@ def main(argv: list[str] | None = None) -> None:
                      help="only these sections (default: all)")
     rep.set_defaults(func=_reproduce)
     tr = sub.add_parser("train", help="train PPO or SAC on an env (agents/hyperparams/*.yml)")
-    tr.add_argument("algo", choices=("ppo", "sac"))
-    tr.add_argument("env_id")
-    tr.add_argument("--timesteps", type=int, help="default: the YAML's n_timesteps")
+    _add_run_arguments(tr, "a run")
     tr.add_argument("--seed", type=int, default=0)
-    tr.add_argument("--n-envs", type=int, help="default: the YAML's n_envs")
     tr.add_argument("--out", type=Path, default=Path("runs"))
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
-    tr.add_argument("--evaluations", type=int, default=10,
-                    help="times the policy is scored on the validation suite; the best is kept "
-                    "(default 10)")
-    tr.add_argument("--selection-suite", default="validation", choices=("validation", "smoke"),
-                    help="suite the policy is scored and selected on (smoke: quick checks)")
     tr.add_argument("--torch-threads", type=int, default=1,
                     help="PyTorch intra-op threads (default 1)")
     tr.add_argument("--params", nargs="+", metavar="KEY:VALUE",
@@ -207,18 +214,11 @@ def main(argv: list[str] | None = None) -> None:
     gen.set_defaults(func=_generalisation)
     sw = sub.add_parser("sweep", help="seeds × a hyperparameter grid of train on Ray Tune "
                         "(local Ray, or a cluster with --address); one results table")
-    sw.add_argument("algo", choices=("ppo", "sac"))
-    sw.add_argument("env_id")
+    _add_run_arguments(sw, "each trial (each scoring reported to Tune)")
     sw.add_argument("--seeds", type=int, nargs="+", default=[0], help="default: 0")
     sw.add_argument("--grid", nargs="+", metavar="KEY:[V1,V2,...]",
                     help="values to try per hyperparameter, in YAML, e.g. "
                     "'learning_rate:[0.0003, 0.001]' (default: none, seeds only)")
-    sw.add_argument("--timesteps", type=int, help="default: the YAML's n_timesteps")
-    sw.add_argument("--n-envs", type=int, help="default: the YAML's n_envs")
-    sw.add_argument("--evaluations", type=int, default=10,
-                    help="validation scorings per trial, each reported to Tune (default 10)")
-    sw.add_argument("--selection-suite", default="validation", choices=("validation", "smoke"),
-                    help="suite each trial is scored on (default: validation)")
     sw.add_argument("--out", type=Path, default=Path("sweeps"),
                     help="run folders, Tune's files and sweep.csv/.json (default: ./sweeps; on "
                     "a cluster, a folder every node writes)")
