@@ -2,8 +2,9 @@
 
 ``train`` builds the vector env with :func:`agents.vec_env.make_sb3_vec_env` (the env's batched
 NumPy vector env as an SB3 ``VecEnv``: the episodes of ``make_vec_env`` for the same seed, in one
-batched step) + ``VecFrameStack`` for an observation history, + ``VecNormalize`` where the YAML
-says; it scores the policy during training on the env's frozen validation suite (the
+batched step) + ``VecFrameStack`` for the observation history (the vector form of the YAML's
+``env_wrapper``, :class:`suspension_env.wrappers.ObservationHistory`), + ``VecNormalize`` where
+the YAML says; it scores the policy during training on the env's frozen validation suite (the
 benchmark's own metrics, by an SB3 callback) and keeps the best, and writes a run folder:
 ``model.zip``, ``normalization.npz`` (the observation statistics, as data), ``config.yml``
 (every setting, the package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
