@@ -23,7 +23,7 @@ def local_ray():
     ray.shutdown()
 
 
-def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys):
+def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys, monkeypatch):
     cli.main(["sweep", "ppo", ENV_ID, "--seeds", "3", "--grid", "learning_rate:[0.0003, 0.001]",
               "--timesteps", "256", "--n-envs", "2", "--evaluations", "2",
               "--selection-suite", "smoke", "--out", str(tmp_path), "--verbose", "0"])
@@ -42,7 +42,10 @@ def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys):
     keys = [(not r["admissible"], r["a_w"]) for r in rows]
     assert keys == sorted(keys)
     assert "wrote" in capsys.readouterr().out
-    # the trials' run folders feed the leaderboard
+    # the trials' run folders feed the leaderboard (ranked without the shipped agents: quicker)
+    from agents import leaderboard
+
+    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path / "no_shipped_agents")
     cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
               *(arg for r in rows for arg in ("--run", r["run_dir"])),
               "--out", str(tmp_path / "board"), "--json", str(tmp_path / "board.json")])

@@ -111,7 +111,8 @@ def test_zoo_run_loads_as_zoo_built_it(zoo_runs, algo):
         start = False
 
 
-def test_zoo_run_enters_the_leaderboard(zoo_runs, tmp_path):
+def test_zoo_run_enters_the_leaderboard(zoo_runs, tmp_path, monkeypatch):
+    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path / "no_shipped_agents")  # quicker
     cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
               "--run", str(zoo_runs["ppo"]), "--run", str(zoo_runs["sac"]),
               "--out", str(tmp_path / "board"), "--json", str(tmp_path / "rows.json")])
