@@ -11,11 +11,13 @@ from __future__ import annotations
 import inspect
 from typing import Any
 
+import suspension_env
 from baselines.adaptive_lqg import AdaptiveLQG
 from baselines.base import Controller
 from baselines.classic import CONTROLLERS as _CLASSIC
 from baselines.lq_controllers import LQ_CONTROLLERS as _LQ
 from baselines.lqg_tractor import TractorLQG, TractorLQR
+from suspension_env._validation import check_choice
 
 REGISTRY: dict[str, type[Controller]] = {
     **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR,
@@ -25,7 +27,8 @@ REGISTRY: dict[str, type[Controller]] = {
 def available(env_id: str, observation: str = "sensors", action_mode: str | None = None
               ) -> list[str]:
     """Names of the controllers that apply to ``env_id`` with that observation (and action mode;
-    ``None``: any mode the controller supports)."""
+    ``None``: any mode the controller supports); ``env_id`` one of ``suspension_env.ENV_IDS``."""
+    check_choice("env_id", env_id, suspension_env.ENV_IDS)
     return [name for name, cls in REGISTRY.items()
             if cls.applies_to(env_id, observation, action_mode)]
 

@@ -100,6 +100,7 @@ import scipy.signal
 
 from baselines.base import Controller
 from suspension_env.devices import CVD_V_FIT_HIGH, CVD_V_FIT_LOW, cvd_project
+from suspension_env.envs.spec import ControllerSpec
 from suspension_env.roads.iso8608 import N0_CPM, ROAD_CLASSES
 from suspension_env.roads.shaping_filter import (
     discretize_shaping_filter,
@@ -514,8 +515,8 @@ class AdaptiveLQG(Controller):
     action_modes: ClassVar[tuple[str, ...]] = ("force",)
 
     @classmethod
-    def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
-        return observation == "sensors"  # the road estimator reads the accelerometer
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        return spec.observation == "sensors"  # the road estimator reads the accelerometer
 
     def __init__(self, env: Any, *, rho: float = RHO_M_S2_PER_N,
                  force_error_std_n: float = FORCE_ERROR_STD_N, adaptive: bool = True,

@@ -16,7 +16,7 @@ import gymnasium as gym
 import numpy as np
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
-from suspension_env.envs.spec import ControllerSpec
+from suspension_env.envs.spec import ControllerSpec, default_spec
 from suspension_env.rollout import episode_steps  # noqa: F401  (re-exported, public name)
 
 Array = np.ndarray
@@ -32,7 +32,10 @@ def suspension_env_of(env: Any) -> SuspensionEnv | SuspensionVectorEnv:
 
 
 def spec_of(env: Any) -> ControllerSpec:
-    """The :class:`~suspension_env.envs.spec.ControllerSpec` of ``env`` (wrappers removed)."""
+    """The :class:`~suspension_env.envs.spec.ControllerSpec` of ``env`` (wrappers removed), or
+    ``env`` itself when it is one (the applicability rules read a spec without an env)."""
+    if isinstance(env, ControllerSpec):
+        return env
     return suspension_env_of(env).controller_spec
 
 
@@ -60,17 +63,35 @@ class Controller(ABC):
     def applies_to(cls, env_id: str, observation: str = "sensors",
                    action_mode: str | None = None) -> bool:
         """True if the controller can drive ``env_id`` with that observation (and action mode;
-        ``None``: some mode it supports)."""
+        ``None``: some mode it supports).
+
+        Decided from the env's :class:`~suspension_env.envs.spec.ControllerSpec` in that
+        configuration (:func:`~suspension_env.envs.spec.default_spec`: plant and device kind,
+        action modes, observation names) by :meth:`_supports`, so an env registered later is
+        offered every controller its spec admits; ``env_ids`` restricts a controller designed
+        for particular envs (a paper's tuned design) to those."""
         if (cls.env_ids is not None and env_id not in cls.env_ids) or (
                 cls.needs_state and observation != "state"):
             return False
         modes = cls.action_modes if action_mode is None else (action_mode,)
-        return any(m in cls.action_modes and cls._supports(env_id, observation, m) for m in modes)
+        for mode in modes:
+            if mode not in cls.action_modes:
+                continue
+            spec = default_spec(env_id, observation, mode)
+            if spec is not None and cls._supports(spec):
+                return True
+        return False
 
     @classmethod
-    def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
-        """Finer applicability than ``env_ids`` / ``needs_state`` / ``action_modes``."""
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        """Finer applicability than ``env_ids`` / ``needs_state`` / ``action_modes``: whether
+        the controller can drive an env described by ``spec`` (its configuration included)."""
         return True
+
+    @classmethod
+    def designed_for(cls) -> str:
+        """Where the controller applies, in words (for error messages)."""
+        return str(list(cls.env_ids)) if cls.env_ids is not None else "any env"
 
     @classmethod
     def tuned_kwargs(cls, env_id: str) -> dict[str, Any]:
@@ -95,7 +116,7 @@ class Controller(ABC):
         if not self.applies_to(self.env_id, config.observation, config.action_mode):
             raise ValueError(f"{self.name} does not apply to {self.env_id} with observation="
                              f"{config.observation!r}, action_mode={config.action_mode!r}; it "
-                             f"is designed for {list(self.env_ids or [])}")
+                             f"is designed for {self.designed_for()}")
         self.n_actuators = self.spec.n_actuators
         self._batch: int | None = None
 

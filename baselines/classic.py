@@ -66,7 +66,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from baselines.base import Controller, spec_of, suspension_env_of
-from baselines.env_ids import (
+from baselines.env_ids import (  # re-exported: the shipped ids by hardware
     ACTIVE_IDS,
     FULL_CAR,
     FULL_CAR_SEMI_ACTIVE,
@@ -94,6 +94,7 @@ from baselines.tuning import (
     tune_constant,
 )
 from suspension_env.devices import SemiActiveDamperParams
+from suspension_env.envs.spec import ControllerSpec
 
 Array = np.ndarray
 
@@ -148,10 +149,28 @@ class SemiActiveHardware:
 
 
 # ============================================================================ the controllers
-class _ClassicController(Controller):
-    """The classic laws share their applicability rules (``env_ids``, ``_supports``)."""
+#: Devices of a semi-active (dissipative) setting: seed 000's damper and seed 001's CVD.
+SEMI_ACTIVE_DEVICES = ("semi_active", "cvd")
+#: Plants whose controlled device does not stand on a wheel (the tractor's rear cabin mount
+#: stands on the 2.5 t tractor body): groundhook and hybrid, which hook the wheel to the road,
+#: do not apply there.
+OFF_WHEEL_PLANTS = ("tractor",)
 
-    env_ids: ClassVar[tuple[str, ...]] = ()
+
+class _ClassicController(Controller):
+    """The classic laws decide where they apply from the env's spec (``_supports``): its
+    device kind, plant kind and the signals its observation offers — not from a list of ids."""
+
+    #: ``ControllerSpec.device`` values the law commands.
+    devices: ClassVar[tuple[str, ...]] = SEMI_ACTIVE_DEVICES
+
+    @classmethod
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        return spec.device in cls.devices
+
+    @classmethod
+    def designed_for(cls) -> str:
+        return f"envs with a device in {list(cls.devices)}"
 
 
 class Passive(_ClassicController):
@@ -164,7 +183,7 @@ class Passive(_ClassicController):
 
     name = "passive"
     action_modes = ("force",)
-    env_ids = ACTIVE_IDS
+    devices = ("active",)
 
     def act(self, observation: Array) -> Array:
         return np.zeros((observation.shape[0], self.n_actuators))
@@ -187,13 +206,12 @@ class ConstantDamper(_ClassicController):
 
     name = "constant"
     action_modes = ("damping",)
-    env_ids = SEMI_ACTIVE_IDS
 
     def __init__(self, env: Any, *, coefficient: float | None = None,
                  hardness: float | None = None,
                  seeds: Sequence[int] = TUNING_SEEDS) -> None:
         super().__init__(env)
-        cvd = self.env_id == MACPHERSON
+        cvd = self.spec.device == "cvd"
         if coefficient is not None and hardness is not None:
             raise ValueError("give coefficient or hardness, not both")
         if cvd and coefficient is not None:
@@ -239,15 +257,18 @@ class ConstantDamper(_ClassicController):
 class _SemiActiveLaw(_ClassicController):
     """A semi-active law on (v_s, v_u, v_rel, a_s) from a state or a sensor observer."""
 
-    env_ids = SEMI_ACTIVE_IDS
     #: Signals the law needs in both action modes, and in damping mode only.
     requires: ClassVar[frozenset[str]] = frozenset()
     requires_damping: ClassVar[frozenset[str]] = frozenset()
+    #: True for the laws that hook the wheel to the road (the device must stand on a wheel).
+    needs_wheel: ClassVar[bool] = False
 
     @classmethod
-    def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
-        need = cls.requires | (cls.requires_damping if action_mode == "damping" else set())
-        return need <= observer_available(env_id, observation)
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        if not super()._supports(spec) or (cls.needs_wheel and spec.plant in OFF_WHEEL_PLANTS):
+            return False
+        need = cls.requires | (cls.requires_damping if spec.action_mode == "damping" else set())
+        return need <= observer_available(spec)
 
     def __init__(self, env: Any) -> None:
         super().__init__(env)
@@ -395,7 +416,7 @@ class Groundhook(_ContinuousLaw):
     """
 
     name = "groundhook"
-    env_ids = WHEEL_IDS
+    needs_wheel = True
     requires = frozenset({"v_u"})
 
     def __init__(self, env: Any, *, c_gnd: float | None = None) -> None:
@@ -419,7 +440,7 @@ class Hybrid(_ContinuousLaw):
     """
 
     name = "hybrid"
-    env_ids = WHEEL_IDS
+    needs_wheel = True
     requires = frozenset({"v_s", "v_u", "v_rel"})
 
     def __init__(self, env: Any, *, c_hyb: float | None = None,
@@ -472,8 +493,8 @@ def applicable(env_id: str, observation: str = "sensors",
 __all__ = [
     "ACTIVE_IDS", "CONSTANT_GRID_POINTS", "CONTROLLERS", "EVALUATION_SEED_START", "FULL_CAR",
     "FULL_CAR_SEMI_ACTIVE", "HYBRID_ALPHA", "LEAKY_INTEGRATOR_CORNER_HZ", "MACPHERSON",
-    "QUARTER_CAR", "QUARTER_CAR_SEMI_ACTIVE", "SEMI_ACTIVE_IDS", "TRACTOR", "TUNING_SEEDS",
-    "WHEEL_IDS",
+    "OFF_WHEEL_PLANTS", "QUARTER_CAR", "QUARTER_CAR_SEMI_ACTIVE", "SEMI_ACTIVE_DEVICES",
+    "SEMI_ACTIVE_IDS", "TRACTOR", "TUNING_SEEDS", "WHEEL_IDS",
     "AccelerationDrivenDamper", "ConstantDamper", "Groundhook", "Hybrid", "Passive",
     "SemiActiveHardware", "SensorObserver", "Skyhook", "SkyhookOnOff", "StateObserver",
     "TuningResult", "VelocityRows", "applicable", "conventional_skyhook", "default_gain",

@@ -1,7 +1,10 @@
-"""The registered env ids the baselines are designed for, by hardware.
+"""The six shipped env ids, by hardware.
 
-Named here, not unpacked from ``suspension_env.ENV_IDS``, so registering another env does not
-change what these names mean (nor break ``import baselines``).
+Which baselines apply to an env is not decided from these lists: each controller reads the
+env's :class:`~suspension_env.envs.spec.ControllerSpec` (device and plant kind, action modes,
+observation names; :meth:`baselines.base.Controller.applies_to`), so an env registered later is
+offered what its spec admits. The names serve the designs that are one paper's own (seed 002's
+CMA-ES gains on its cars, :func:`baselines.classic.conventional_skyhook`) and the tests.
 """
 
 from __future__ import annotations

@@ -40,6 +40,7 @@ import numpy as np
 from baselines import lq_design
 from baselines.base import Controller
 from baselines.env_ids import FULL_CAR, QUARTER_CAR
+from suspension_env.envs.spec import ControllerSpec
 from suspension_env.plants import full_car, quarter_car
 
 Array = np.ndarray
@@ -66,12 +67,27 @@ class _LQController(Controller):
     design_name: ClassVar[str]
     plant: ClassVar[str]  # "quarter_car" or "full_car"
 
+    #: True for the designs tuned by CMA-ES on seed 002's own car (Table 3 gains): offered on
+    #: its env of ``plant`` only; the LQR designs follow from any car's parameters and apply to
+    #: every active env of that plant (:meth:`_supports`).
+    paper_tuned: ClassVar[bool] = False
+
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        if "plant" in cls.__dict__:  # the active env of that plant
+        if "plant" in cls.__dict__ and cls.paper_tuned:  # seed 002's active env of that plant
             cls.env_ids = (_ENV_OF_PLANT[cls.plant],)
         if "name" in cls.__dict__:  # each controller applies the design of its name
             cls.design_name = cls.name
+
+    @classmethod
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        return spec.plant == cls.plant and spec.device == "active"
+
+    @classmethod
+    def designed_for(cls) -> str:
+        if cls.env_ids is not None:
+            return str(list(cls.env_ids))
+        return f"active envs of the {cls.plant} plant"
 
     def __init__(self, env: Any, *, seed: int = 1) -> None:
         super().__init__(env)
@@ -105,6 +121,7 @@ class _LQR(_LQController):
 
 class _SOF(_LQController):
     needs_state: ClassVar[bool] = False
+    paper_tuned: ClassVar[bool] = True
 
     def __init__(self, env: Any, *, seed: int = 1) -> None:
         super().__init__(env, seed=seed)

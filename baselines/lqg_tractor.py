@@ -107,6 +107,7 @@ from baselines.base import Controller
 from suspension_env import metrics
 from suspension_env.action_maps import semi_active_coefficient
 from suspension_env.devices import SemiActiveDamperParams
+from suspension_env.envs.spec import ControllerSpec
 from suspension_env.plants import tractor
 from suspension_env.roads import ROAD_CLASSES, kmh_to_mps
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM
@@ -402,8 +403,8 @@ class TractorLQG(Controller):
     action_modes: ClassVar[tuple[str, ...]] = ("damping", "force")
 
     @classmethod
-    def _supports(cls, env_id: str, observation: str, action_mode: str) -> bool:
-        return observation == "sensors"  # the filter reads the LVDT
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        return spec.observation == "sensors"  # the filter reads the LVDT
 
     def __init__(self, env: Any, *, q: Sequence[float] | None = None, q9: float | None = None,
                  q10: float | None = None, r: float | None = None,

@@ -31,7 +31,6 @@ from typing import Any
 import numpy as np
 
 from baselines.base import spec_of
-from baselines.env_ids import FULL_CAR_SEMI_ACTIVE, MACPHERSON, QUARTER_CAR_SEMI_ACTIVE, TRACTOR
 from suspension_env.plants import full_car, macpherson
 
 Array = np.ndarray
@@ -247,13 +246,13 @@ class SensorObserver:
         return out
 
 
-def observer_available(env_id: str, observation: str) -> set[str]:
-    """Signals an observer offers on ``env_id`` (without building an env)."""
-    if observation == "state":
-        return {"v_s", "v_u", "v_rel"} | (set() if env_id == MACPHERSON else {"acc"})
-    return {TRACTOR: set(), MACPHERSON: {"v_s"},
-            QUARTER_CAR_SEMI_ACTIVE: {"v_s", "v_u", "v_rel", "acc"},
-            FULL_CAR_SEMI_ACTIVE: {"v_s", "v_u", "v_rel"}}.get(env_id, set())
+def observer_available(env: Any) -> set[str]:
+    """Signals an observer offers on ``env`` (an env or its :class:`~suspension_env.envs.spec.
+    ControllerSpec`, whose observation mode picks :class:`StateObserver` or
+    :class:`SensorObserver`)."""
+    spec = spec_of(env)
+    observer = StateObserver(spec) if spec.observation == "state" else SensorObserver(spec)
+    return set(observer.available)
 
 
 __all__ = ["LEAKY_INTEGRATOR_CORNER_HZ", "SensorObserver", "StateObserver", "VelocityRows",

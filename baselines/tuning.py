@@ -17,7 +17,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.base import spec_of
-from baselines.env_ids import SEMI_ACTIVE_IDS
+from suspension_env.envs.spec import default_spec
 from suspension_env.evaluation import TRAINING_SEEDS
 from suspension_env.rollout import ConstantPolicy, rollout
 
@@ -77,8 +77,10 @@ def tune_constant(env_id: str, *, grid: Sequence[float] | None = None,
     setting hits the stops, the fewest contacts, then the lowest a_w. Deterministic: the same
     seeds give the same choice. Results are cached per arguments.
     """
-    if env_id not in SEMI_ACTIVE_IDS:
-        raise ValueError(f"constant applies to {list(SEMI_ACTIVE_IDS)}, got {env_id!r}")
+    spec = default_spec(env_id, "state", "damping")
+    if spec is None or spec.device not in ("semi_active", "cvd"):
+        raise ValueError(f"constant applies to envs with a semi-active device (damping mode), "
+                         f"got env_id {env_id!r}")
     seeds = check_tuning_seeds(seeds)
     env_kwargs = {**env_kwargs, "action_mode": "damping", "observation": "state"}
     key = repr((env_id, None if grid is None else tuple(grid), seeds, sorted(

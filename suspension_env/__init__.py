@@ -14,6 +14,11 @@ id                                   plant                                 actua
 ``suspension/FullCarSemiActive-v0``  same                                  four semi-active dampers
 ==================================== ===================================== =====================
 
+Each env module of :mod:`suspension_env.envs` declares its ids in ``ENV_SPECS``
+(:class:`~suspension_env.registration.EnvDeclaration`: id, entry points, evaluation suites);
+``ENV_IDS`` lists every registered id, and :func:`register_env` adds another (a variant, a
+test's), which the suites, the baselines and the leaderboard then offer too.
+
 An episode lasts ``duration_s`` (default 10 s): the env truncates itself after
 ``round(duration_s / control_dt)`` control steps, so no ``max_episode_steps`` is registered.
 ``gymnasium.make(id, max_episode_steps=m)`` can still end it earlier (Gymnasium's
@@ -23,34 +28,25 @@ An episode lasts ``duration_s`` (default 10 s): the env truncates itself after
 
 from typing import Any
 
-from gymnasium.envs.registration import register
+from suspension_env.registration import (
+    EnvDeclaration,
+    ScenarioGrid,
+    register_env,
+    register_package_envs,
+    unregister_env,
+)
 
 __version__ = "0.1.0"
 
-ENV_IDS = (
-    "suspension/TractorCabin-v0",
-    "suspension/Macpherson-v0",
-    "suspension/QuarterCar-v0",
-    "suspension/QuarterCarSemiActive-v0",
-    "suspension/FullCar-v0",
-    "suspension/FullCarSemiActive-v0",
-)
 
-for _env_id, _module, _cls in (
-    (ENV_IDS[0], "tractor_cabin", "TractorCabin"),
-    (ENV_IDS[1], "macpherson_strut", "Macpherson"),
-    (ENV_IDS[2], "quarter_car", "QuarterCar"),
-    (ENV_IDS[3], "quarter_car", "QuarterCarSemiActive"),
-    (ENV_IDS[4], "full_car", "FullCar"),
-    (ENV_IDS[5], "full_car", "FullCarSemiActive"),
-):
-    # No registered max_episode_steps: an episode lasts ``duration_s`` (the env truncates
-    # itself after round(duration_s / control_dt) steps), whatever control_dt.
-    register(
-        id=_env_id,
-        entry_point=f"suspension_env.envs.{_module}:{_cls}Env",
-        vector_entry_point=f"suspension_env.envs.{_module}:{_cls}VectorEnv",
-    )
+def __getattr__(name: str) -> Any:
+    # ``ENV_IDS``: every registered id (the env modules' ``ENV_SPECS`` and ``register_env``),
+    # read afresh so an env registered at run time is in it.
+    if name == "ENV_IDS":
+        from suspension_env.registration import env_ids
+
+        return env_ids()
+    raise AttributeError(f"module 'suspension_env' has no attribute {name!r}")
 
 
 def controller_spec(env: Any) -> Any:
@@ -64,3 +60,10 @@ def controller_spec(env: Any) -> Any:
         raise TypeError(f"env must be a suspension-env environment (gymnasium.make('suspension/"
                         f"…')), got {type(env).__name__}")
     return inner.controller_spec
+
+
+# Every env module of suspension_env.envs declares its ids (``ENV_SPECS``); register them all.
+register_package_envs()
+
+__all__ = ["ENV_IDS", "EnvDeclaration", "ScenarioGrid", "controller_spec", "register_env",
+           "unregister_env"]

@@ -14,7 +14,7 @@ on the same road (seed 000 eq 52).
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -22,7 +22,7 @@ import gymnasium as gym
 import numpy as np
 
 import suspension_env
-from suspension_env import metrics
+from suspension_env import metrics, registration
 from suspension_env._validation import check_choice
 from suspension_env.rollout import make_env, rollout
 
@@ -75,40 +75,64 @@ def _grid(roads: tuple[str, ...], speeds: tuple[float, ...], seeds: int, start: 
 
 
 def _suites(env_id: str, start: int) -> tuple[Scenario, ...]:
-    """The scenario list of ``env_id`` with seeds from ``start`` (test or validation)."""
-    if env_id == "suspension/TractorCabin-v0":  # seed 000: 5 km/h rotary work, up to 10 km/h
-        return (_grid(("A", "B", "C", "D", "E"), (5.0,), 2, start)
-                + _grid(("B", "D"), (10.0,), 2, start + 100))
-    if env_id == "suspension/Macpherson-v0":  # seed 001: 60 km/h and its paved–unpaved run
-        return (_grid(("A", "B", "C", "D"), (60.0,), 2, start)
-                + _grid(("paved_unpaved",), (60.0,), 1, start + 100, duration_s=30.0))
-    # Seed 002's cars: public roads at two speeds, and its single bump at 30 km/h.
-    return (_grid(("A", "B", "C", "D"), (40.0, 80.0), 1, start)
-            + _grid(("bump",), (30.0,), 1, start + 100, duration_s=5.0))
+    """The scenario list of ``env_id`` with seeds from ``start`` (test or validation): the
+    blocks its env module declares (:attr:`~suspension_env.registration.EnvDeclaration.suites`)."""
+    grids = registration.declaration(env_id).suites
+    if not grids:
+        raise ValueError(f"env_id {env_id!r} declares no evaluation suites: give its "
+                         f"EnvDeclaration suites=(ScenarioGrid(...), ...)")
+    return tuple(s for g in grids for s in _grid(g.roads, g.speeds_kmh, g.seeds_per_cell,
+                                                  start + g.seed_offset, g.duration_s))
 
 
 #: A one-scenario, 2 s suite per env for smoke runs (CI, quick checks); never for results.
 SMOKE_SEED_START = 90_000
 
-SUITES: dict[str, dict[str, Suite]] = {
-    env_id: {"test": Suite("test", env_id, _suites(env_id, TEST_SEED_START)),
-             "validation": Suite("validation", env_id, _suites(env_id, VALIDATION_SEED_START)),
-             "smoke": Suite("smoke", env_id, (Scenario("C", _suites(env_id, 0)[0].speed_kmh,
-                                                       SMOKE_SEED_START, 2.0),))}
-    for env_id in suspension_env.ENV_IDS
-}
+
+def _build_suites(env_id: str) -> dict[str, Suite]:
+    return {"test": Suite("test", env_id, _suites(env_id, TEST_SEED_START)),
+            "validation": Suite("validation", env_id, _suites(env_id, VALIDATION_SEED_START)),
+            "smoke": Suite("smoke", env_id, (Scenario("C", _suites(env_id, 0)[0].speed_kmh,
+                                                      SMOKE_SEED_START, 2.0),))}
+
+
+class _Suites(Mapping[str, dict[str, Suite]]):
+    """Env id → its suites by name, for every registered env (built from its declaration)."""
+
+    def __getitem__(self, env_id: str) -> dict[str, Suite]:
+        registration.declaration(env_id)  # ValueError naming the registered ids
+        return _suites_of(env_id, registration.version())
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(suspension_env.ENV_IDS)
+
+    def __len__(self) -> int:
+        return len(suspension_env.ENV_IDS)
+
+
+@functools.cache
+def _suites_of(env_id: str, registry_version: int) -> dict[str, Suite]:
+    """The suites of ``env_id`` as declared at that version of the registry."""
+    return _build_suites(env_id)
+
+
+SUITES: Mapping[str, dict[str, Suite]] = _Suites()
 
 
 def get_suite(env_id: str, suite: str | Suite = "test") -> Suite:
     """The frozen suite ``suite`` ("test", "validation" or "smoke") of ``env_id``, or
-    ``suite`` itself when it is a :class:`Suite` of ``env_id`` (e.g. a shifted copy)."""
-    check_choice("env_id", env_id, list(SUITES))
+    ``suite`` itself when it is a :class:`Suite` of ``env_id`` (e.g. a shifted copy).
+
+    The suites are those ``env_id``'s module declares; an id without any raises ``ValueError``.
+    """
+    check_choice("env_id", env_id, suspension_env.ENV_IDS)
     if isinstance(suite, Suite):
         if suite.env_id != env_id:
             raise ValueError(f"suite is a suite of {suite.env_id!r}, not of env_id {env_id!r}")
         return suite
-    check_choice("suite", suite, list(SUITES[env_id]))
-    return SUITES[env_id][suite]
+    suites = SUITES[env_id]
+    check_choice("suite", suite, list(suites))
+    return suites[suite]
 
 
 @dataclass

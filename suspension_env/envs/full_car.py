@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, FullCarSemiActiveDefinition
+from suspension_env.envs.quarter_car import CAR_SUITES
+from suspension_env.registration import EnvDeclaration
 
 _COMMON = """
     Corners are ordered front-left, front-right, rear-left, rear-right (seed 002's ①–④).
@@ -99,3 +101,19 @@ class FullCarSemiActiveVectorEnv(SuspensionVectorEnv):
     ``seed + i``."""
 
     definition_type = FullCarSemiActiveDefinition
+
+
+#: The registration of this module's envs (:mod:`suspension_env.registration`); the suites of
+#: seed 002's cars (:data:`~suspension_env.envs.quarter_car.CAR_SUITES`).
+ENV_SPECS = (
+    EnvDeclaration(
+        id=FullCarDefinition.env_id,
+        entry_point=f"{__name__}:FullCarEnv",
+        vector_entry_point=f"{__name__}:FullCarVectorEnv",
+        suites=CAR_SUITES, order=4),
+    EnvDeclaration(
+        id=FullCarSemiActiveDefinition.env_id,
+        entry_point=f"{__name__}:FullCarSemiActiveEnv",
+        vector_entry_point=f"{__name__}:FullCarSemiActiveVectorEnv",
+        suites=CAR_SUITES, order=5),
+)

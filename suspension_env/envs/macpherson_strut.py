@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import MacphersonDefinition
+from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 
 class MacphersonEnv(SuspensionEnv):
@@ -80,3 +81,16 @@ class MacphersonVectorEnv(SuspensionVectorEnv):
     ``seed + i``."""
 
     definition_type = MacphersonDefinition
+
+
+#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 001:
+#: 60 km/h on classes A–D, and its paved–unpaved run (30 s).
+ENV_SPECS = (
+    EnvDeclaration(
+        id=MacphersonDefinition.env_id,
+        entry_point=f"{__name__}:MacphersonEnv",
+        vector_entry_point=f"{__name__}:MacphersonVectorEnv",
+        suites=(ScenarioGrid(("A", "B", "C", "D"), (60.0,), seeds_per_cell=2),
+                ScenarioGrid(("paved_unpaved",), (60.0,), seed_offset=100, duration_s=30.0)),
+        order=1),
+)

@@ -7,6 +7,7 @@ from suspension_env.envs.definitions import (
     QuarterCarDefinition,
     QuarterCarSemiActiveDefinition,
 )
+from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 _COMMON = """
     ## Observation Space
@@ -100,3 +101,22 @@ class QuarterCarSemiActiveVectorEnv(SuspensionVectorEnv):
     ``seed + i``."""
 
     definition_type = QuarterCarSemiActiveDefinition
+
+
+#: Suites of seed 002's cars: public roads at two speeds, and its single bump at 30 km/h (5 s).
+CAR_SUITES = (ScenarioGrid(("A", "B", "C", "D"), (40.0, 80.0)),
+              ScenarioGrid(("bump",), (30.0,), seed_offset=100, duration_s=5.0))
+
+#: The registration of this module's envs (:mod:`suspension_env.registration`).
+ENV_SPECS = (
+    EnvDeclaration(
+        id=QuarterCarDefinition.env_id,
+        entry_point=f"{__name__}:QuarterCarEnv",
+        vector_entry_point=f"{__name__}:QuarterCarVectorEnv",
+        suites=CAR_SUITES, order=2),
+    EnvDeclaration(
+        id=QuarterCarSemiActiveDefinition.env_id,
+        entry_point=f"{__name__}:QuarterCarSemiActiveEnv",
+        vector_entry_point=f"{__name__}:QuarterCarSemiActiveVectorEnv",
+        suites=CAR_SUITES, order=3),
+)

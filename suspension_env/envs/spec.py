@@ -13,13 +13,16 @@ interface; the true plant state, which oracle and diagnostic controllers compare
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
 import control
+import gymnasium as gym
 
+from suspension_env import registration
 from suspension_env.devices import CVDParams, SemiActiveDamperParams
 
 #: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
@@ -41,7 +44,8 @@ class ControllerSpec:
     last), ``observation`` (``"sensors"`` or ``"state"``), ``sensor_noise`` (the noise scale,
     1 = the datasheet values of :mod:`suspension_env.sensors`).
 
-    Commands: ``action_mode`` (``"damping"`` or ``"force"``) and ``action_map`` (the frozen map the
+    Commands: ``action_modes`` (every mode the env accepts), ``action_mode`` (``"damping"`` or
+    ``"force"``, the one it was made with) and ``action_map`` (the frozen map the
     env applies to an action: :class:`~suspension_env.action_maps.CoefficientMap`,
     ``HardnessMap`` or ``ForceMap``), ``force_scale_n`` (N per unit action in force mode),
     ``damper`` (the coefficient range and passivity rule of a semi-active damper, seed 000 eqs
@@ -68,6 +72,7 @@ class ControllerSpec:
     observation_names: tuple[str, ...]
     observation: str
     sensor_noise: float
+    action_modes: tuple[str, ...]
     action_mode: str
     action_map: Any
     force_scale_n: float
@@ -135,7 +140,8 @@ def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
         env_id=definition.env_id, plant=definition.plant_name, device=definition.device_kind,
         n_actuators=int(n_actuators), state_names=tuple(state_names),
         observation_names=tuple(observation_names), observation=config.observation,
-        sensor_noise=float(config.sensor_noise), action_mode=config.action_mode,
+        sensor_noise=float(config.sensor_noise),
+        action_modes=tuple(definition.action_modes), action_mode=config.action_mode,
         action_map=definition.action_map, force_scale_n=float(definition.force_scale_n),
         damper=getattr(definition, "damper", None), cvd=getattr(definition, "cvd", None),
         actuator_lag_s=config.actuator_lag_s, actuator_delay_s=config.actuator_delay_s,
@@ -148,4 +154,31 @@ def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
         comfort_weighting=config.comfort_weighting)
 
 
-__all__ = ["DEVICES", "PLANTS", "ControllerSpec", "build_spec"]
+@functools.cache
+def _default_spec(env_id: str, observation: str, action_mode: str | None,
+                  registry_version: int) -> ControllerSpec | None:
+    kwargs = {"observation": observation}
+    try:
+        with gym.make(env_id, **kwargs) as env:
+            spec = getattr(env.unwrapped, "controller_spec", None)
+        if not isinstance(spec, ControllerSpec) or action_mode in (None, spec.action_mode):
+            return spec if isinstance(spec, ControllerSpec) else None
+        if action_mode not in spec.action_modes:
+            return None
+        with gym.make(env_id, action_mode=action_mode, **kwargs) as env:
+            return env.unwrapped.controller_spec
+    except (gym.error.Error, ValueError, TypeError):
+        return None
+
+
+def default_spec(env_id: str, observation: str = "sensors",
+                 action_mode: str | None = None) -> ControllerSpec | None:
+    """The :class:`ControllerSpec` of ``gym.make(env_id, observation=…, action_mode=…)`` with
+    every other argument at its default (``action_mode=None``: the env's default mode), or
+    ``None`` when there is no such env (an unknown id, observation or action mode). Cached per
+    state of the registry (:mod:`suspension_env.registration`): what decides which controllers
+    apply to an id, without the caller making an env."""
+    return _default_spec(env_id, observation, action_mode, registration.version())
+
+
+__all__ = ["DEVICES", "PLANTS", "ControllerSpec", "build_spec", "default_spec"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import TractorDefinition
+from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 
 class TractorCabinEnv(SuspensionEnv):
@@ -115,3 +116,16 @@ class TractorCabinVectorEnv(SuspensionVectorEnv):
     "vector_entry_point")``); sub-env ``i`` equals the single env reset with ``seed + i``."""
 
     definition_type = TractorDefinition
+
+
+#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 000:
+#: rotary work at 5 km/h on classes A–E, and transport up to 10 km/h.
+ENV_SPECS = (
+    EnvDeclaration(
+        id=TractorDefinition.env_id,
+        entry_point=f"{__name__}:TractorCabinEnv",
+        vector_entry_point=f"{__name__}:TractorCabinVectorEnv",
+        suites=(ScenarioGrid(("A", "B", "C", "D", "E"), (5.0,), seeds_per_cell=2),
+                ScenarioGrid(("B", "D"), (10.0,), seeds_per_cell=2, seed_offset=100)),
+        order=0),
+)
