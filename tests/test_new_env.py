@@ -103,7 +103,7 @@ def test_a_seventh_env_is_its_own_module(soft_env):
     # gym.make steps it, with the declared default parameters (the softer spring).
     env = gym.make(NEW_ID, duration_s=0.1)
     obs, _ = env.reset(seed=0)
-    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    obs, reward, *_ = env.step(env.action_space.sample())
     assert np.all(np.isfinite(obs)) and np.isfinite(reward)
     spec = suspension_env.controller_spec(env)
     assert spec.env_id == NEW_ID and spec.params.k_s == pytest.approx(0.8 * 35_000.0)
@@ -160,7 +160,7 @@ def test_declarations_are_checked_with_the_accepted_values():
     with pytest.raises(ValueError, match="registered already"):
         suspension_env.register_env(EnvDeclaration(
             id="suspension/QuarterCar-v0", entry_point="x:Y", suites=()))
-    with pytest.raises(ValueError, match="ScenarioGrid.roads must be a non-empty tuple"):
+    with pytest.raises(ValueError, match=r"ScenarioGrid\.roads must be a non-empty tuple"):
         ScenarioGrid((), (40.0,))
     with pytest.raises(ValueError, match="seeds_per_cell must be an integer >= 1"):
         ScenarioGrid(("A",), (40.0,), seeds_per_cell=0)
@@ -175,7 +175,7 @@ def test_an_env_without_suites_is_refused_by_name():
         id="test/NoSuites-v0", entry_point="suspension_env.envs.quarter_car:QuarterCarEnv")
     suspension_env.register_env(decl)
     try:
-        with pytest.raises(ValueError, match="test/NoSuites-v0.*declares no evaluation suites"):
+        with pytest.raises(ValueError, match=r"test/NoSuites-v0.*declares no evaluation suites"):
             evaluation.get_suite("test/NoSuites-v0", "test")
     finally:
         suspension_env.unregister_env("test/NoSuites-v0")
