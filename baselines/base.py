@@ -94,6 +94,14 @@ class Controller(ABC):
         return str(list(cls.env_ids)) if cls.env_ids is not None else "any env"
 
     @classmethod
+    def applicable_ids(cls) -> list[str]:
+        """The registered env ids the controller applies to in some configuration."""
+        import suspension_env
+
+        return [i for i in suspension_env.ENV_IDS
+                if any(cls.applies_to(i, o) for o in ("sensors", "state"))]
+
+    @classmethod
     def tuned_kwargs(cls, env_id: str) -> dict[str, Any]:
         """Keyword arguments of ``make`` tuned for ``env_id`` on training roads (never on an
         evaluation suite), which the leaderboard passes when it builds the controller; ``{}``
@@ -116,7 +124,8 @@ class Controller(ABC):
         if not self.applies_to(self.env_id, config.observation, config.action_mode):
             raise ValueError(f"{self.name} does not apply to {self.env_id} with observation="
                              f"{config.observation!r}, action_mode={config.action_mode!r}; it "
-                             f"is designed for {self.designed_for()}")
+                             f"is designed for {self.designed_for()} (registered: "
+                             f"{self.applicable_ids()})")
         self.n_actuators = self.spec.n_actuators
         self._batch: int | None = None
 

@@ -270,6 +270,12 @@ class _SemiActiveLaw(_ClassicController):
         need = cls.requires | (cls.requires_damping if spec.action_mode == "damping" else set())
         return need <= observer_available(spec)
 
+    @classmethod
+    def designed_for(cls) -> str:
+        where = " standing on a wheel" if cls.needs_wheel else ""
+        return (f"envs with a device in {list(cls.devices)}{where} whose observation gives "
+                f"{sorted(cls.requires)}")
+
     def __init__(self, env: Any) -> None:
         super().__init__(env)
         self.hardware = SemiActiveHardware(self.env)
