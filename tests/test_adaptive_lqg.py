@@ -264,14 +264,15 @@ def test_controller_runs_and_sees_the_rougher_surface() -> None:
 
 # ----------------------------------------------------------------------------- seed 001's run
 @pytest.fixture(scope="module")
-def run_de() -> dict[str, float]:
-    """RMS body acceleration (m/s²) over seed 001's 30 s run on classes D/E (report seed)."""
+def run_de(seed001_reference_de) -> dict[str, float]:
+    """RMS body acceleration (m/s²) over seed 001's 30 s run on classes D/E (report seed); the
+    passive record is ``reproduce._passive_run``'s, shared with test_reproduce (conftest.py)."""
     from baselines import reproduce
     from baselines.classic import conventional_skyhook
     from suspension_env import metrics
 
     budget, classes = reproduce.FULL, ("D", "E")
-    return {"passive": metrics.rms(reproduce._passive_run(budget, classes)),
+    return {"passive": metrics.rms(seed001_reference_de["acc"]),
             "skyhook": metrics.rms(reproduce._macpherson_run(conventional_skyhook, budget,
                                                              classes)),
             "adaptive_lqg": metrics.rms(reproduce._macpherson_run(alqg.AdaptiveLQG, budget,

@@ -84,7 +84,8 @@ def test_what_the_reproduction_establishes(report):
         assert data[f"seed000/{table}/rms/reduction"]["ours"] >= 35.0
 
 
-def test_seed001_headline_is_the_env_default_on_which_passive_stays_off_the_end_stops():
+def test_seed001_headline_is_the_env_default_on_which_passive_stays_off_the_end_stops(
+        seed001_reference_de):
     """Seed 001 gives neither the run's classes nor a strut travel: the headline (and the
     Macpherson env's default) is D/E, on which the passive damper stays within its ±0.09 m
     travel but for a few contacts (measured 3 on the report seed); E/F, nearer the published
@@ -94,11 +95,11 @@ def test_seed001_headline_is_the_env_default_on_which_passive_stays_off_the_end_
     assert default == ("D", "E")
     assert gym.make("suspension/TractorCabin-v0").unwrapped.config.paved_unpaved_classes == (
         "E", "F")
-    contacts = {}
-    for classes in (("D", "E"), ("E", "F")):
-        env = reproduce._macpherson_env(reproduce.FULL, classes)
-        env.reset(seed=reproduce.REPORT_SEED)
-        contacts[classes] = env.unwrapped.reference_metrics()["endstop_contacts"]
+    # D/E: the session's shared reference episode (conftest.py), the same env, seed and call.
+    contacts = {("D", "E"): seed001_reference_de["metrics"]["endstop_contacts"]}
+    env = reproduce._macpherson_env(reproduce.FULL, ("E", "F"))
+    env.reset(seed=reproduce.REPORT_SEED)
+    contacts[("E", "F")] = env.unwrapped.reference_metrics()["endstop_contacts"]
     assert contacts[("D", "E")] <= 6 and contacts[("E", "F")] >= 30, contacts
 
 
