@@ -235,11 +235,26 @@ def _rubber_rms(road, seed):
     return np.array(out)
 
 
+@pytest.fixture(scope="module")
+def rubber_rms():
+    """:func:`_rubber_rms` computed once per (road, seed) in this module: road A on seeds
+    500… is the reference of both the LQG and the LQR test."""
+    cache = {}
+
+    def get(road, seed):
+        if (road, seed) not in cache:
+            cache[road, seed] = _rubber_rms(road, seed)
+            cache[road, seed].flags.writeable = False  # shared between tests
+        return cache[road, seed]
+
+    return get
+
+
 @pytest.mark.parametrize("road", ["A", "B", "C"])
-def test_lqg_reduces_rms_cabin_acceleration_by_35_percent(road):
+def test_lqg_reduces_rms_cabin_acceleration_by_35_percent(road, rubber_rms):
     """Tables 4–6 (41–47 % published): ≥ 35 % below the rubber mount on every seed, 5 km/h."""
     seed = 500
-    rubber = _rubber_rms(road, seed)
+    rubber = rubber_rms(road, seed)
     for action_mode in ("force", "damping"):
         venv = _vec(N_SEEDS, road=road, duration_s=DURATION_S, action_mode=action_mode)
         ctrl = TractorLQG(venv)
@@ -263,9 +278,9 @@ def test_lqg_reduces_rms_cabin_acceleration_by_35_percent(road):
             assert np.all(violations > 0)
 
 
-def test_full_state_lqr_reduces_rms_cabin_acceleration():
+def test_full_state_lqr_reduces_rms_cabin_acceleration(rubber_rms):
     seed = 500
-    rubber = _rubber_rms("A", seed)
+    rubber = rubber_rms("A", seed)
     venv = _vec(N_SEEDS, road="A", duration_s=DURATION_S, action_mode="force",
                 observation="state")
     ctrl = TractorLQR(venv)
