@@ -1,4 +1,5 @@
-"""suspension-bench sweep: a 2-trial sweep on a local Ray."""
+"""suspension-bench sweep: a 2-trial sweep on a local Ray (slow-marked: Ray's start and the
+trials take about a minute; ``.ci/run`` runs them)."""
 
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ def local_ray():
     ray.shutdown()
 
 
+@pytest.mark.slow
 def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys, monkeypatch):
     cli.main(["sweep", "ppo", ENV_ID, "--seeds", "3", "--grid", "learning_rate:[0.0003, 0.001]",
               "--timesteps", "256", "--n-envs", "2", "--evaluations", "2",
@@ -54,6 +56,7 @@ def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys, monkeypatch):
         assert ranked[f"PPO ({row['run_dir']})"]["kind"] == "user"
 
 
+@pytest.mark.slow
 def test_tune_receives_every_validation_score(local_ray, tmp_path):
     from ray import tune
 

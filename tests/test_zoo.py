@@ -1,5 +1,8 @@
 """rl-baselines3-zoo both ways: the project's YAML trains in zoo, a zoo run enters the
-leaderboard, a shipped run exported to zoo's layout runs under ``rl_zoo3.enjoy``."""
+leaderboard, a shipped run exported to zoo's layout runs under ``rl_zoo3.enjoy``.
+
+The zoo runs are slow-marked (zoo trains in subprocesses, about a minute in all); ``.ci/run``
+runs them."""
 
 from __future__ import annotations
 
@@ -86,6 +89,7 @@ def zoo_runs(tmp_path_factory) -> dict[str, Path]:
     return runs
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", training.ALGOS)
 def test_zoo_run_loads_as_zoo_built_it(zoo_runs, algo):
     """TrainedAgent on the env's raw observations acts as the model does inside zoo's own test
@@ -111,6 +115,7 @@ def test_zoo_run_loads_as_zoo_built_it(zoo_runs, algo):
         start = False
 
 
+@pytest.mark.slow
 def test_zoo_run_enters_the_leaderboard(zoo_runs, tmp_path, monkeypatch):
     monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path / "no_shipped_agents")  # quicker
     cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
@@ -127,6 +132,7 @@ def test_zoo_run_enters_the_leaderboard(zoo_runs, tmp_path, monkeypatch):
         assert row["a_w"] == evaluation.evaluate(agent, ENV_ID, "smoke").aggregate["a_w"]
 
 
+@pytest.mark.slow
 def test_leaderboard_refuses_a_run_of_another_env(zoo_runs, tmp_path, capsys):
     with pytest.raises(SystemExit):
         cli.main(["leaderboard", "--env", "suspension/FullCar-v0", "--run",
@@ -137,6 +143,7 @@ def test_leaderboard_refuses_a_run_of_another_env(zoo_runs, tmp_path, capsys):
     assert "is not a run folder" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_shipped_run_exported_to_zoo_runs_under_enjoy(tmp_path):
     cli.main(["export-zoo", str(SHIPPED), "--out", str(tmp_path)])
     exported = tmp_path / "ppo" / f"{zoo.zoo_env_name(ENV_ID)}_1"
