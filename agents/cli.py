@@ -145,6 +145,8 @@ def _add_run_arguments(parser: argparse.ArgumentParser, what: str) -> None:
                         choices=("validation", "smoke"),
                         help="suite the policy is scored and selected on (default: validation; "
                         "smoke: quick checks)")
+    parser.add_argument("--force", action="store_true",
+                        help="replace a finished run of the same name (default: refuse)")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -181,8 +183,6 @@ def main(argv: list[str] | None = None) -> None:
                     help="SB3's TensorBoard log folder (needs the tensorboard package)")
     tr.add_argument("--verbose", type=int, default=1, choices=(0, 1, 2),
                     help="0 silent, 1 each validation score (default), 2 also SB3's logs")
-    tr.add_argument("--force", action="store_true",
-                    help="replace a finished run of the same name (default: refuse)")
     tr.set_defaults(func=_train)
     board = sub.add_parser("leaderboard", help="rank every applicable controller of every env "
                            "on a frozen suite (Markdown, JSON, CSV, PNG)")
@@ -226,8 +226,6 @@ def main(argv: list[str] | None = None) -> None:
     sw.add_argument("--cpus-per-trial", type=float, default=1.0, help="default 1")
     sw.add_argument("--verbose", type=int, default=1, choices=(0, 1, 2),
                     help="Tune's progress output: 0 none, 1 a table (default), 2 everything")
-    sw.add_argument("--force", action="store_true",
-                    help="replace finished runs of the same names (default: refuse)")
     sw.set_defaults(func=_sweep)
     exp = sub.add_parser("export-zoo", help="write a suspension-bench train run in "
                          "rl-baselines3-zoo's layout, for python -m rl_zoo3.enjoy")
