@@ -94,11 +94,10 @@ def _sweep(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     try:  # usage errors before Ray starts: the grid, every trial's overrides and folder
         grid = sweep.parse_grid(args.grid or ())
         sweep.plan(args.algo, args.env_id, args.seeds, grid, args.out.resolve(), args.force)
-        for name in ("timesteps", "n_envs", "evaluations"):
-            value = getattr(args, name)
-            if value is not None and value < 1:
-                raise ValueError(f"--{name.replace('_', '-')} must be an integer >= 1, got "
-                                 f"{value}")
+        from agents.training import check_counts
+
+        check_counts({"--timesteps": args.timesteps, "--n-envs": args.n_envs,
+                      "--evaluations": args.evaluations})
         if args.cpus_per_trial <= 0:
             raise ValueError(f"--cpus-per-trial must be > 0, got {args.cpus_per_trial}")
     except (ValueError, FileExistsError) as error:

@@ -151,6 +151,13 @@ def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str]
     return hp, overrides, final
 
 
+def check_counts(counts: Mapping[str, int | None]) -> None:
+    """``ValueError`` naming the first count (by the name given) that is set but below 1."""
+    for name, value in counts.items():
+        if value is not None and value < 1:
+            raise ValueError(f"{name} must be an integer >= 1, got {value}")
+
+
 def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, out: Path = Path("runs"), progress_bar: bool = True,
           evaluations: int = 10, suite: str = "validation", torch_threads: int = 1,
@@ -183,10 +190,8 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     hp, overrides, final = plan_run(algo, env_id, seed, out, params, force)
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
-    for name, value in (("timesteps", timesteps), ("n_envs", n_envs),
-                        ("evaluations", evaluations), ("torch_threads", torch_threads)):
-        if value < 1:
-            raise ValueError(f"{name} must be an integer >= 1, got {value}")
+    check_counts({"timesteps": timesteps, "n_envs": n_envs, "evaluations": evaluations,
+                  "torch_threads": torch_threads})
     check_choice("suite", suite, ("validation", "smoke"))
     check_choice("verbose", verbose, (0, 1, 2))
     run_dir = final.with_name(f".{final.name}.partial-{os.getpid()}")
