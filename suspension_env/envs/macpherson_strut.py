@@ -84,13 +84,15 @@ class MacphersonVectorEnv(SuspensionVectorEnv):
 
 
 #: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 001:
-#: 60 km/h on classes A–D, and its paved–unpaved run (30 s).
+#: 60 km/h on classes A–D (10 seeds each), and its paved–unpaved run (30 s, 5 seeds): 45
+#: scenarios, so that one end-stop contact cannot decide a ranking.
 ENV_SPECS = (
     EnvDeclaration(
         id=MacphersonDefinition.env_id,
         entry_point=f"{__name__}:MacphersonEnv",
         vector_entry_point=f"{__name__}:MacphersonVectorEnv",
-        suites=(ScenarioGrid(("A", "B", "C", "D"), (60.0,), seeds_per_cell=2),
-                ScenarioGrid(("paved_unpaved",), (60.0,), seed_offset=100, duration_s=30.0)),
+        suites=(ScenarioGrid(("A", "B", "C", "D"), (60.0,), seeds_per_cell=10),
+                ScenarioGrid(("paved_unpaved",), (60.0,), seeds_per_cell=5, seed_offset=100,
+                             duration_s=30.0)),
         order=1),
 )

@@ -103,9 +103,11 @@ class QuarterCarSemiActiveVectorEnv(SuspensionVectorEnv):
     definition_type = QuarterCarSemiActiveDefinition
 
 
-#: Suites of seed 002's cars: public roads at two speeds, and its single bump at 30 km/h (5 s).
-CAR_SUITES = (ScenarioGrid(("A", "B", "C", "D"), (40.0, 80.0)),
-              ScenarioGrid(("bump",), (30.0,), seed_offset=100, duration_s=5.0))
+#: Suites of seed 002's cars: public roads at two speeds, and its single bump at 30 km/h (5 s),
+#: 5 seeds per cell (45 scenarios): enough that one end-stop contact cannot decide a ranking.
+CAR_SUITES = (ScenarioGrid(("A", "B", "C", "D"), (40.0, 80.0), seeds_per_cell=5),
+              ScenarioGrid(("bump",), (30.0,), seeds_per_cell=5, seed_offset=100,
+                           duration_s=5.0))
 
 #: The registration of this module's envs (:mod:`suspension_env.registration`).
 ENV_SPECS = (

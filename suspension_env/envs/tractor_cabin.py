@@ -119,13 +119,14 @@ class TractorCabinVectorEnv(SuspensionVectorEnv):
 
 
 #: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 000:
-#: rotary work at 5 km/h on classes A–E, and transport up to 10 km/h.
+#: rotary work at 5 km/h on classes A–E, and transport up to 10 km/h; 6 seeds per cell (42
+#: scenarios), so that one end-stop contact cannot decide a ranking.
 ENV_SPECS = (
     EnvDeclaration(
         id=TractorDefinition.env_id,
         entry_point=f"{__name__}:TractorCabinEnv",
         vector_entry_point=f"{__name__}:TractorCabinVectorEnv",
-        suites=(ScenarioGrid(("A", "B", "C", "D", "E"), (5.0,), seeds_per_cell=2),
-                ScenarioGrid(("B", "D"), (10.0,), seeds_per_cell=2, seed_offset=100)),
+        suites=(ScenarioGrid(("A", "B", "C", "D", "E"), (5.0,), seeds_per_cell=6),
+                ScenarioGrid(("B", "D"), (10.0,), seeds_per_cell=6, seed_offset=100)),
         order=0),
 )
