@@ -6,6 +6,10 @@ pipeline from the same YAML (``agents/hyperparams/*.yml``, key ``env_wrapper``):
 ``env_wrapper`` to each env before ``VecNormalize``, while zoo's own ``frame_stack`` stacks after
 it (the normalised frames stacked, and off-policy replay buffers then store unstacked original
 observations beside stacked ones, which fails at SAC's first transition).
+
+:class:`CostTuple` gives the constrained-RL step of Safety-Gymnasium, ``(obs, reward, cost,
+terminated, truncated, info)``, for code written against it (OmniSafe, FSRL); every env reports
+the cost in ``info["cost"]`` in any case.
 """
 
 from __future__ import annotations
@@ -57,3 +61,23 @@ class ObservationHistory(gym.Wrapper):
         self._history = np.roll(self._history, -self._width)
         self._history[-self._width:] = obs
         return self._history.copy(), reward, terminated, truncated, info
+
+
+class CostTuple(gym.Wrapper):
+    """Safety-Gymnasium's six-tuple step: ``(obs, reward, cost, terminated, truncated, info)``.
+
+    ``cost`` is the env's ``info["cost"]``: the end-stop contact events the step started, so an
+    episode's Σ cost equals its ``info["metrics"]["endstop_contacts"]`` (a constrained MDP whose
+    constraint is the suspension's travel). ``info`` is passed on unchanged, ``"cost"`` included;
+    ``reset`` is the env's. The wrapper refuses an env whose steps carry no ``"cost"``.
+
+    Args:
+        env: a suspension-env environment (single), possibly wrapped.
+    """
+
+    def step(self, action: Any) -> tuple[Any, SupportsFloat, float, bool, bool, dict[str, Any]]:
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        if "cost" not in info:
+            raise KeyError(f"CostTuple needs an env whose step info has 'cost'; {self.env} "
+                           f"reported {sorted(info)}")
+        return obs, reward, float(info["cost"]), terminated, truncated, info

@@ -22,6 +22,21 @@ from suspension_env.envs.stability import check_substep_stability
 
 Array = np.ndarray
 
+#: The constrained-MDP part of every env's docstring (appended by the env classes).
+COST_SECTION = """
+    ## Cost (constrained MDP)
+    Every step's ``info["cost"]`` (float ≥ 0) is the number of end-stop contact events the step
+    started (a contact lasting several steps costs once), so an episode's Σ cost equals its
+    ``info["metrics"]["endstop_contacts"]``; ``info["costs"]`` names its parts
+    (``{"endstop": …}``). The vector envs report them per row (a restarting row's step costs
+    0). This is the convention Safety-Gymnasium, OmniSafe and FSRL read;
+    :class:`~suspension_env.wrappers.CostTuple` returns their six-tuple ``(obs, reward, cost,
+    terminated, truncated, info)``. The leaderboard holds every controller to the constraint
+    (admissible: no more contacts than the end-stop reference on the same scenarios); the
+    reward's ``endstop`` term keeps its weight, which a constrained learner sets to 0
+    (``reward_weights={"endstop": 0}``).
+"""
+
 
 def _check_action(action: Any, shape: tuple[int, ...]) -> Array:
     """A finite action of ``shape``, clipped to [-1, 1]; otherwise ``ValueError``."""
@@ -347,6 +362,8 @@ class SuspensionVectorEnv(_Common, VectorEnv):
             obs[resetting] = obs_reset[resetting]
             reward[resetting] = 0.0
             truncated[resetting] = False
+            # The restarting rows' spare step belongs to no episode: it costs nothing.
+            info["cost"][resetting] = 0.0
         info = self._mask_info(info, ~resetting)
         if truncated.any():
             info["metrics"] = {}

@@ -585,7 +585,11 @@ class SuspensionCore:
                                  road[:, 1:])
         sig = {name: value[:, -1] for name, value in sub.items()}
         obs_noise = ep.noise[rows, ep.t]
-        ep.contacts += contact & ~ep.in_contact
+        # The constraint's cost: the end-stop contacts this step started (a contact lasting
+        # several steps costs once), so an episode's Σ cost is its ``endstop_contacts``.
+        started = contact & ~ep.in_contact
+        cost = started.astype(float)
+        ep.contacts += started
         ep.in_contact = contact
         ep.infeasible += np.any(out.passivity_violation, axis=1)
         acc = np.ascontiguousarray(sub["acc"])  # (N, S): the step's physics-rate record
@@ -634,6 +638,7 @@ class SuspensionCore:
             np.any(out.passivity_violation, axis=1), "endstop": contact,
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
+            "cost": cost, "costs": {"endstop": cost},
         }
         return obs, reward, truncated, info
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, FullCarSemiActiveDefinition
 from suspension_env.envs.quarter_car import CAR_SUITES
 from suspension_env.registration import EnvDeclaration
@@ -64,7 +64,7 @@ class FullCarEnv(SuspensionEnv):
     0.1, 0.1, 0, 10 (see ``suspension/TractorCabin-v0``). The passive car scores about −1 per
     step. Reference hardware: the
     passive car, u = 0.
-    """ + _COMMON
+    """ + _COMMON + COST_SECTION
 
     definition_type = FullCarDefinition
 
@@ -85,7 +85,7 @@ class FullCarSemiActiveEnv(SuspensionEnv):
     As ``suspension/FullCar-v0`` with 0.73 m/s² in ``a_s``: the mid-range dampers score
     about −1 per step. Reference hardware: the passive dampers of
     Table 1.
-    """ + _COMMON
+    """ + _COMMON + COST_SECTION
 
     definition_type = FullCarSemiActiveDefinition
 

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import MacphersonDefinition
 from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 
 class MacphersonEnv(SuspensionEnv):
-    """
+    __doc__ = """
     ## Description
     The Macpherson strut quarter car of Sohn et al. (2004, seed 001): a 453 kg sprung mass and a
     36 kg wheel on a rotating control arm, with the coil spring and a continuously variable
@@ -71,7 +71,7 @@ class MacphersonEnv(SuspensionEnv):
 
     ## Version History
     * v0: initial release.
-    """
+    """ + COST_SECTION
 
     definition_type = MacphersonDefinition
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import (
     QuarterCarDefinition,
     QuarterCarSemiActiveDefinition,
@@ -61,7 +61,7 @@ class QuarterCarEnv(SuspensionEnv):
     = −1`` per step in contact; default weights 1, 0.1, 0.1, 0, 10 (see
     ``suspension/TractorCabin-v0``). The passive car (u = 0) scores about −1 per step.
     Reference hardware: the passive car, u = 0.
-    """ + _COMMON
+    """ + _COMMON + COST_SECTION
 
     definition_type = QuarterCarDefinition
 
@@ -84,7 +84,7 @@ class QuarterCarSemiActiveEnv(SuspensionEnv):
     As ``suspension/QuarterCar-v0`` with 1.34 m/s² in ``a_s``: the mid-range damper
     (1871 N·s/m) scores about −1 per step. Reference hardware: the
     passive damper b_s = 3500 N·s/m of Table 1.
-    """ + _COMMON
+    """ + _COMMON + COST_SECTION
 
     definition_type = QuarterCarSemiActiveDefinition
 

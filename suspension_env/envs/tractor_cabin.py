@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import TractorDefinition
 from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 
 class TractorCabinEnv(SuspensionEnv):
-    """
+    __doc__ = """
     ## Description
     The agricultural tractor half-car of Ahn et al. (2023, seed 000): a 275 kg cabin on a
     2527 kg body (4 DOF, 8 states, eqs 23–28, Table 2), the cabin held by a stiff front rubber
@@ -106,7 +106,7 @@ class TractorCabinEnv(SuspensionEnv):
 
     ## Version History
     * v0: initial release.
-    """
+    """ + COST_SECTION
 
     definition_type = TractorDefinition
 
