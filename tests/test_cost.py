@@ -85,7 +85,7 @@ def test_cost_tuple_wrapper():
     while True:
         out = env.step(-np.ones(1))
         assert len(out) == 6
-        obs, reward, cost, terminated, truncated, info = out
+        _, reward, cost, terminated, truncated, info = out
         assert cost == info["cost"] and isinstance(reward, float)
         total += cost
         if terminated or truncated:
