@@ -1,8 +1,12 @@
 """The leaderboard: every applicable controller of every env on a frozen suite, ranked by a_w.
 
 The ranking rule (:func:`rank_rows`): a controller is *admissible* on a suite when its end-stop
-contacts, summed over the suite's scenarios, do not exceed those of the env's reference hardware
-(the car the user already has) on the same scenarios. Admissible controllers are ranked first,
+contacts, summed over the suite's scenarios, do not exceed those of the env's end-stop reference
+on the same scenarios: the reference hardware (the car the user already has), except on
+Macpherson-v0, whose CVD cannot reproduce the passive damper's force, where it is the CVD held at
+its hardest setting (``SuspensionEnv.endstop_reference_metrics``); comfort reductions stay
+against the reference hardware. Contacts are also shown per hour of driving, with their 95 %
+Poisson interval (:func:`contact_rate`). Admissible controllers are ranked first,
 by ISO 2631 a_w (lowest first), then the inadmissible ones, also by a_w; equal a_w goes to fewer
 end-stop contacts, then to the controller's name. Road holding (the RMS dynamic tyre load ratio)
 is shown beside a_w in the tables and in the trade-off figure, but it does not constrain the
@@ -42,10 +46,14 @@ from suspension_env.results_io import (
 
 COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "mtvv", "crest_factor", "reduction_rms_acc",
            "reduction_a_w", "rms_stroke", "max_stroke", "endstop_contacts",
-           "rms_dynamic_tire_load_ratio", "rms_force", "passivity_violations",
-           "infeasible_commands")
-#: The reference hardware's metrics on the same scenarios (one value per env and suite).
-REFERENCE_COLUMNS = tuple(k for k in evaluation.METRIC_UNITS if k.startswith("reference_"))
+           "endstop_contacts_per_hour", "rms_dynamic_tire_load_ratio", "rms_force",
+           "passivity_violations", "infeasible_commands")
+#: The references' metrics on the same scenarios (one value per env and suite).
+REFERENCE_COLUMNS = (*(k for k in evaluation.METRIC_UNITS if k.startswith("reference_")),
+                     "endstop_reference_contacts", "reference_name", "endstop_reference_name")
+#: Contacts per hour of driving: the 95 % Poisson interval and the suite's driving time.
+RATE_COLUMNS = ("endstop_contacts_per_hour_low", "endstop_contacts_per_hour_high", "driving_h")
+UNITS = {**evaluation.METRIC_UNITS, "endstop_contacts_per_hour": "1/h"}
 #: The spread over an agent's training seeds (:func:`seed_spread`).
 SPREAD_COLUMNS = ("seeds", "iqm_a_w_ratio", "iqm_a_w_ratio_low", "iqm_a_w_ratio_high",
                   "seed_admissible")
@@ -173,8 +181,28 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
                                      make_policy=entry.make_policy)
         rows.append({"env_id": env_id, "controller": entry.name, "kind": entry.kind,
                      "suite": suite, "scenarios": len(result.scenarios), **result.aggregate,
+                     **contact_rate(result), **_reference_names(env_id),
                      **seed_spread(env_id, suite, entry, result)})
     return rank_rows(rows)
+
+
+def contact_rate(result: evaluation.EvaluationResult) -> dict[str, float]:
+    """End-stop contacts per hour of the suite's driving, with the 95 % Poisson interval
+    (:func:`~suspension_env.metrics.event_rate_per_hour`) and the driving time (h)."""
+    from suspension_env.metrics import event_rate_per_hour
+
+    hours = sum(s.duration_s for s in result.scenarios) / 3600.0
+    rate, low, high = event_rate_per_hour(result.aggregate["endstop_contacts"], hours)
+    return {"endstop_contacts_per_hour": rate, "endstop_contacts_per_hour_low": low,
+            "endstop_contacts_per_hour_high": high, "driving_h": hours}
+
+
+def _reference_names(env_id: str) -> dict[str, str]:
+    """The env's comfort and end-stop references in words (``reference_names``)."""
+    from suspension_env.rollout import make_env
+
+    names = make_env(env_id).unwrapped.reference_names
+    return {"reference_name": names["comfort"], "endstop_reference_name": names["endstop"]}
 
 
 def seed_spread(env_id: str, suite: str, entry: Entry,
@@ -202,8 +230,9 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
 
 
 def is_admissible(row: Mapping[str, Any]) -> bool:
-    """No more end-stop contacts over the suite than the reference hardware on it."""
-    return bool(row["endstop_contacts"] <= row["reference_endstop_contacts"])
+    """No more end-stop contacts over the suite than the end-stop reference on it (the
+    reference hardware; Macpherson-v0: the CVD at its hardest setting)."""
+    return bool(row["endstop_contacts"] <= row["endstop_reference_contacts"])
 
 
 def rank_rows(rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
@@ -230,27 +259,38 @@ def _by_env(rows: Sequence[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
 
 
 def _contacts(row: Mapping[str, Any]) -> str:
-    """End-stop contacts beside the reference hardware's, e.g. ``"3 (ref 5)"``."""
-    return f"{row['endstop_contacts']:.0f} (ref {row['reference_endstop_contacts']:.0f})"
+    """End-stop contacts beside the end-stop reference's, e.g. ``"3 (ref 5)"``."""
+    return f"{row['endstop_contacts']:.0f} (ref {row['endstop_reference_contacts']:.0f})"
+
+
+def _rate(row: Mapping[str, Any]) -> str:
+    """Contacts per hour with the 95 % interval, e.g. ``"8.6 [0.2, 48]"``."""
+    return (f"{row['endstop_contacts_per_hour']:.3g} [{row['endstop_contacts_per_hour_low']:.2g}"
+            f", {row['endstop_contacts_per_hour_high']:.3g}]")
 
 
 def markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """One table per env, in rank order, under the reference hardware's values."""
+    """One table per env, in rank order, under the two references' values."""
     out = []
-    units = evaluation.METRIC_UNITS
     for env_id, env_rows in _by_env(rows).items():
         first = env_rows[0]
-        out.append(f"### {env_id} — suite `{first['suite']}`, {first['scenarios']} scenarios\n")
-        out.append(f"Reference hardware: a_w {first['reference_a_w']:.4g} m/s², RMS stroke "
+        out.append(f"### {env_id} — suite `{first['suite']}`, {first['scenarios']} scenarios, "
+                   f"{first['driving_h'] * 60:.1f} min of driving\n")
+        out.append(f"Reference hardware (comfort), {first['reference_name']}: a_w "
+                   f"{first['reference_a_w']:.4g} m/s², RMS stroke "
                    f"{first['reference_rms_stroke']:.4g} m, RMS dynamic tyre load ratio "
                    f"{first['reference_rms_dynamic_tire_load_ratio']:.4g}, "
-                   f"{first['reference_endstop_contacts']:.0f} end-stop contacts.\n")
+                   f"{_count(first['reference_endstop_contacts'], 'end-stop contact')}. "
+                   f"End-stop reference (admissible: at most its contacts), "
+                   f"{first['endstop_reference_name']}: "
+                   f"{_count(first['endstop_reference_contacts'], 'contact')}.\n")
         out.append("| rank | controller | admissible | "
-                   + " | ".join(f"{c} ({units[c]})" for c in COLUMNS) + " |")
-        out.append("|---:|---|---|" + "---:|" * len(COLUMNS))
+                   + " | ".join(f"{c} ({UNITS[c]})" for c in COLUMNS)
+                   + " | contacts/h, 95 % CI |")
+        out.append("|---:|---|---|" + "---:|" * (len(COLUMNS) + 1))
         for r in env_rows:
             out.append(f"| {r['rank']} | {r['controller']} | {yes_no(r['admissible'])} | "
-                       + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + " |")
+                       + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + f" | {_rate(r)} |")
         out.append("")
         seeds = seeds_markdown(env_rows)
         if seeds:
@@ -264,17 +304,18 @@ def yes_no(flag: bool) -> str:
 
 def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """One compact table of every env's ranking (the README's): a_w, its reduction against the
-    reference hardware, RMS acceleration, road holding, end-stop contacts beside the
-    reference's, and admissibility."""
+    reference hardware, RMS acceleration, road holding, end-stop contacts beside the end-stop
+    reference's, contacts per hour with their 95 % interval, and admissibility."""
     out = ["| env | rank | controller | kind | a_w (m/s²) | a_w reduction vs reference (%) "
            "| a_w / reference, IQM [95 % CI] over seeds × scenarios | RMS acc (m/s²) "
-           "| RMS dynamic tyre load ratio | end-stop contacts | admissible |",
-           "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---|"]
+           "| RMS dynamic tyre load ratio | end-stop contacts (end-stop ref) "
+           "| contacts/h [95 % CI] | admissible |",
+           "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
         out.append(f"| {r['env_id'].split('/')[1]} | {r['rank']} | {r['controller']} | "
                    f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | {_iqm(r)} | "
                    f"{r['rms_acc']:.3f} | {r['rms_dynamic_tire_load_ratio']:.3f} | "
-                   f"{_contacts(r)} | {yes_no(r['admissible'])} |")
+                   f"{_contacts(r)} | {_rate(r)} | {yes_no(r['admissible'])} |")
     return "\n".join(out) + "\n"
 
 
@@ -310,7 +351,7 @@ def write(rows: Sequence[dict[str, Any]], out_dir: Path) -> list[Path]:
     written = [write_text_atomic(out_dir / "leaderboard.json", text)]
     buffer = io.StringIO()
     fields = ["env_id", "rank", "controller", "kind", "suite", "scenarios", "admissible",
-              *COLUMNS, *REFERENCE_COLUMNS, *SPREAD_COLUMNS]
+              *COLUMNS, *RATE_COLUMNS, *REFERENCE_COLUMNS, *SPREAD_COLUMNS]
     writer = csv.DictWriter(buffer, fieldnames=fields, extrasaction="ignore")
     writer.writeheader()
     writer.writerows(rows)
@@ -350,7 +391,7 @@ def a_w_chart(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
 
     plt = _pyplot()
     first = env_rows[0]
-    ref_a_w, ref_contacts = first["reference_a_w"], first["reference_endstop_contacts"]
+    ref_a_w, ref_contacts = first["reference_a_w"], first["endstop_reference_contacts"]
     fig, ax = plt.subplots(figsize=(8, 0.4 * len(env_rows) + 2.2), layout="constrained")
     a_w = [r["a_w"] for r in env_rows]
     bars = ax.barh([f"{r['rank']}. {r['controller']}" for r in env_rows], a_w,
@@ -366,14 +407,16 @@ def a_w_chart(env_rows: Sequence[dict[str, Any]], path: Path) -> Path:
     ax.set(xlabel="ISO 2631 a_w (m/s²), lower is better",
            title=f"{first['env_id']} — {first['suite']} suite, {first['scenarios']} scenarios")
     fig.legend(handles=[
-        Patch(color=ADMISSIBLE_COLOR, label=f"admissible: at most the reference's "
-                                            f"{ref_contacts:.0f} end-stop contacts"),
+        Patch(color=ADMISSIBLE_COLOR, label=f"admissible: at most the end-stop reference's "
+                                            f"{ref_contacts:.0f} end-stop contacts "
+                                            f"({first['endstop_reference_name']})"),
         Patch(color=INADMISSIBLE_COLOR, label="inadmissible: more end-stop contacts than the "
-                                              "reference (ranked after every admissible row)"),
+                                              "end-stop reference (ranked after every "
+                                              "admissible row)"),
         Line2D([], [], color=REFERENCE_COLOR, ls="--",
-               label=f"reference hardware: a_w {ref_a_w:.3f} m/s², "
-                     f"{_count(ref_contacts, 'contact')}")], loc="outside lower center",
-               fontsize=8)
+               label=f"reference hardware ({first['reference_name']}): a_w {ref_a_w:.3f} "
+                     f"m/s², {_count(first['reference_endstop_contacts'], 'contact')}")],
+               loc="outside lower center", fontsize=8)
     return save_figure_atomic(fig, path)
 
 

@@ -32,13 +32,13 @@ CONFIDENCE = 0.95
 
 def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:
     """The kept policy's validation score of a run folder, as a sort key: ``(inadmissible,
-    a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the reference
-    hardware's end-stop contacts summed over the validation suite."""
+    a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the end-stop
+    reference's contacts summed over the validation suite."""
     from agents.leaderboard import is_admissible  # the rule training selected by
 
     log = np.load(Path(run_dir) / "evaluations.npz")
     keys = [(not is_admissible({"endstop_contacts": n,
-                                "reference_endstop_contacts": reference_contacts}), float(a_w))
+                                "endstop_reference_contacts": reference_contacts}), float(a_w))
             for n, a_w in zip(log["endstop_contacts"], log["a_w"], strict=True)]
     if not keys:
         raise ValueError(f"{run_dir}/evaluations.npz holds no evaluation")
@@ -51,7 +51,7 @@ def shipped_run(env_id: str, runs: Sequence[Path], env_kwargs: dict | None = Non
     if not runs:
         raise ValueError("runs must name at least one run folder")
     reference = evaluation.reference_metrics(env_id, "validation", env_kwargs)
-    contacts = sum(m["endstop_contacts"] for m in reference)
+    contacts = sum(m["endstop_reference_contacts"] for m in reference)
     return min(runs, key=lambda run: validation_key(run, contacts))
 
 

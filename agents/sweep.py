@@ -35,7 +35,7 @@ from suspension_env.results_io import write_text_atomic
 
 #: The results table's fixed columns (the grid's keys come after ``seed``).
 COLUMNS = ("trial", "seed", "run_dir", "status", "a_w", "endstop_contacts",
-           "reference_endstop_contacts", "admissible", "selected_at_timestep")
+           "endstop_reference_contacts", "admissible", "selected_at_timestep")
 
 
 def parse_grid(pairs: Sequence[str]) -> dict[str, list[Any]]:
@@ -161,8 +161,8 @@ def results_table(trial_results: Sequence[tuple[Mapping[str, Any], Mapping[str, 
                 at = int(np.flatnonzero(curve["timesteps"] == kept["selected_at_timestep"])[0])
                 row.update(a_w=float(curve["a_w"][at]),
                            endstop_contacts=int(curve["endstop_contacts"][at]),
-                           reference_endstop_contacts=int(
-                               curve["reference_endstop_contacts"][at]))
+                           endstop_reference_contacts=int(
+                               curve["endstop_reference_contacts"][at]))
             row["admissible"] = is_admissible(row)
             row.update(selected_at_timestep=int(kept["selected_at_timestep"]))
         rows.append(row)

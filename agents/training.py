@@ -255,7 +255,7 @@ class _SuiteEvaluation(BaseCallback):
         self.every, self.report = every, report
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
                                               "endstop_contacts": [], "rms_acc": [],
-                                              "reference_endstop_contacts": []}
+                                              "endstop_reference_contacts": []}
         self.best_key: tuple[float, float] | None = None
         self.best_timestep = 0
 
@@ -285,8 +285,8 @@ class _SuiteEvaluation(BaseCallback):
         key = (not is_admissible(score), score["a_w"])
         if self.verbose:
             print(f"{self.num_timesteps} steps: {self.suite} a_w {score['a_w']:.4f} m/s², "
-                  f"{score['endstop_contacts']:.0f} end-stop contacts (reference "
-                  f"{score['reference_endstop_contacts']:.0f})"
+                  f"{score['endstop_contacts']:.0f} end-stop contacts (end-stop reference "
+                  f"{score['endstop_reference_contacts']:.0f})"
                   + ("; kept" if self.best_key is None or key < self.best_key else ""),
                   flush=True)
         if self.best_key is None or key < self.best_key:

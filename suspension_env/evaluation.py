@@ -40,6 +40,9 @@ METRIC_UNITS = {
     # ``reference_<metric>``: the reference hardware's <metric> on the same scenario.
     "reference_a_w": "m/s²", "reference_rms_stroke": "m",
     "reference_rms_dynamic_tire_load_ratio": "–", "reference_endstop_contacts": "count",
+    # The end-stop reference's contacts on the same scenario: the admissibility bar (the
+    # reference hardware but on Macpherson-v0, ``SuspensionEnv.endstop_reference_metrics``).
+    "endstop_reference_contacts": "count",
 }
 
 
@@ -212,6 +215,7 @@ def evaluate(
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
             m.update({key: _typed(key, ref[key.removeprefix("reference_")])
                       for key in METRIC_UNITS if key.startswith("reference_")})
+            m["endstop_reference_contacts"] = int(ref["endstop_reference_contacts"])
             metrics_of[s] = m
     result.per_scenario = [metrics_of[s] for s in chosen.scenarios]
     return result
@@ -263,7 +267,9 @@ _CONTROL_ONLY_KWARGS = ("observation", "action_mode", "reward_weights", "comfort
 def reference_metrics(env_id: str, suite: str | Suite = "test",
                       env_kwargs: Mapping[str, Any] | None = None) -> list[dict[str, float]]:
     """The reference hardware's metrics on each scenario of ``suite`` (in suite order), with
-    the env arguments ``env_kwargs``: what :func:`evaluate` reports as ``reference_*``."""
+    the env arguments ``env_kwargs``: what :func:`evaluate` reports as ``reference_*``; and
+    ``endstop_reference_contacts``, the end-stop reference's contacts there (the admissibility
+    bar: the same hardware but on Macpherson-v0, where it is the CVD at its hardest)."""
     return [_reference(env_id, s, dict(env_kwargs or {}))
             for s in get_suite(env_id, suite).scenarios]
 
@@ -286,4 +292,7 @@ def _run_reference(env_id: str, s: Scenario, kwargs: Mapping[str, Any]) -> dict[
     env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
                    **kwargs)
     env.reset(seed=s.seed)
-    return env.unwrapped.reference_metrics()
+    out = env.unwrapped.reference_metrics()
+    out["endstop_reference_contacts"] = env.unwrapped.endstop_reference_metrics()[
+        "endstop_contacts"]
+    return out

@@ -731,3 +731,25 @@ def passivity_violations(
     p = _as_record(power(force_n, relative_velocity_m_s), "force_n * relative_velocity_m_s")
     count = np.sum(p < -tol_w, axis=-1)
     return int(count) if np.ndim(count) == 0 else count
+
+
+def event_rate_per_hour(count: int, hours: float, confidence: float = 0.95
+                        ) -> tuple[float, float, float]:
+    """Rate of ``count`` events (e.g. end-stop contacts) over ``hours`` of driving (1/h), with
+    its exact two-sided Poisson interval (Garwood 1936): ``(rate, low, high)``.
+
+    The bounds are ``χ²(α/2; 2n) / 2`` and ``χ²(1 − α/2; 2n + 2) / 2`` events over ``hours``
+    (low 0 for n = 0), the interval a Poisson count of ``n`` supports at ``confidence``: a
+    suite's handful of contacts says how often a controller touches the stops only within it.
+    """
+    import scipy.stats
+
+    if isinstance(count, bool) or int(count) != count or count < 0:
+        raise ValueError(f"count must be a whole number >= 0, got {count!r}")
+    check_positive("hours", hours)
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1), got {confidence!r}")
+    n, alpha = int(count), 1.0 - confidence
+    low = 0.0 if n == 0 else float(scipy.stats.chi2.ppf(alpha / 2, 2 * n)) / 2
+    high = float(scipy.stats.chi2.ppf(1 - alpha / 2, 2 * n + 2)) / 2
+    return n / hours, low / hours, high / hours

@@ -1,4 +1,4 @@
-"""The leaderboard's protocol: admissibility against the reference hardware, the ranking rule,
+"""The leaderboard's protocol: admissibility against the end-stop reference, the ranking rule,
 the reference metrics that ``evaluate`` reports, and the figures (no training)."""
 
 from __future__ import annotations
@@ -25,7 +25,10 @@ def row(controller: str, a_w: float, contacts: float, ref_contacts: float = 5.0,
            "reference_a_w": 1.0, "reference_rms_stroke": 0.008,
            "reference_rms_dynamic_tire_load_ratio": 0.2}
     out.update(a_w=a_w, endstop_contacts=contacts, reference_endstop_contacts=ref_contacts,
-               seeds=1, seed_runs=[], iqm_a_w_ratio=a_w, iqm_a_w_ratio_low=a_w,
+               endstop_reference_contacts=ref_contacts, reference_name="the passive car",
+               endstop_reference_name="the passive car", endstop_contacts_per_hour=contacts * 40,
+               endstop_contacts_per_hour_low=0.0, endstop_contacts_per_hour_high=99.0,
+               driving_h=0.025, seeds=1, seed_runs=[], iqm_a_w_ratio=a_w, iqm_a_w_ratio_low=a_w,
                iqm_a_w_ratio_high=a_w, seed_a_w=[a_w], seed_endstop_contacts=[contacts],
                seed_admissible=int(contacts <= ref_contacts), **metrics)
     return out
@@ -76,6 +79,51 @@ def test_evaluate_reports_the_reference_hardware_on_the_same_scenario():
     assert m["reduction_a_w"] == pytest.approx(100 * (ref["a_w"] - m["a_w"]) / ref["a_w"])
 
 
+def test_admissibility_uses_the_endstop_reference_not_the_comfort_one():
+    """Macpherson-v0's case: the passive car (comfort reference) touches the stops less often
+    than the CVD at its hardest (the end-stop reference); the bar is the latter."""
+    r = {**row("between the two", 0.5, 4, ref_contacts=1), "endstop_reference_contacts": 6}
+    assert leaderboard.is_admissible(r)
+    assert not leaderboard.is_admissible({**r, "endstop_reference_contacts": 3})
+
+
+def test_macpherson_endstop_reference_is_the_hardest_cvd_on_the_same_road():
+    """``endstop_reference_contacts`` on Macpherson-v0 equals the env itself driven at the
+    hardest CVD setting (action +1 in the damping mode) on the same seed, an independent run;
+    the comfort reference (c_p) stays as before."""
+    env_id = "suspension/Macpherson-v0"
+
+    class Hardest:
+        def predict(self, observation, state=None, episode_start=None, deterministic=True):
+            return np.ones((len(observation), 1), dtype=np.float32), state
+
+    scenario = evaluation.Scenario("D", 60.0, 7, 4.0)  # class D: the soft settings hit the stops
+    suite = evaluation.Suite("probe", env_id, (scenario,))
+    (m,) = evaluation.evaluate(Hardest(), env_id, suite).per_scenario
+    assert m["endstop_reference_contacts"] == m["endstop_contacts"]
+    env = make_env(env_id, road="D", speed_kmh=60.0, duration_s=4.0)
+    env.reset(seed=7)
+    assert m["reference_a_w"] == pytest.approx(env.unwrapped.reference_metrics()["a_w"],
+                                               rel=1e-12)
+    assert env.unwrapped.endstop_reference_metrics()["a_w"] == pytest.approx(m["a_w"],
+                                                                              rel=1e-12)
+    assert env.unwrapped.reference_names["endstop"].startswith("the CVD held at its hardest")
+    other = make_env(ENV_ID)
+    assert other.unwrapped.reference_names["endstop"] == other.unwrapped.reference_names[
+        "comfort"]
+
+
+def test_contact_rate_counts_the_suites_driving_hours():
+    scenarios = [evaluation.Scenario("C", 60.0, i, 10.0) for i in range(36)]  # 6 min
+    zero = dict.fromkeys(evaluation.METRIC_UNITS, 0.0)
+    result = evaluation.EvaluationResult(ENV_ID, "test", scenarios,
+                                         [{**zero, "endstop_contacts": 3.0}] + [zero] * 35)
+    rate = leaderboard.contact_rate(result)
+    assert rate["driving_h"] == pytest.approx(0.1)
+    assert rate["endstop_contacts_per_hour"] == pytest.approx(30.0)
+    assert rate["endstop_contacts_per_hour_low"] < 30.0 < rate["endstop_contacts_per_hour_high"]
+
+
 def test_suite_aggregate_sums_reference_contacts_and_averages_the_rest():
     keys = list(evaluation.METRIC_UNITS)
     result = evaluation.EvaluationResult(ENV_ID, "test", [], [
@@ -96,7 +144,7 @@ def test_write_reports_tables_and_figures_with_admissibility(tmp_path):
         assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000
     text = (tmp_path / "leaderboard.md").read_text(encoding="utf-8")
     assert "| QuarterCar-v0 | 1 | fair | baseline | 0.900 |" in text
-    assert "| 3 (ref 5) | yes |" in text and "| 7 (ref 5) | no |" in text
+    assert "| 3 (ref 5) | 120 [0, 99] | yes |" in text and "| 7 (ref 5) | 280 [0, 99] | no |" in text
     with open(tmp_path / "leaderboard.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [(r["controller"], r["admissible"], r["reference_endstop_contacts"]) for r in table] \

@@ -259,3 +259,22 @@ def test_running_ride_metrics_equal_the_whole_record_functions(fs, block, n):
             assert got[key] == pytest.approx(value, rel=1e-9), (channel, key)
     with pytest.raises(ValueError, match="no samples"):
         m.RunningRideMetrics(fs, 1).values(0)
+
+
+def test_event_rate_interval_closed_forms():
+    """Poisson bounds with closed forms: for n = 0 the upper bound solves e^(−μ) = α/2; for
+    n = 1 the lower bound solves 1 − e^(−μ) = α/2 (P(N ≥ 1) = α/2)."""
+    rate, low, high = m.event_rate_per_hour(0, 0.5)
+    assert (rate, low) == (0.0, 0.0)
+    assert high == pytest.approx(-math.log(0.025) / 0.5, rel=1e-12)
+    rate, low, _ = m.event_rate_per_hour(1, 2.0)
+    assert rate == 0.5
+    assert low == pytest.approx(-math.log(1 - 0.025) / 2.0, rel=1e-12)
+    # Garwood's table (95 %, n = 10): 4.795 … 18.39 events.
+    _, low, high = m.event_rate_per_hour(10, 1.0)
+    assert (low, high) == (pytest.approx(4.7954, abs=1e-4), pytest.approx(18.390, abs=1e-3))
+    for bad in (-1, 1.5, True):
+        with pytest.raises(ValueError, match="count"):
+            m.event_rate_per_hour(bad, 1.0)
+    with pytest.raises(ValueError, match="hours"):
+        m.event_rate_per_hour(1, 0.0)

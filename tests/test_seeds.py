@@ -47,10 +47,10 @@ def test_shipped_run_is_best_on_validation_admissible_first(tmp_path, monkeypatc
     assert seeds.validation_key(soft, 1) == (False, 0.7)
     assert seeds.validation_key(soft, 5) == (False, 0.5)
     monkeypatch.setattr(evaluation, "reference_metrics",
-                        lambda env_id, suite, kwargs: [{"endstop_contacts": 1.0}])
+                        lambda env_id, suite, kwargs: [{"endstop_reference_contacts": 1}])
     assert seeds.shipped_run("suspension/QuarterCar-v0", [soft, fair]) == fair
     monkeypatch.setattr(evaluation, "reference_metrics",
-                        lambda env_id, suite, kwargs: [{"endstop_contacts": 0.0}])
+                        lambda env_id, suite, kwargs: [{"endstop_reference_contacts": 0}])
     assert seeds.shipped_run("suspension/QuarterCar-v0", [soft, fair]) == soft
     with pytest.raises(ValueError, match="runs must name"):
         seeds.shipped_run("suspension/QuarterCar-v0", [])

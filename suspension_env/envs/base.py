@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Mapping
 from typing import Any, ClassVar
@@ -113,6 +114,15 @@ class _Common:
             raise ValueError("action_for_coefficient needs a semi-active damper env with "
                              "action_mode='damping'")
         return self.definition.action_for_coefficient(c_n_s_m)
+
+    @property
+    def reference_names(self) -> dict[str, str]:
+        """The env's two references, in words: ``"comfort"``, the reference hardware of
+        ``reference_metrics()`` (reductions are against it), and ``"endstop"``, the end-stop
+        reference of ``endstop_reference_metrics()`` (the admissibility bar)."""
+        d = self.definition
+        return {"comfort": d.reference_name,
+                "endstop": d.endstop_reference_name or d.reference_name}
 
     @property
     def observation_names(self) -> tuple[str, ...]:
@@ -248,9 +258,12 @@ class SuspensionEnv(_Common, gym.Env):
     def reference_metrics(self) -> dict[str, float]:
         """Ride metrics of the env's reference hardware over the current episode's road.
 
-        The reference (DESIGN.md: tractor → rubber rear mount; Macpherson → passive damper
-        c_p; cars → passive, u = 0) is simulated on the same road, speed and sensor noise from
-        the same initial state, so a reduction ratio is always "same road, same seed".
+        The reference (tractor → rubber rear mount; Macpherson → passive damper c_p; cars →
+        passive, u = 0; in words: ``reference_names["comfort"]``) is simulated on the same
+        road, speed and sensor noise from the same initial state, so a reduction ratio is always
+        "same road, same seed". The end-stop constraint has its own reference,
+        :meth:`endstop_reference_metrics` (``reference_names["endstop"]``), the same hardware
+        except on Macpherson-v0.
         """
         return self.reference_episode()["metrics"]
 
@@ -258,20 +271,43 @@ class SuspensionEnv(_Common, gym.Env):
         """The reference hardware's whole episode on the current road (see
         :meth:`reference_metrics`): the comfort acceleration ``acc`` at every physics substep
         (T·S,), sampled at ``1 / physics_dt``, and the episode's ``metrics``."""
+        ref = SuspensionCore(self.definition, 1, hardware="reference")
+        return self._replay(ref, self.definition.neutral_action())
+
+    def endstop_reference_metrics(self) -> dict[str, float]:
+        """Ride metrics of the env's end-stop reference over the current episode's road: the
+        bar of the leaderboard's constraint (admissible: no more end-stop contacts than it).
+
+        It is the reference hardware (:meth:`reference_metrics`), except where the env's
+        device cannot reproduce that hardware's force (``endstop_reference_setting`` of the
+        env's definition; Macpherson-v0: the CVD of Table 3 gives 386–600 N at −1 m/s where the
+        passive damper gives 2000 N): there it is the device held at that setting, without lag
+        or delay (Macpherson-v0: the hardest curve, h = 1), on the same road and seed.
+        """
+        d = self.definition
+        if d.endstop_reference_setting is None:
+            return self.reference_metrics()
+        held = type(d)(dataclasses.replace(self.config, action_mode="damping",
+                                           actuator_lag_s=0.0, actuator_delay_s=0.0))
+        core = SuspensionCore(held, 1)
+        action = np.broadcast_to(held.action_map.action_for_setting(
+            d.endstop_reference_setting), (core.n_actuators,))
+        return self._replay(core, action)["metrics"]
+
+    def _replay(self, core: SuspensionCore, action: Array) -> dict[str, Any]:
+        """``core`` (one row) driven by the constant ``action`` over the current episode's
+        road, noise and (randomised) vehicle: ``acc`` at every substep and ``metrics``."""
         if self.core.ep.scenarios[0] is None:
             raise RuntimeError("call reset() before reference_metrics()")
-        ref = SuspensionCore(self.definition, 1, hardware="reference")
         for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(ref.ep, name)[...] = getattr(self.core.ep, name)
-        ref.ep.scenarios = list(self.core.ep.scenarios)
-        ref.ep.params = list(self.core.ep.params)
-        if self.config.randomize:  # the same (randomised) vehicle with the reference hardware
-            ref.plant.set_row(0, self.definition.make_plant("reference", ref.ep.params[0]), 1)
-        ref.start_rows(np.ones(1, dtype=bool))
-        neutral = self.definition.neutral_action()[None]
-        n = self.core.horizon
-        acc = [ref.step(neutral)[3]["acc_substeps"][0] for _ in range(n)]
-        return {"acc": np.concatenate(acc), "metrics": ref.episode_metrics(0)}
+            getattr(core.ep, name)[...] = getattr(self.core.ep, name)
+        core.ep.scenarios = list(self.core.ep.scenarios)
+        core.ep.params = list(self.core.ep.params)
+        if self.config.randomize:  # the same (randomised) vehicle with the core's hardware
+            core.plant.set_row(0, core.definition.make_plant(core.hardware, core.ep.params[0]), 1)
+        core.start_rows(np.ones(1, dtype=bool))
+        acc = [core.step(action[None])[3]["acc_substeps"][0] for _ in range(self.core.horizon)]
+        return {"acc": np.concatenate(acc), "metrics": core.episode_metrics(0)}
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):

@@ -265,6 +265,14 @@ class PlantDefinition(ABC):
     force_scale_n: float
     n_noise: int
     sensor_names: tuple[str, ...]
+    #: The reference hardware, in words (``reference_metrics()``; comfort reductions are
+    #: against it).
+    reference_name: str = "the reference hardware"
+    #: The end-stop reference, the admissibility bar of the leaderboard: the reference hardware
+    #: (``None``), or, where the env's device cannot reproduce its force, that device held at
+    #: this ``"damping"``-mode setting (``endstop_reference_metrics()``).
+    endstop_reference_setting: float | None = None
+    endstop_reference_name: str | None = None  # ``None``: ``reference_name``
 
     def __init__(self, config: EnvConfig) -> None:
         self.config = config

@@ -111,6 +111,7 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     """Seed 000 tractor, rear semi-active cabin mount; reference: the rubber rear mount."""
 
     env_id = "suspension/TractorCabin-v0"
+    reference_name = "the rubber rear mount (k_rr, c_rr, Table 2)"
     plant_name = "tractor"  # ControllerSpec.plant
 
     params_type = tractor.TractorParams
@@ -173,6 +174,13 @@ class MacphersonDefinition(PlantDefinition):
     """Seed 001 Macpherson strut with its CVD; reference: the passive damper c_p = 2000 N·s/m."""
 
     env_id = "suspension/Macpherson-v0"
+    reference_name = "the passive damper c_p = 2000 N·s/m (Sect. 6)"
+    #: The CVD of Table 3 cannot match the passive damper in compression (386–600 N at −1 m/s
+    #: against its 2000 N), so no controller of this device could be held to the passive car's
+    #: end-stop contacts: the end-stop reference is the CVD at its hardest setting instead (h = 1,
+    #: the firmest this car can be without control). Comfort stays compared with c_p.
+    endstop_reference_setting = 1.0
+    endstop_reference_name = "the CVD held at its hardest setting (h = 1, Table 3)"
     plant_name = "macpherson"
     device_kind = "cvd"
 
@@ -304,6 +312,7 @@ class QuarterCarDefinition(_ActiveMixin, _QuarterCarBase):
     """Seed 002 quarter car with an active force; reference: the passive car, u = 0."""
 
     env_id = "suspension/QuarterCar-v0"
+    reference_name = "the passive car (u = 0)"
 
     #: N, actuator force limit (assumption: seed 002 assumes an ideal actuator; 3 kN is about
     #: the static corner load and the order of electro-hydraulic active suspension units).
@@ -315,6 +324,7 @@ class QuarterCarSemiActiveDefinition(_SemiActiveMixin, _QuarterCarBase):
     """Seed 002 quarter car whose damper is semi-active; reference: the passive b_s damper."""
 
     env_id = "suspension/QuarterCarSemiActive-v0"
+    reference_name = "the passive damper b_s (Table 1)"
 
     damper = passenger_car_damper(rule="clip")
     acc_ref_m_s2 = 1.34  # m/s², RMS of the mid-range damper on class C at 60 km/h
@@ -400,6 +410,7 @@ class FullCarDefinition(_ActiveMixin, _FullCarBase):
     """Seed 002 full car with four active forces; reference: the passive car, u = 0."""
 
     env_id = "suspension/FullCar-v0"
+    reference_name = "the passive car (u = 0)"
 
     force_limit_n = 3000.0  # N per corner, as for the quarter car
     acc_ref_m_s2 = 0.80  # m/s², RMS of the passive car on class C at 60 km/h
@@ -409,6 +420,7 @@ class FullCarSemiActiveDefinition(_SemiActiveMixin, _FullCarBase):
     """Seed 002 full car with four semi-active dampers; reference: the passive b_s dampers."""
 
     env_id = "suspension/FullCarSemiActive-v0"
+    reference_name = "the passive dampers b_s (Table 1)"
 
     damper = passenger_car_damper(rule="clip")
     acc_ref_m_s2 = 0.73  # m/s², RMS of the mid-range dampers on class C at 60 km/h
