@@ -144,7 +144,8 @@ def test_write_reports_tables_and_figures_with_admissibility(tmp_path):
         assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000
     text = (tmp_path / "leaderboard.md").read_text(encoding="utf-8")
     assert "| QuarterCar-v0 | 1 | fair | baseline | 0.900 |" in text
-    assert "| 3 (ref 5) | 120 [0, 99] | yes |" in text and "| 7 (ref 5) | 280 [0, 99] | no |" in text
+    assert "| 3 (ref 5) | 120 [0, 99] | yes |" in text
+    assert "| 7 (ref 5) | 280 [0, 99] | no |" in text
     with open(tmp_path / "leaderboard.csv", newline="") as f:
         table = list(csv.DictReader(f))
     assert [(r["controller"], r["admissible"], r["reference_endstop_contacts"]) for r in table] \
