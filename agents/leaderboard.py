@@ -46,14 +46,14 @@ from suspension_env.results_io import (
 
 COLUMNS = ("a_w", "rms_acc", "peak_acc", "vdv", "mtvv", "crest_factor", "reduction_rms_acc",
            "reduction_a_w", "rms_stroke", "max_stroke", "endstop_contacts",
-           "endstop_contacts_per_hour", "rms_dynamic_tire_load_ratio", "rms_force",
-           "passivity_violations", "infeasible_commands")
+           "rms_dynamic_tire_load_ratio", "rms_force", "passivity_violations",
+           "infeasible_commands")
 #: The references' metrics on the same scenarios (one value per env and suite).
 REFERENCE_COLUMNS = (*(k for k in evaluation.METRIC_UNITS if k.startswith("reference_")),
                      "endstop_reference_contacts", "reference_name", "endstop_reference_name")
-#: Contacts per hour of driving: the 95 % Poisson interval and the suite's driving time.
-RATE_COLUMNS = ("endstop_contacts_per_hour_low", "endstop_contacts_per_hour_high", "driving_h")
-UNITS = {**evaluation.METRIC_UNITS, "endstop_contacts_per_hour": "1/h"}
+#: Contacts per hour of driving (1/h), its 95 % Poisson interval, the suite's driving time (h).
+RATE_COLUMNS = ("endstop_contacts_per_hour", "endstop_contacts_per_hour_low",
+                "endstop_contacts_per_hour_high", "driving_h")
 #: The spread over an agent's training seeds (:func:`seed_spread`).
 SPREAD_COLUMNS = ("seeds", "iqm_a_w_ratio", "iqm_a_w_ratio_low", "iqm_a_w_ratio_high",
                   "seed_admissible")
@@ -264,14 +264,20 @@ def _contacts(row: Mapping[str, Any]) -> str:
 
 
 def _rate(row: Mapping[str, Any]) -> str:
-    """Contacts per hour with the 95 % interval, e.g. ``"8.6 [0.2, 48]"``."""
-    return (f"{row['endstop_contacts_per_hour']:.3g} [{row['endstop_contacts_per_hour_low']:.2g}"
-            f", {row['endstop_contacts_per_hour_high']:.3g}]")
+    """Contacts per hour with the 95 % interval, e.g. ``"8.6 [0.22, 48]"``."""
+    low, rate, high = (row[f"endstop_contacts_per_hour{s}"] for s in ("_low", "", "_high"))
+    return f"{_short(rate)} [{_short(low)}, {_short(high)}]"
+
+
+def _short(x: float) -> str:
+    """Three significant digits, without an exponent."""
+    return f"{x:.3g}" if abs(x) < 1000 else f"{x:.0f}"
 
 
 def markdown(rows: Sequence[dict[str, Any]]) -> str:
     """One table per env, in rank order, under the two references' values."""
     out = []
+    units = evaluation.METRIC_UNITS
     for env_id, env_rows in _by_env(rows).items():
         first = env_rows[0]
         out.append(f"### {env_id} — suite `{first['suite']}`, {first['scenarios']} scenarios, "
@@ -285,8 +291,8 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
                    f"{first['endstop_reference_name']}: "
                    f"{_count(first['endstop_reference_contacts'], 'contact')}.\n")
         out.append("| rank | controller | admissible | "
-                   + " | ".join(f"{c} ({UNITS[c]})" for c in COLUMNS)
-                   + " | contacts/h, 95 % CI |")
+                   + " | ".join(f"{c} ({units[c]})" for c in COLUMNS)
+                   + " | contacts/h [95 % CI] |")
         out.append("|---:|---|---|" + "---:|" * (len(COLUMNS) + 1))
         for r in env_rows:
             out.append(f"| {r['rank']} | {r['controller']} | {yes_no(r['admissible'])} | "
