@@ -9,9 +9,10 @@ the figures it is ranked by.
 :func:`iqm_with_ci` reports the spread the way RL research does (Agarwal et al., "Deep RL at
 the edge of the statistical precipice", NeurIPS 2021, with their ``rliable`` library): the
 interquartile mean of a score over runs × scenarios, with a 95 % stratified-bootstrap
-confidence interval that resamples runs within each scenario. The score is each scenario's
-a_w over the reference hardware's on the same road (1 = the reference's ride, lower is
-better), so scenarios of different roughness weigh alike.
+confidence interval that resamples runs within each scenario (rliable's numbers, all
+resamples at once). The score is each scenario's a_w over the reference hardware's on the same
+road (1 = the reference's ride, lower is better), so scenarios of different roughness weigh
+alike.
 """
 
 from __future__ import annotations
@@ -23,8 +24,8 @@ import numpy as np
 
 from suspension_env import evaluation
 
-#: Bootstrap resamples of the confidence interval, and the seed of NumPy's global generator
-#: that rliable draws them from (saved and restored around the call).
+#: Bootstrap resamples of the confidence interval, and the seed of the legacy NumPy generator
+#: (``RandomState``) they are drawn from, as rliable draws them from the global one.
 BOOTSTRAP_REPS = 5000
 BOOTSTRAP_SEED = 0
 CONFIDENCE = 0.95
@@ -57,24 +58,35 @@ def shipped_run(env_id: str, runs: Sequence[Path], env_kwargs: dict | None = Non
 
 def iqm_with_ci(scores: np.ndarray) -> tuple[float, float, float]:
     """Interquartile mean of ``scores`` (runs × scenarios) and its 95 % stratified-bootstrap
-    confidence interval over runs (``rliable``): ``(iqm, low, high)``. With one run the
-    interval is the point itself."""
-    from rliable import library, metrics
+    confidence interval over runs: ``(iqm, low, high)``. With one run the interval is the
+    point itself.
 
+    The numbers are ``rliable``'s (``get_interval_estimates`` of ``aggregate_iqm``, percentile
+    method, NumPy's global generator seeded :data:`BOOTSTRAP_SEED`), computed on all
+    :data:`BOOTSTRAP_REPS` resamples at once: rliable draws each resample's run indices with
+    ``np.random.choice(runs, scores.shape)``, one call per resample, which is the same stream
+    as one call for all of them, and trims each resample as ``scipy.stats.trim_mean`` does.
+    """
     scores = np.asarray(scores, dtype=float)
     if scores.ndim != 2 or scores.size == 0 or not np.all(np.isfinite(scores)):
         raise ValueError(f"scores must be a finite (runs, scenarios) array, got shape "
                          f"{scores.shape}")
-    state = np.random.get_state()  # noqa: NPY002 - rliable resamples with the global one
-    try:
-        np.random.seed(BOOTSTRAP_SEED)  # noqa: NPY002
-        point, interval = library.get_interval_estimates(
-            {"agent": scores}, lambda x: np.array([metrics.aggregate_iqm(x)]),
-            reps=BOOTSTRAP_REPS, confidence_interval_size=CONFIDENCE)
-    finally:
-        np.random.set_state(state)  # noqa: NPY002
-    low, high = interval["agent"][:, 0]
-    return float(point["agent"][0]), float(low), float(high)
+    runs, scenarios = scores.shape
+    draws = np.random.RandomState(BOOTSTRAP_SEED).choice(runs, (BOOTSTRAP_REPS, runs, scenarios))
+    estimates = _interquartile_means(scores[draws, np.arange(scenarios)].reshape(
+        BOOTSTRAP_REPS, -1))
+    alpha = (1.0 - CONFIDENCE) / 2  # arch's percentile interval, its arithmetic
+    low, high = np.percentile(estimates, [100 * alpha, 100 * (1.0 - alpha)])
+    return float(_interquartile_means(scores.reshape(1, -1))[0]), float(low), float(high)
+
+
+def _interquartile_means(samples: np.ndarray) -> np.ndarray:
+    """Each row's 25 %-trimmed mean, as ``scipy.stats.trim_mean(row, 0.25)`` computes it (the
+    same partition and the same mean of the kept middle, so the same rounding)."""
+    n = samples.shape[1]
+    cut = int(0.25 * n)
+    middle = np.partition(samples, (cut, n - cut - 1), axis=1)[:, cut:n - cut]
+    return np.mean(middle, axis=1)
 
 
 def a_w_ratios(result: evaluation.EvaluationResult) -> np.ndarray:

@@ -37,6 +37,25 @@ def test_iqm_is_the_interquartile_mean_and_its_interval_is_reproducible():
         seeds.iqm_with_ci(np.array([1.0, np.nan]))
 
 
+@pytest.mark.parametrize("shape", [(3, 45), (2, 7), (1, 4)])
+def test_iqm_and_interval_are_rliables_numbers(shape):
+    # The vectorised bootstrap against rliable itself, called as the leaderboard called it
+    # before: the same resamples from the same seed, the same trimmed means and percentiles.
+    from rliable import library, metrics
+
+    scores = np.random.default_rng(sum(shape)).lognormal(size=shape)
+    state = np.random.get_state()  # noqa: NPY002 - rliable resamples with the global one
+    try:
+        np.random.seed(seeds.BOOTSTRAP_SEED)  # noqa: NPY002
+        point, interval = library.get_interval_estimates(
+            {"agent": scores}, lambda x: np.array([metrics.aggregate_iqm(x)]),
+            reps=seeds.BOOTSTRAP_REPS, confidence_interval_size=seeds.CONFIDENCE)
+    finally:
+        np.random.set_state(state)  # noqa: NPY002
+    expected = (point["agent"][0], *interval["agent"][:, 0])
+    assert seeds.iqm_with_ci(scores) == pytest.approx(expected, rel=1e-12, abs=0)
+
+
 def test_shipped_run_is_best_on_validation_admissible_first(tmp_path, monkeypatch):
     # The kept point of a run is its best in the leaderboard's order; a softer but
     # inadmissible run loses to an admissible one.
