@@ -43,8 +43,8 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
 
 
 def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
-    """Usage errors, before any evaluation runs, for the env ids, baseline names, shifts and
-    output folder of ``leaderboard`` and ``generalisation``."""
+    """Usage errors, before any evaluation runs, for the env ids, baseline names, shifts,
+    PyTorch threads and output folder of ``leaderboard`` and ``generalisation``."""
     import os
 
     import baselines
@@ -69,6 +69,8 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
             if env_id not in ranked:
                 parser.error(f"--run: {path} was trained on {env_id}, not among the envs "
                              f"ranked ({', '.join(ranked)})")
+    if args.torch_threads < 1:
+        parser.error(f"--torch-threads must be an integer >= 1, got {args.torch_threads}")
     folder = args.out.resolve()
     while not folder.exists():  # the nearest existing ancestor must be a writable folder
         folder = folder.parent
@@ -79,6 +81,8 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
 
 def _leaderboard(args: argparse.Namespace) -> None:
     from agents import leaderboard
+
+    _limit_torch_threads(args.torch_threads)
 
     leaderboard.main(args.env, args.suite, args.controllers, args.controller or [], args.out,
                      args.json, args.run or ())
@@ -128,6 +132,8 @@ def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> No
 def _generalisation(args: argparse.Namespace) -> None:
     from agents import generalisation
 
+    _limit_torch_threads(args.torch_threads)
+
     generalisation.main(args.env, args.suite, args.shifts, args.controllers, args.out)
 
 
@@ -146,6 +152,22 @@ def _add_run_arguments(parser: argparse.ArgumentParser, what: str) -> None:
                         "smoke: quick checks)")
     parser.add_argument("--force", action="store_true",
                         help="replace a finished run of the same name (default: refuse)")
+
+
+def _add_torch_threads(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--torch-threads", type=int, default=1,
+                        help="PyTorch intra-op threads (default 1: the agents' small MLPs run "
+                        "no faster on more, and on a busy machine much slower)")
+
+
+def _limit_torch_threads(threads: int) -> None:
+    """Bound PyTorch's intra-op threads for the agents' inference (without the rl extra
+    there are no agents to run, and nothing to bound)."""
+    try:
+        import torch
+    except ImportError:
+        return
+    torch.set_num_threads(threads)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -172,8 +194,7 @@ def main(argv: list[str] | None = None) -> None:
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--out", type=Path, default=Path("runs"))
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
-    tr.add_argument("--torch-threads", type=int, default=1,
-                    help="PyTorch intra-op threads (default 1)")
+    _add_torch_threads(tr)
     tr.add_argument("--params", nargs="+", metavar="KEY:VALUE",
                     help="override the YAML's hyperparameters, values in YAML "
                     "(rl-zoo3's -params), e.g. learning_rate:0.001 'policy_kwargs:{net_arch: "
@@ -198,6 +219,7 @@ def main(argv: list[str] | None = None) -> None:
                        "env; repeatable")
     board.add_argument("--out", type=Path, default=Path("leaderboard"))
     board.add_argument("--json", type=Path, help="also write the JSON rows here")
+    _add_torch_threads(board)
     board.set_defaults(func=_leaderboard)
     gen = sub.add_parser("generalisation", help="the shipped agents and the baselines on "
                          "shifted suites (unseen speed, rougher road, double sensor noise, "
@@ -210,6 +232,7 @@ def main(argv: list[str] | None = None) -> None:
     gen.add_argument("--controllers", nargs="+", metavar="NAME",
                      help="only these registered baselines (default: all that apply)")
     gen.add_argument("--out", type=Path, default=Path("generalisation"))
+    _add_torch_threads(gen)
     gen.set_defaults(func=_generalisation)
     sw = sub.add_parser("sweep", help="seeds × a hyperparameter grid of train on Ray Tune "
                         "(local Ray, or a cluster with --address); one results table")

@@ -17,6 +17,8 @@ from suspension_env import demo
     (demo.main, ["--duration-s", "nan"], "--duration-s: must be a number > 0"),
     (cli.main, ["reproduce", "--sections", "x"], "--sections: unknown ['x']; valid values: "
                                                  "seed000/observer"),
+    (cli.main, ["leaderboard", "--torch-threads", "0"],
+     "--torch-threads must be an integer >= 1, got 0"),
 ])
 def test_bad_values_are_usage_errors(main, argv, message, capsys):
     with pytest.raises(SystemExit) as exit_info:
