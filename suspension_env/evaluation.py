@@ -14,7 +14,7 @@ on the same road (seed 000 eq 52).
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -199,15 +199,12 @@ def evaluate(
         raise ValueError("give exactly one of policy and make_policy")
     result = EvaluationResult(env_id, chosen.name, list(chosen.scenarios))
     metrics_of: dict[Scenario, dict[str, float]] = {}
-    groups: dict[float, list[Scenario]] = {}
-    for s in chosen.scenarios:
-        groups.setdefault(s.duration_s, []).append(s)
-    for scenarios in groups.values():
+    for scenarios in _by_duration(chosen.scenarios):
         info, _ = _rollout(env_id, scenarios, kwargs,
                            make_policy or (lambda env: policy), deterministic)
-        for i, s in enumerate(scenarios):
+        refs = _hardware_metrics(_run_reference, env_id, scenarios, kwargs)
+        for i, (s, ref) in enumerate(zip(scenarios, refs, strict=True)):
             m = {k: _typed(k, v[i]) for k, v in info["metrics"].items()}
-            ref = _reference(env_id, s, kwargs)
             m["reduction_rms_acc"] = float(metrics.reduction_ratio(ref["rms_acc"], m["rms_acc"]))
             m["reduction_a_w"] = float(metrics.reduction_ratio(ref["a_w"], m["a_w"]))
             m.update({key: _typed(key, ref[key.removeprefix("reference_")])
@@ -217,19 +214,35 @@ def evaluate(
     return result
 
 
+def _by_duration(scenarios: Iterable[Scenario]) -> list[list[Scenario]]:
+    """``scenarios`` grouped by duration (the rows of one vector env), in order."""
+    groups: dict[float, list[Scenario]] = {}
+    for s in scenarios:
+        groups.setdefault(s.duration_s, []).append(s)
+    return list(groups.values())
+
+
+def _batch(scenarios: Sequence[Scenario], kwargs: Mapping[str, Any]
+           ) -> tuple[dict[str, Any], list[int], dict[str, list[Any]]]:
+    """How ``scenarios`` (one duration) run as the rows of one vector env: its arguments
+    (``road="random"`` and their speed range, so a controller built from it is not told the
+    test roads), and the reset's seeds and options (each row's road and speed)."""
+    speeds = [s.speed_kmh for s in scenarios]
+    env_kwargs = {"road": "random", "speed_kmh": (min(speeds), max(speeds)),
+                  "duration_s": scenarios[0].duration_s, **kwargs}
+    return (env_kwargs, [s.seed for s in scenarios],
+            {"road": [s.road for s in scenarios], "speed_kmh": speeds})
+
+
 def _rollout(env_id: str, scenarios: list[Scenario], kwargs: Mapping[str, Any],
              make_policy: Callable[[gym.vector.VectorEnv], Any], deterministic: bool
              ) -> tuple[dict[str, Any], np.ndarray]:
-    """Run ``scenarios`` (one duration) as the rows of one vector env made with
-    ``road="random"`` and their speed range, so a controller built from it (``make_policy``) is
-    not told the test roads. Returns the last step's ``info`` and the comfort acceleration at
-    every physics substep (m/s², shape (steps · substeps, rows))."""
-    speeds = [s.speed_kmh for s in scenarios]
+    """Run ``scenarios`` (one duration) as the rows of one vector env (:func:`_batch`), the
+    policy built from it by ``make_policy``. Returns the last step's ``info`` and the comfort
+    acceleration at every physics substep (m/s², shape (steps · substeps, rows))."""
+    env_kwargs, seeds, options = _batch(scenarios, kwargs)
     run = rollout(env_id, make_policy=make_policy, num_envs=len(scenarios),
-                  env_kwargs={"road": "random", "speed_kmh": (min(speeds), max(speeds)),
-                              "duration_s": scenarios[0].duration_s, **kwargs},
-                  seed=[s.seed for s in scenarios],
-                  options={"road": [s.road for s in scenarios], "speed_kmh": speeds},
+                  env_kwargs=env_kwargs, seed=seeds, options=options,
                   record=("acc_substeps",), deterministic=deterministic)
     acc = run.records["acc_substeps"]  # (steps, rows, substeps)
     return run.info, acc.transpose(0, 2, 1).reshape(-1, len(scenarios))
@@ -264,26 +277,65 @@ def reference_metrics(env_id: str, suite: str | Suite = "test",
                       env_kwargs: Mapping[str, Any] | None = None) -> list[dict[str, float]]:
     """The reference hardware's metrics on each scenario of ``suite`` (in suite order), with
     the env arguments ``env_kwargs``: what :func:`evaluate` reports as ``reference_*``."""
-    return [_reference(env_id, s, dict(env_kwargs or {}))
-            for s in get_suite(env_id, suite).scenarios]
+    return _hardware_metrics(_run_reference, env_id, get_suite(env_id, suite).scenarios,
+                            dict(env_kwargs or {}))
 
 
-def _reference(env_id: str, s: Scenario, kwargs: Mapping[str, Any]) -> dict[str, float]:
-    """The reference hardware's metrics on the scenario's road (the same seed and draws)."""
-    physics = tuple(sorted((k, v) for k, v in kwargs.items() if k not in _CONTROL_ONLY_KWARGS))
+#: Runs some fixed hardware (no controller) on scenarios of one duration with the env
+#: arguments given: ``run(env_id, scenarios, env_kwargs)`` → each scenario's metrics.
+_HardwareRun = Callable[[str, list[Scenario], dict[str, Any]], list[dict[str, float]]]
+#: Metrics of :func:`_hardware_metrics`, by (run, env id, scenario, physics arguments).
+_HARDWARE_CACHE: dict[tuple, dict[str, float]] = {}
+_HARDWARE_CACHE_SIZE = 4096
+
+
+def _hardware_metrics(run: _HardwareRun, env_id: str, scenarios: Sequence[Scenario],
+                     env_kwargs: Mapping[str, Any]) -> list[dict[str, float]]:
+    """``run``'s metrics on each of ``scenarios`` (in order, any durations).
+
+    ``run`` sees only the physics arguments of ``env_kwargs`` (not
+    :data:`_CONTROL_ONLY_KWARGS`): its metrics are cached per scenario and those arguments,
+    and the scenarios not cached yet run together, one batch per duration.
+    """
+    physics = {k: v for k, v in env_kwargs.items() if k not in _CONTROL_ONLY_KWARGS}
+    key = _hashable(physics)
+    found = {s: _HARDWARE_CACHE.get((run, env_id, s, key)) for s in scenarios}
+    for group in _by_duration(s for s, m in found.items() if m is None):
+        for s, m in zip(group, run(env_id, group, dict(physics)), strict=True):
+            found[s] = m
+            if key is not None:
+                while len(_HARDWARE_CACHE) >= _HARDWARE_CACHE_SIZE:  # the oldest goes first
+                    del _HARDWARE_CACHE[next(iter(_HARDWARE_CACHE))]
+                _HARDWARE_CACHE[(run, env_id, s, key)] = m
+    return [dict(found[s]) for s in scenarios]
+
+
+def _hashable(kwargs: Mapping[str, Any]) -> Hashable | None:
+    """A cache key equal for equal env arguments (mappings and lists by value), or ``None``
+    when some value cannot be one."""
+    def freeze(value: Any) -> Any:
+        if isinstance(value, Mapping):
+            return tuple(sorted((k, freeze(v)) for k, v in value.items()))
+        if isinstance(value, list | tuple):
+            return tuple(freeze(v) for v in value)
+        return value
+
+    key = freeze(kwargs)
     try:
-        return dict(_cached_reference(env_id, s, physics))
-    except TypeError:  # an unhashable argument value: no cache
-        return _run_reference(env_id, s, dict(physics))
+        hash(key)
+    except TypeError:
+        return None
+    return key
 
 
-@functools.lru_cache(maxsize=1024)
-def _cached_reference(env_id: str, s: Scenario, physics: tuple) -> tuple:
-    return tuple(_run_reference(env_id, s, dict(physics)).items())
-
-
-def _run_reference(env_id: str, s: Scenario, kwargs: Mapping[str, Any]) -> dict[str, float]:
-    env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
-                   **kwargs)
-    env.reset(seed=s.seed)
-    return env.unwrapped.reference_metrics()
+def _run_reference(env_id: str, scenarios: list[Scenario], kwargs: dict[str, Any]
+                   ) -> list[dict[str, float]]:
+    """The reference hardware's metrics on each scenario's road (the same seed and draws as
+    :func:`evaluate`'s rows), all scenarios as the rows of one vector env."""
+    env_kwargs, seeds, options = _batch(scenarios, kwargs)
+    env = make_env(env_id, len(scenarios), **env_kwargs)
+    try:
+        env.reset(seed=seeds, options=options)
+        return env.unwrapped.reference_metrics()
+    finally:
+        env.close()

@@ -87,3 +87,80 @@ def test_acceleration_records_replay_the_evaluated_episode_and_its_reference():
     ref_rms = metrics.rms(records["reference"])
     assert result.per_scenario[0]["reduction_rms_acc"] == pytest.approx(
         metrics.reduction_ratio(ref_rms, result.per_scenario[0]["rms_acc"]), rel=1e-9)
+
+
+def _short_suite(env_id: str) -> evaluation.Suite:
+    """A few scenarios of ``env_id``'s test suite, shortened: the first of each road and
+    speed, a rough class-F one (end-stop contacts), one of them on a second duration."""
+    cells = {}
+    for s in evaluation.get_suite(env_id, "test").scenarios:
+        cells.setdefault((s.road, s.speed_kmh), s)
+    scenarios = [evaluation.Scenario(s.road, s.speed_kmh, s.seed, 1.0) for s in cells.values()]
+    fastest = max(s.speed_kmh for s in scenarios)
+    scenarios += [evaluation.Scenario("F", fastest, 123, 1.0),
+                  evaluation.Scenario(scenarios[0].road, fastest, 77, 0.5)]
+    return evaluation.Suite("short", env_id, tuple(scenarios))
+
+
+def _single_env_references(env_id, suite, **env_kwargs):
+    out = []
+    for s in suite.scenarios:
+        env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s,
+                       **env_kwargs)
+        env.reset(seed=s.seed)
+        out.append(env.unwrapped.reference_metrics())
+    return out
+
+
+#: Envs whose rows in a batch of more than four round differently from a single env: OpenBLAS
+#: multiplies the full car's large composed-step map (288 × 66) by another kernel once the
+#: batch grows, so they agree to round-off only (the vector-env tests use four rows).
+BATCH_ROUNDING = ("suspension/FullCar-v0", "suspension/FullCarSemiActive-v0")
+
+
+@pytest.mark.parametrize("env_id", suspension_env.ENV_IDS)
+def test_batched_reference_equals_the_single_env_reference(env_id):
+    # The reference hardware of a suite runs as the rows of one vector env per duration; each
+    # row must give what a single env on that scenario gives (contacts included), exactly
+    # where a batch rounds as one row does.
+    suite = _short_suite(env_id)
+    evaluation._HARDWARE_CACHE.clear()  # computed here, not found
+    batched = evaluation.reference_metrics(env_id, suite)
+    single = _single_env_references(env_id, suite)
+    if env_id in BATCH_ROUNDING:
+        assert batched == [pytest.approx(m, rel=1e-12, abs=0) for m in single]
+    else:
+        assert batched == single
+    assert evaluation.reference_metrics(env_id, suite) == batched  # now from the cache
+    if env_id == "suspension/QuarterCar-v0":
+        assert sum(m["endstop_contacts"] for m in batched) > 0  # the end-stop rows too
+
+
+def test_batched_reference_of_randomised_vehicles_equals_the_single_envs():
+    env_id = "suspension/QuarterCarSemiActive-v0"
+    suite = _short_suite(env_id)
+    kwargs = {"randomize": {"mass": 0.1, "stiffness": 0.1}}
+    batched = evaluation.reference_metrics(env_id, suite, kwargs)
+    assert batched == _single_env_references(env_id, suite, **kwargs)
+    assert batched != evaluation.reference_metrics(env_id, suite)  # another vehicle per row
+
+
+@pytest.mark.parametrize("env_id", ["suspension/QuarterCarSemiActive-v0",
+                                    "suspension/FullCar-v0"])
+def test_the_reference_of_a_randomised_vehicle_is_that_vehicles(env_id):
+    # The reference hardware on the episode's drawn vehicle equals the reference of an env
+    # whose nominal parameters are that draw (the substep loop against the composed step,
+    # equal to round-off), not the nominal vehicle's.
+    road = {"road": "C", "speed_kmh": 80.0, "duration_s": 1.0}
+    env = make_env(env_id, randomize={"mass": 0.2, "stiffness": 0.2}, **road)
+    env.reset(seed=5)
+    drawn = make_env(env_id, params=env.unwrapped.episode_params, **road)
+    drawn.reset(seed=5)  # the same road and noise: the draw comes after them
+    got, expected = env.unwrapped.reference_metrics(), drawn.unwrapped.reference_metrics()
+    # (The dynamic tyre load ratio is left out: the core divides every row's tyre load by the
+    # nominal vehicle's static load, randomised or not.)
+    del got["rms_dynamic_tire_load_ratio"], expected["rms_dynamic_tire_load_ratio"]
+    assert got == pytest.approx(expected, rel=1e-9)
+    nominal = make_env(env_id, **road)
+    nominal.reset(seed=5)
+    assert got["a_w"] != pytest.approx(nominal.unwrapped.reference_metrics()["a_w"], rel=1e-3)

@@ -106,6 +106,28 @@ class _Common:
                 else self.definition.sensor_names)
         return (*head, *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
 
+    def _reference_episodes(self) -> tuple[Array, list[dict[str, float]]]:
+        """The reference hardware's episode on every row's current road, speed and sensor
+        noise, from the same initial state (``reference_metrics()``): the comfort acceleration
+        at every physics substep (N, T·S) and each row's metrics. One reference core with as
+        many rows as this env's, so a row's numbers are those it has alone."""
+        core = self.core
+        if any(scenario is None for scenario in core.ep.scenarios):
+            raise RuntimeError("call reset() before reference_metrics()")
+        n = core.num_envs
+        ref = SuspensionCore(self.definition, n, hardware="reference")
+        for name in ("road_input", "road_disp_at_steps", "noise"):
+            getattr(ref.ep, name)[...] = getattr(core.ep, name)
+        ref.ep.scenarios = list(core.ep.scenarios)
+        ref.ep.params = list(core.ep.params)
+        if self.config.randomize:  # the same (randomised) vehicle with the reference hardware
+            for row, params in enumerate(core.ep.params):
+                ref.set_vehicle(row, params)
+        ref.start_rows(np.ones(n, dtype=bool))
+        neutral = np.tile(self.definition.neutral_action(), (n, 1))
+        acc = [ref.step(neutral)[3]["acc_substeps"] for _ in range(core.horizon)]
+        return np.concatenate(acc, axis=1), [ref.episode_metrics(row) for row in range(n)]
+
     @functools.cached_property
     def controller_spec(self) -> ControllerSpec:
         """What a controller may know about this env, frozen (:mod:`~suspension_env.envs.spec`):
@@ -243,20 +265,8 @@ class SuspensionEnv(_Common, gym.Env):
         """The reference hardware's whole episode on the current road (see
         :meth:`reference_metrics`): the comfort acceleration ``acc`` at every physics substep
         (T·S,), sampled at ``1 / physics_dt``, and the episode's ``metrics``."""
-        if self.core.ep.scenarios[0] is None:
-            raise RuntimeError("call reset() before reference_metrics()")
-        ref = SuspensionCore(self.definition, 1, hardware="reference")
-        for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(ref.ep, name)[...] = getattr(self.core.ep, name)
-        ref.ep.scenarios = list(self.core.ep.scenarios)
-        ref.ep.params = list(self.core.ep.params)
-        if self.config.randomize:  # the same (randomised) vehicle with the reference hardware
-            ref.plant.set_row(0, self.definition.make_plant("reference", ref.ep.params[0]), 1)
-        ref.start_rows(np.ones(1, dtype=bool))
-        neutral = self.definition.neutral_action()[None]
-        n = self.core.horizon
-        acc = [ref.step(neutral)[3]["acc_substeps"][0] for _ in range(n)]
-        return {"acc": np.concatenate(acc), "metrics": ref.episode_metrics(0)}
+        acc, row_metrics = self._reference_episodes()
+        return {"acc": acc[0], "metrics": row_metrics[0]}
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):
@@ -321,6 +331,11 @@ class SuspensionVectorEnv(_Common, VectorEnv):
                 for row in out:
                     row[key] = value
         return out
+
+    def reference_metrics(self) -> list[dict[str, float]]:
+        """Each row's :meth:`SuspensionEnv.reference_metrics` over its current episode's road:
+        the reference hardware simulated for all rows at once, equal to the single env's."""
+        return self._reference_episodes()[1]
 
     @property
     def plant_state(self) -> Array:

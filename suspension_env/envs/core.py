@@ -518,10 +518,17 @@ class SuspensionCore:
             ep.scenarios[i] = scenario
             self._comfort_scale[i] = d.comfort_scale(scenario)
             if c.randomize:
-                ep.params[i] = draw_params(c.params, c.randomize, rngs[i])
-                self.plant.set_row(i, d.make_plant(self.hardware, ep.params[i]), self.num_envs)
-                self._composed = None  # composed for the shared matrices, not per-row ones
+                self.set_vehicle(i, draw_params(c.params, c.randomize, rngs[i]))
         return self.start_rows(rows)
+
+    def set_vehicle(self, row: int, params: Any) -> None:
+        """Give ``row`` its own vehicle ``params`` (domain randomisation): its own plant
+        matrices, advanced by the substep loop from now on (the composed step holds the
+        shared matrices, not per-row ones)."""
+        self.ep.params[row] = params
+        self.plant.set_row(row, self.definition.make_plant(self.hardware, params),
+                           self.num_envs)
+        self._composed = None
 
     def start_rows(self, rows: Array) -> Array:
         """Put ``rows`` at the start of the episode data they hold: equilibrium, fresh device,
