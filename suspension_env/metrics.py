@@ -51,7 +51,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import scipy.signal
 from numpy.typing import ArrayLike
 
 from suspension_env._batching import batched_rows_product
@@ -496,6 +495,8 @@ def frequency_weighted(acc: ArrayLike, fs_hz: float, weighting: Weighting = "Wk"
         Sampling rate (Hz).
     weighting : {"Wk", "Wd"}
     """
+    import scipy.signal  # slow to import: only where a whole record is filtered
+
     x = _as_record(acc, "acc")
     return scipy.signal.sosfilt(iso_weighting_sos(weighting, fs_hz), x, axis=-1)
 

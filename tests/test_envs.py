@@ -384,3 +384,17 @@ def test_vector_reset_options_may_give_each_row_its_own_road_and_speed():
     assert list(info["speed_kmh"]) == [40.0, 40.0]
     with pytest.raises(ValueError, match=r"options\['road'\] must be one value or a list of 2"):
         vec.reset(seed=0, options={"road": ["A", "B", "C"]})
+
+
+def test_import_leaves_the_heavy_scientific_modules_for_when_they_are_needed():
+    # python-control (and through it SciPy's signal and stats modules and Matplotlib) took
+    # ~5 s of `import suspension_env`; they load where a linear model is built or a whole
+    # record filtered, so registering the envs needs only NumPy and Gymnasium.
+    import subprocess
+    import sys
+
+    heavy = ["control", "scipy.signal", "scipy.stats", "scipy.optimize", "matplotlib", "torch"]
+    code = (f"import sys, suspension_env; print([m for m in {heavy!r} if m in sys.modules])")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    assert loaded == "[]"

@@ -23,11 +23,9 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import control
 import numpy as np
-import scipy.linalg
 
 from suspension_env import metrics
 from suspension_env._batching import batched_rows_product
@@ -51,6 +49,9 @@ from suspension_env.roads import (
     sine_sweep_bump,
     tracks_time_series,
 )
+
+if TYPE_CHECKING:
+    import control
 
 Array = np.ndarray
 
@@ -479,6 +480,8 @@ class SuspensionCore:
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
         # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces.
+        import scipy.linalg
+
         self._step_sums = scipy.linalg.block_diag(*(np.ones((1, S * m)) for m in (1, k, w, k)))
         #: Use the composed control step where it applies (``False``: always the substep loop,
         #: the reference the tests compare it with).

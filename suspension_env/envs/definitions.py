@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import control
 import numpy as np
 
 from suspension_env.action_maps import CoefficientMap, ForceMap, HardnessMap, damping_action
@@ -36,6 +35,9 @@ from suspension_env.envs.batched_plant import (
 from suspension_env.envs.core import PlantDefinition
 from suspension_env.plants import full_car, macpherson, quarter_car, tractor
 from suspension_env.sensors import LVDT, Accelerometer, Gyroscope
+
+if TYPE_CHECKING:
+    import control
 
 Array = np.ndarray
 
@@ -287,6 +289,8 @@ class _QuarterCarBase(PlantDefinition):
         return np.stack([acc, stroke, rate], axis=1)
 
     def linear_model(self) -> control.StateSpace:
+        import control
+
         m = self._matrices("controlled")
         return control.ss(m["A"], np.hstack([m["B"], m["L"]]), m["C"],
                           np.hstack([m["D_u"], m["D_r"]]), states=list(quarter_car.STATES),
@@ -383,6 +387,8 @@ class _FullCarBase(PlantDefinition):
         return np.hstack([acc[:, None], stroke, rate, rates])
 
     def linear_model(self) -> control.StateSpace:
+        import control
+
         m = self._matrices("controlled")
         return control.ss(m["A"], np.hstack([m["B"], m["L"]]), m["C"],
                           np.hstack([m["D_u"], m["D_r"]]), states=list(full_car.STATES),

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
-import control
 import gymnasium as gym
 
 from suspension_env import registration
@@ -107,6 +106,8 @@ class ControllerSpec:
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
+        import control
+
         for k, v in state.items():
             if k in _MAPPINGS:
                 v = MappingProxyType(v)

@@ -6,7 +6,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-import scipy.linalg
 
 from suspension_env._validation import check_positive
 
@@ -26,6 +25,8 @@ def zoh(A: Array, B: Array, dt: float) -> tuple[Array, Array]:
     augmented = np.zeros((n + m, n + m))
     augmented[:n, :n] = A * dt
     augmented[:n, n:] = B * dt
+    import scipy.linalg
+
     phi = scipy.linalg.expm(augmented)
     return phi[:n, :n], phi[:n, n:]
 

@@ -43,12 +43,15 @@ Misprints in the paper corrected here (see also DESIGN.md):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from suspension_env._validation import check_dataclass_fields, resolve_params
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+
+if TYPE_CHECKING:
+    import control
 
 CORNERS = ("fl", "fr", "rl", "rr")  # paper's corner numbers 1, 2, 3, 4 (Fig. 2)
 _Q = ("z_c", "phi", "theta", *(f"z_u_{c}" for c in CORNERS))
@@ -225,6 +228,8 @@ def linear_model(params: FullCarParams | None = None) -> control.StateSpace:
         positive extends the suspension) then ``z_r_fl, z_r_fr, z_r_rl, z_r_rr`` (road
         displacements, m); outputs :data:`OUTPUTS`.
     """
+    import control
+
     m = state_matrices(params)
     return control.ss(
         m["A"], np.hstack([m["B"], m["L"]]), m["C"], np.hstack([m["D_u"], m["D_r"]]),

@@ -56,12 +56,14 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
-import scipy.optimize
 
 from suspension_env._validation import check_dataclass_fields, check_finite, resolve_params
+
+if TYPE_CHECKING:
+    import control
 
 Array = np.ndarray
 
@@ -431,6 +433,8 @@ def equilibrium(
             raise ValueError(
                 f"force={force!r} N moves the arm beyond ±0.5 rad; no equilibrium in range"
             )
+        import scipy.optimize
+
         theta = scipy.optimize.brentq(residual, lo, hi, xtol=1e-15, rtol=1e-15)
     z_s = road - p.l_C * (math.sin(theta - p.theta0) - math.sin(-p.theta0))
     return np.array([z_s, 0.0, theta, 0.0])
@@ -452,6 +456,8 @@ def linear_model(
     replaces the printed eqs (3)–(4) (whose ``a23``, ``a43`` do not follow from eqs (1)–(2)); see
     :func:`published_linear_model`.
     """
+    import control
+
     p = resolve_params(params, MacphersonParams)
     x_e = equilibrium(p, force=force, road=road)
     u_e = np.array([force, road])
@@ -492,6 +498,8 @@ def published_linear_model() -> control.StateSpace:
     not follow from eqs (1)–(2) with Table 1 (derived: 11.44 and -5528.3). See also
     ``PUBLISHED_H`` and ``PUBLISHED_G_RS_NUM`` / ``PUBLISHED_G_RS_DEN`` (eq (21)).
     """
+    import control
+
     A = PUBLISHED_A_M.copy()
     B = np.stack([PUBLISHED_B1, PUBLISHED_B2], axis=1)
     C = A[1:2].copy()

@@ -22,12 +22,15 @@ pushes the two masses apart (extends the suspension). The tyre is a linear sprin
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from suspension_env._validation import check_dataclass_fields, resolve_params
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+
+if TYPE_CHECKING:
+    import control
 
 STATES = ("z_s", "z_u", "z_s_dot", "z_u_dot")
 ACTUATOR_INPUTS = ("u",)  # actuator force between sprung and unsprung mass, + extends (N)
@@ -119,6 +122,8 @@ def linear_model(params: QuarterCarParams | None = None) -> control.StateSpace:
         displacement ``z_r`` (m) — and outputs :data:`OUTPUTS`. ``acc`` has a direct feed-through
         ``1 / m_q`` from ``u``; ``tire_defl`` one of ``−1`` from ``z_r``.
     """
+    import control
+
     m = state_matrices(params)
     return control.ss(
         m["A"], np.hstack([m["B"], m["L"]]), m["C"], np.hstack([m["D_u"], m["D_r"]]),

@@ -28,13 +28,15 @@ body is unstable. With the sign corrected, ``C_accᵀ C_acc`` reproduces Appendi
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
-import control
 import numpy as np
 
 from suspension_env._validation import check_choice, check_dataclass_fields, resolve_params
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+
+if TYPE_CHECKING:
+    import control
 
 STATES = ("x1", "x2", "x3", "x4", "x5", "x6", "x7", "x8")
 STATE_DESCRIPTIONS = (
@@ -189,6 +191,8 @@ def linear_model(
     control.StateSpace
         States ``x1 … x8`` (module docstring), outputs :data:`OUTPUTS`; ``acc`` is eq (34).
     """
+    import control
+
     m = state_matrices(params, rear_mount)
     if rear_mount == "semi_active":
         B = np.hstack([m["B"], m["L"]])

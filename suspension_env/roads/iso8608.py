@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
-import scipy.fft
 
 from suspension_env._validation import (
     check_choice,
@@ -188,6 +187,7 @@ def iso8608(
                          f"is resolved, got dx_m={dx_m!r} (band_cpm={band_cpm!r})")
     n_profiles = 1 if size is None else _check_size(size)
     _check_rng(rng)
+    import scipy.fft
 
     n_x = math.floor(length_m / dx_m + 1e-9) + 1
     m = scipy.fft.next_fast_len(max(n_x, math.ceil(8.0 / (low * dx_m))), real=True)

@@ -29,14 +29,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
-import scipy.linalg
-import scipy.signal
 
 from suspension_env._validation import check_positive
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM, _resolve_gd
+
+if TYPE_CHECKING:
+    import control
 
 #: Covariance weight q of the white noise ε with one-sided PSD S_ε = 1 per rad/s:
 #: E[ε(t) ε(t+τ)] = q δ(τ), q = π (two-sided PSD q over ω ∈ ℝ, variance (1/2π)∫|G|² q dω).
@@ -109,6 +110,8 @@ def shaping_filter(b_v: Sequence[float], a_v: Sequence[float], speed_mps: float
         1 per rad/s, covariance :data:`SHAPING_NOISE_INTENSITY` · δ), output ``"z_r"`` (m); the
         first state is ``z_r`` itself. Strictly proper (D = 0).
     """
+    import control
+
     b, a = _check_coefficients(b_v, a_v)
     check_positive("speed_mps", speed_mps)
     m, n = b.size - 1, a.size - 1
@@ -168,6 +171,8 @@ def discretize_shaping_filter(
     van_loan[:n, :n] = -A
     van_loan[:n, n:] = noise_intensity * (B @ B.T)
     van_loan[n:, n:] = A.T
+    import scipy.linalg
+
     F = scipy.linalg.expm(van_loan * dt_s)
     Ad = F[n:, n:].T
     Qd = Ad @ F[:n, n:]
@@ -196,6 +201,9 @@ def shaping_filter_samples(
         raise ValueError(f"size must be an integer >= 1 or None, got {size!r}")
     if not isinstance(rng, np.random.Generator):
         raise ValueError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    import scipy.linalg
+    import scipy.signal
+
     Ad, C, Qd = discretize_shaping_filter(sys, dt_s, noise_intensity)
     A, B = np.asarray(sys.A, dtype=float), np.asarray(sys.B, dtype=float)
     n = Ad.shape[0]
