@@ -131,6 +131,49 @@ class _Common:
                 else self.definition.sensor_names)
         return (*head, *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
 
+    def _reference_episodes(self) -> tuple[Array, list[dict[str, float]]]:
+        """The reference hardware's episode on every row's current road, speed and sensor
+        noise, from the same initial state (``reference_metrics()``): the comfort acceleration
+        at every physics substep (N, T·S) and each row's metrics."""
+        ref = SuspensionCore(self.definition, self.core.num_envs, hardware="reference")
+        return self._hardware_episodes(ref, self.definition.neutral_action())
+
+    def _endstop_reference_episodes(self) -> list[dict[str, float]]:
+        """Each row's metrics under the end-stop reference (``endstop_reference_metrics()``):
+        the reference hardware, or the env's device held at the definition's
+        ``endstop_reference_setting`` (``"damping"`` mode, no lag or delay)."""
+        d = self.definition
+        if d.endstop_reference_setting is None:
+            return self._reference_episodes()[1]
+        held = type(d)(dataclasses.replace(self.config, action_mode="damping",
+                                           actuator_lag_s=0.0, actuator_delay_s=0.0))
+        core = SuspensionCore(held, self.core.num_envs)
+        action = np.broadcast_to(held.action_map.action_for_setting(
+            d.endstop_reference_setting), (core.n_actuators,))
+        return self._hardware_episodes(core, action)[1]
+
+    def _hardware_episodes(self, hardware: SuspensionCore, action: Array
+                           ) -> tuple[Array, list[dict[str, float]]]:
+        """``hardware`` (a core with as many rows as this env's, so a row's numbers are those
+        it has alone) driven by the constant ``action`` over every row's current road, sensor
+        noise and (randomised) vehicle from the same initial state: the comfort acceleration at
+        every physics substep (N, T·S) and each row's metrics."""
+        core = self.core
+        if any(scenario is None for scenario in core.ep.scenarios):
+            raise RuntimeError("call reset() before reference_metrics()")
+        n = core.num_envs
+        for name in ("road_input", "road_disp_at_steps", "noise"):
+            getattr(hardware.ep, name)[...] = getattr(core.ep, name)
+        hardware.ep.scenarios = list(core.ep.scenarios)
+        hardware.ep.params = list(core.ep.params)
+        if self.config.randomize:  # the same (randomised) vehicle with this hardware
+            for row, params in enumerate(core.ep.params):
+                hardware.set_vehicle(row, params)
+        hardware.start_rows(np.ones(n, dtype=bool))
+        actions = np.tile(action, (n, 1))
+        acc = [hardware.step(actions)[3]["acc_substeps"] for _ in range(core.horizon)]
+        return np.concatenate(acc, axis=1), [hardware.episode_metrics(row) for row in range(n)]
+
     @functools.cached_property
     def controller_spec(self) -> ControllerSpec:
         """What a controller may know about this env, frozen (:mod:`~suspension_env.envs.spec`):
@@ -271,8 +314,8 @@ class SuspensionEnv(_Common, gym.Env):
         """The reference hardware's whole episode on the current road (see
         :meth:`reference_metrics`): the comfort acceleration ``acc`` at every physics substep
         (T·S,), sampled at ``1 / physics_dt``, and the episode's ``metrics``."""
-        ref = SuspensionCore(self.definition, 1, hardware="reference")
-        return self._replay(ref, self.definition.neutral_action())
+        acc, row_metrics = self._reference_episodes()
+        return {"acc": acc[0], "metrics": row_metrics[0]}
 
     def endstop_reference_metrics(self) -> dict[str, float]:
         """Ride metrics of the env's end-stop reference over the current episode's road: the
@@ -284,30 +327,7 @@ class SuspensionEnv(_Common, gym.Env):
         passive damper gives 2000 N): there it is the device held at that setting, without lag
         or delay (Macpherson-v0: the hardest curve, h = 1), on the same road and seed.
         """
-        d = self.definition
-        if d.endstop_reference_setting is None:
-            return self.reference_metrics()
-        held = type(d)(dataclasses.replace(self.config, action_mode="damping",
-                                           actuator_lag_s=0.0, actuator_delay_s=0.0))
-        core = SuspensionCore(held, 1)
-        action = np.broadcast_to(held.action_map.action_for_setting(
-            d.endstop_reference_setting), (core.n_actuators,))
-        return self._replay(core, action)["metrics"]
-
-    def _replay(self, core: SuspensionCore, action: Array) -> dict[str, Any]:
-        """``core`` (one row) driven by the constant ``action`` over the current episode's
-        road, noise and (randomised) vehicle: ``acc`` at every substep and ``metrics``."""
-        if self.core.ep.scenarios[0] is None:
-            raise RuntimeError("call reset() before reference_metrics()")
-        for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(core.ep, name)[...] = getattr(self.core.ep, name)
-        core.ep.scenarios = list(self.core.ep.scenarios)
-        core.ep.params = list(self.core.ep.params)
-        if self.config.randomize:  # the same (randomised) vehicle with the core's hardware
-            core.plant.set_row(0, core.definition.make_plant(core.hardware, core.ep.params[0]), 1)
-        core.start_rows(np.ones(1, dtype=bool))
-        acc = [core.step(action[None])[3]["acc_substeps"][0] for _ in range(self.core.horizon)]
-        return {"acc": np.concatenate(acc), "metrics": core.episode_metrics(0)}
+        return self._endstop_reference_episodes()[0]
 
 
 class SuspensionVectorEnv(_Common, VectorEnv):
@@ -372,6 +392,15 @@ class SuspensionVectorEnv(_Common, VectorEnv):
                 for row in out:
                     row[key] = value
         return out
+
+    def reference_metrics(self) -> list[dict[str, float]]:
+        """Each row's :meth:`SuspensionEnv.reference_metrics` over its current episode's road:
+        the reference hardware simulated for all rows at once, equal to the single env's."""
+        return self._reference_episodes()[1]
+
+    def endstop_reference_metrics(self) -> list[dict[str, float]]:
+        """Each row's :meth:`SuspensionEnv.endstop_reference_metrics`, all rows at once."""
+        return self._endstop_reference_episodes()
 
     @property
     def plant_state(self) -> Array:

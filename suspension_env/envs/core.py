@@ -23,11 +23,9 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import control
 import numpy as np
-import scipy.linalg
 
 from suspension_env import metrics
 from suspension_env._batching import batched_rows_product
@@ -51,6 +49,9 @@ from suspension_env.roads import (
     sine_sweep_bump,
     tracks_time_series,
 )
+
+if TYPE_CHECKING:
+    import control
 
 Array = np.ndarray
 
@@ -487,6 +488,8 @@ class SuspensionCore:
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
         # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces.
+        import scipy.linalg
+
         self._step_sums = scipy.linalg.block_diag(*(np.ones((1, S * m)) for m in (1, k, w, k)))
         #: Use the composed control step where it applies (``False``: always the substep loop,
         #: the reference the tests compare it with).
@@ -526,10 +529,17 @@ class SuspensionCore:
             ep.scenarios[i] = scenario
             self._comfort_scale[i] = d.comfort_scale(scenario)
             if c.randomize:
-                ep.params[i] = draw_params(c.params, c.randomize, rngs[i])
-                self.plant.set_row(i, d.make_plant(self.hardware, ep.params[i]), self.num_envs)
-                self._composed = None  # composed for the shared matrices, not per-row ones
+                self.set_vehicle(i, draw_params(c.params, c.randomize, rngs[i]))
         return self.start_rows(rows)
+
+    def set_vehicle(self, row: int, params: Any) -> None:
+        """Give ``row`` its own vehicle ``params`` (domain randomisation): its own plant
+        matrices, advanced by the substep loop from now on (the composed step holds the
+        shared matrices, not per-row ones)."""
+        self.ep.params[row] = params
+        self.plant.set_row(row, self.definition.make_plant(self.hardware, params),
+                           self.num_envs)
+        self._composed = None
 
     def start_rows(self, rows: Array) -> Array:
         """Put ``rows`` at the start of the episode data they hold: equilibrium, fresh device,
