@@ -3,7 +3,8 @@
 ``baselines.available(env_id, observation, action_mode)`` lists the controllers that can drive an
 env in that configuration; ``baselines.make(name, env, **kwargs)`` builds one from the env (its
 linear model, parameters, control period and action scaling). Unknown names or keyword arguments
-raise with the valid ones. ``import baselines`` needs no torch.
+raise with the valid ones. ``<name>+guard`` entries are those controllers run with the
+end-stop guard (:mod:`baselines.guard`). ``import baselines`` needs no torch.
 """
 
 from __future__ import annotations
@@ -15,13 +16,14 @@ import suspension_env
 from baselines.adaptive_lqg import AdaptiveLQG
 from baselines.base import Controller
 from baselines.classic import CONTROLLERS as _CLASSIC
+from baselines.guard import GUARDED as _GUARDED
 from baselines.lq_controllers import LQ_CONTROLLERS as _LQ
 from baselines.lqg_tractor import TractorLQG, TractorLQR
 from suspension_env._validation import check_choice
 
 REGISTRY: dict[str, type[Controller]] = {
     **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR,
-    AdaptiveLQG.name: AdaptiveLQG}
+    AdaptiveLQG.name: AdaptiveLQG, **_GUARDED}
 
 
 def available(env_id: str, observation: str = "sensors", action_mode: str | None = None

@@ -550,6 +550,7 @@ class AdaptiveLQG(Controller):
         self.A, self.B, self.C, self.D = d0.A, d0.B, d0.C, d0.D
         labels = list(lin.output_labels)
         self.c_strut_vel = np.asarray(lin.C, dtype=float)[labels.index("strut_vel")]
+        self.c_stroke = np.asarray(lin.C, dtype=float)[labels.index("stroke")]
         _, _, _, _, _, self.H = passive_loop(lin)
         self.inverse = road_inverse_filter(lin, self.dt)
         self._inv_A, self._inv_B = np.asarray(self.inverse.A), np.asarray(self.inverse.B)
@@ -619,4 +620,25 @@ class AdaptiveLQG(Controller):
         self.log_gd = self.log_gd + self.schedule_alpha * (log_gd - self.log_gd)
         self.x_pred = x @ self.A.T + np.outer(v_hat, self.B)
         self.v_prev = v_hat
-        return (f_des / self.force_scale_n)[:, None]
+        self._x, self._f_passive, self._v_rel_hat = x, f_passive, v_rel
+        self._action = f_des / self.force_scale_n
+        return self._action[:, None]
+
+    def stroke_estimate(self) -> tuple[Array, Array]:
+        """The filter's strut extension (m) and its rate (m/s), each (N, 1), at the latest
+        :meth:`act` (linear model rows of ``stroke`` and ``strut_vel`` on the estimate x̂(k|k)):
+        what an end-stop guard reads on this one-accelerometer car."""
+        x = self._x[:, : self.H.size]
+        return (x @ self.c_stroke)[:, None], (x @ self.c_strut_vel)[:, None]
+
+    def commanded(self, action: Array) -> None:
+        """Re-predict the rows whose sent action differs from this controller's own (an
+        end-stop guard overrode them) with that force, projected as in :meth:`act`."""
+        sent = np.clip(np.asarray(action, dtype=float)[:, 0], -1.0, 1.0)
+        rows = sent != self._action
+        if not rows.any():
+            return
+        f_hat, _, _ = cvd_project(sent[rows] * self.force_scale_n, self._v_rel_hat[rows])
+        v_hat = f_hat - self._f_passive[rows]
+        self.x_pred[rows] = self._x[rows] @ self.A.T + np.outer(v_hat, self.B)
+        self.v_prev[rows] = v_hat

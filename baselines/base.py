@@ -143,6 +143,11 @@ class Controller(ABC):
     def act(self, observation: Array) -> Array:
         """Actions (N, n_actuators) in [-1, 1] for a batch of observations (N, d)."""
 
+    def commanded(self, action: Array) -> None:  # noqa: B027 - most controllers ignore it
+        """The actions (N, n_actuators) actually sent after the latest :meth:`act`, where a
+        wrapper (:mod:`baselines.guard`) overrode some rows. An observer that predicts with its
+        own command re-predicts those rows with the one sent; stateless controllers ignore it."""
+
     def predict(
         self,
         observation: Any,

@@ -463,6 +463,7 @@ class TractorLQG(Controller):
         self.force_estimate = (-self._c_pre * v_hat if self.observer_input == "implied"
                                else self._u_prev.copy())
         force = -x @ self.G[0]
+        self._x_filter, self._v_hat, self._c_before = x_filter, v_hat, self._c_pre
         if self.spec.action_mode == "damping":
             # Eq (31) here, on the estimated stroke rate: the coefficient is then known exactly.
             c, _, _ = semi_active_coefficient(force, v_hat, self._c_pre, self.damper)
@@ -480,7 +481,30 @@ class TractorLQG(Controller):
                 u = f_des
         self._u_prev = u
         self._x_prior = x_filter @ obs.Ad.T + u[:, None] * obs.Bd[:, 0]
+        self._action = action
         return action[:, None]
+
+    def commanded(self, action: Array) -> None:
+        """Re-predict the rows whose sent action differs from this controller's own (an
+        end-stop guard overrode them) with the force that action implies: its coefficient
+        (damping mode) or eq (31) on its force (force mode) at the estimated stroke rate."""
+        sent = np.clip(np.asarray(action, dtype=float)[:, 0], -1.0, 1.0)
+        rows = sent != self._action
+        if not rows.any():
+            return
+        v_hat = self._v_hat[rows]
+        if self.spec.action_mode == "damping":
+            c = self.spec.action_map.setting_for_action(sent[rows])
+            u = -c * v_hat
+        else:
+            f_des = sent[rows] * self.force_scale_n
+            c, _, _ = semi_active_coefficient(f_des, v_hat, self._c_before[rows], self.damper)
+            u = -c * v_hat if self.observer_input == "implied" else f_des
+        self._c_pre = self._c_pre.copy()
+        self._c_pre[rows] = c
+        self._u_prev[rows] = u
+        self._x_prior[rows] = (self._x_filter[rows] @ self.observer.Ad.T
+                               + u[:, None] * self.observer.Bd[:, 0])
 
 
 # ----------------------------------------------------------------------------- reproduction aids

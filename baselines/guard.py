@@ -1,0 +1,297 @@
+"""End-stop guard: any classical controller, held off the end-stops the way production
+semi-active systems are.
+
+Per actuator and control step the guard predicts the stroke one horizon ahead from what the
+controller itself observes, ``ŝ = s + ṡ τ``, and while ``|ŝ| > margin × travel_limit_m`` with
+the stroke moving outward (``ṡ ŝ > 0``) it replaces the controller's command with the
+strongest force the device can give against that motion; elsewhere the controller's action
+passes unchanged.
+
+Strongest opposing force, per device (inverted through the env's action map,
+:mod:`suspension_env.action_maps`):
+
+* semi-active damper or CVD, ``action_mode="damping"``: the hardest setting, ``c_max`` or the
+  hard Table 3 curve (``h = 1``), :meth:`~suspension_env.action_maps.CoefficientMap.
+  two_state_action`;
+* the same in ``action_mode="force"``: the largest request the action range allows against
+  the motion, ``−sign(ṡ) × force_scale_n``, which the env realises at the true stroke rate as
+  the hardest force of its device up to that size (eq (31) of Ahn et al. 2023: the
+  coefficient ``min(force_scale_n / |ṡ|, c_max)``; eq (55) of Sohn et al. 2004: the hard
+  curve, which passes 3 kN only in rebound beyond about 1.2 m/s);
+* active actuator: the stiff spring-damper ``f = −(f_max / travel_limit_m) ŝ`` clipped to
+  ``±f_max`` (spring rate ``f_max / travel``, damping rate that times ``τ``), so the guard
+  asks for at least ``margin × f_max`` when it acts and the full force at the limit.
+
+Signals (only what the controller may observe):
+
+* ``observation="state"``: the stroke outputs of the env's linear model (the Macpherson
+  strut's nonlinear geometry, :func:`suspension_env.plants.macpherson.make_kinematics`) and
+  their rates (:func:`baselines.observers.velocity_rows`);
+* ``observation="sensors"`` with stroke sensors: the LVDT strokes and their low-pass rates
+  (tractor rear mount, every car corner);
+* otherwise the controller's own observer, ``stroke_estimate()`` (seed 001's adaptive LQG
+  on Macpherson-v0's one accelerometer), or, for a controller without one there, the same
+  Kalman filter frozen at its class-C design (:class:`~baselines.adaptive_lqg.AdaptiveLQG`
+  with ``adaptive=False``), fed with the forces actually sent.
+
+A controller whose observer predicts with its own command learns the action sent
+(:meth:`~baselines.base.Controller.commanded`).
+
+Registered variants (:data:`GUARDED`): ``<name>+guard`` for skyhook (every semi-active env),
+seed 000's LQG (Ahn et al. 2023), seed 001's adaptive LQG (Sohn et al. 2004) and the best LQ
+design of each active car (Jeong et al. 2022: LQSOFq2, LQRf3). Their horizon and margin
+(:data:`TUNED`) come from the validation suite only (:mod:`baselines.guard_tuning`).
+"""
+
+from __future__ import annotations
+
+import inspect
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import numpy as np
+
+from baselines.adaptive_lqg import AdaptiveLQG
+from baselines.base import Controller
+from baselines.classic import Skyhook
+from baselines.lq_controllers import LQRf3, LQSOFq2
+from baselines.lqg_tractor import TractorLQG
+from baselines.observers import velocity_rows
+from suspension_env.envs.spec import ControllerSpec
+from suspension_env.plants import full_car, macpherson
+
+Array = np.ndarray
+
+#: s, accepted horizon τ: (0, 0.2]. 0.2 s is a third of the slowest body period of the shipped
+#: plants (tractor cabin ~1.6 Hz); beyond it a linear extrapolation of the stroke says little.
+HORIZON_RANGE_S = (0.0, 0.2)
+#: Accepted margin (fraction of the travel): (0, 1].
+MARGIN_RANGE = (0.0, 1.0)
+
+
+@dataclass(frozen=True)
+class GuardSetting:
+    """A guard's horizon ``horizon_s`` (s) and ``margin`` (fraction of ``travel_limit_m``)."""
+
+    horizon_s: float
+    margin: float
+
+    def __post_init__(self) -> None:
+        check_guard_parameters(self.horizon_s, self.margin)
+
+
+def check_guard_parameters(horizon_s: Any, margin: Any) -> tuple[Array, Array]:
+    """``horizon_s`` and ``margin`` (numbers, or one per row of a batch) as float arrays;
+    ``ValueError`` naming the parameter and its range otherwise."""
+    out = []
+    for name, value, (low, high), unit in (("horizon_s", horizon_s, HORIZON_RANGE_S, " s"),
+                                           ("margin", margin, MARGIN_RANGE, "")):
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            arr = None
+        if (arr is None or isinstance(value, bool) or arr.ndim > 1 or arr.size == 0
+                or not np.all(np.isfinite(arr)) or np.any(arr <= low) or np.any(arr > high)):
+            raise ValueError(f"{name} must be a number (or one per row) in ({low}, {high}]"
+                             f"{unit}, got {value!r}")
+        out.append(arr)
+    return out[0], out[1]
+
+
+#: A light setting (τ = 20 ms, margin 0.9) for a variant on an env :data:`TUNED` has no entry
+#: for.
+DEFAULT_SETTING = GuardSetting(horizon_s=0.02, margin=0.9)
+
+#: (controller, env id) → the setting tuned on the validation suite, reproduced by
+#: ``python -m baselines.guard_tuning --tune ENV_ID`` (grid and rule: :mod:`baselines.
+#: guard_tuning`).
+TUNED: dict[tuple[str, str], GuardSetting] = {}
+
+
+# ================================================================================ signals
+_STROKE_OUTPUTS = {"tractor": ("defl_rear",), "quarter_car": ("stroke",),
+                   "full_car": tuple(f"stroke_{c}" for c in full_car.CORNERS)}
+
+
+class _StateStrokes:
+    """Strokes and rates from ``observation="state"``: linear-model rows (Macpherson: the
+    strut's nonlinear geometry, as the env's end-stop sees it)."""
+
+    def __init__(self, spec: ControllerSpec) -> None:
+        self.n = len(spec.state_names)
+        if spec.plant == "macpherson":
+            self._kinematics = macpherson.make_kinematics(spec.params)
+            return
+        self._kinematics = None
+        model = spec.linear_model
+        labels = list(model.output_labels)
+        idx = [labels.index(name) for name in _STROKE_OUTPUTS[spec.plant]]
+        if np.any(np.asarray(model.D)[idx]):
+            raise ValueError("the stroke outputs are not positions of the state")
+        self._stroke = np.asarray(model.C)[idx]
+        self._rate = velocity_rows(spec).rate
+
+    def __call__(self, obs: Array) -> tuple[Array, Array]:
+        x = obs[:, : self.n]
+        if self._kinematics is not None:
+            stroke, rate = self._kinematics(x)
+            return stroke[:, None], rate[:, None]
+        return x @ self._stroke.T, x @ self._rate.T
+
+
+class _MeasuredStrokes:
+    """Strokes and rates from the stroke sensors (LVDT deflection and its low-pass rate)."""
+
+    def __init__(self, columns: tuple[list[int], list[int]]) -> None:
+        self.strokes, self.rates = columns
+
+    def __call__(self, obs: Array) -> tuple[Array, Array]:
+        return obs[:, self.strokes], obs[:, self.rates]
+
+    @staticmethod
+    def columns(spec: ControllerSpec) -> tuple[list[int], list[int]] | None:
+        """Observation columns of the k strokes (m) and their rates (m/s), or ``None``."""
+        names = spec.observation_names
+        measured = [i for i, n in enumerate(names) if n.startswith(("stroke", "rear_deflection"))]
+        strokes = [i for i in measured if "rate" not in names[i]]
+        rates = [i for i in measured if "rate" in names[i]]
+        k = spec.n_actuators
+        return (strokes, rates) if len(strokes) == len(rates) == k else None
+
+
+def _signal_kind(spec: ControllerSpec, inner: type[Controller]) -> str | None:
+    """Where the guard reads strokes: ``"state"``, ``"sensors"``, ``"controller"`` (its
+    ``stroke_estimate``), ``"observer"`` (the frozen seed 001 filter) or ``None``."""
+    if spec.observation == "state":
+        return "state" if spec.plant in (*_STROKE_OUTPUTS, "macpherson") else None
+    if _MeasuredStrokes.columns(spec) is not None:
+        return "sensors"
+    if hasattr(inner, "stroke_estimate"):
+        return "controller"
+    if AdaptiveLQG.applies_to(spec.env_id, spec.observation, spec.action_mode):
+        return "observer"
+    return None
+
+
+# ================================================================================ the guard
+class GuardedController(Controller):
+    """A controller run with the end-stop guard of this module (module docstring).
+
+    Subclasses (one per guarded law, :func:`guarded`) set :attr:`inner_type`; the env must
+    suit both the law and the guard's signals.
+
+    Keyword arguments: ``horizon_s`` (s, in (0, 0.2]) and ``margin`` (in (0, 1]), each a number
+    or one per row of the batch (a grid in one vector env); default: the tuned setting of
+    :data:`TUNED` for this env, else :data:`DEFAULT_SETTING`. Every other keyword goes to the
+    wrapped controller.
+
+    Attributes: ``inner`` (the wrapped controller), ``setting`` (the :class:`GuardSetting`
+    when scalar), ``guard_steps`` (N, k) actuator-steps the guard has commanded per row since
+    the batch was allocated.
+    """
+
+    inner_type: ClassVar[type[Controller]]
+
+    @classmethod
+    def _supports(cls, spec: ControllerSpec) -> bool:
+        return cls.inner_type._supports(spec) and _signal_kind(spec, cls.inner_type) is not None
+
+    @classmethod
+    def tuned_kwargs(cls, env_id: str) -> dict[str, Any]:
+        return cls.inner_type.tuned_kwargs(env_id)
+
+    def __init__(self, env: Any, *, horizon_s: Any = None, margin: Any = None,
+                 **kwargs: Any) -> None:
+        super().__init__(env)
+        tuned = TUNED.get((self.inner_type.name, self.env_id), DEFAULT_SETTING)
+        self.horizon_s, self.margin = check_guard_parameters(
+            tuned.horizon_s if horizon_s is None else horizon_s,
+            tuned.margin if margin is None else margin)
+        self.setting = (GuardSetting(float(self.horizon_s), float(self.margin))
+                        if self.horizon_s.ndim == self.margin.ndim == 0 else None)
+        self.inner = self.inner_type(self.env, **kwargs)
+        kind = _signal_kind(self.spec, self.inner_type)
+        self._observer: Controller | None = None
+        if kind == "state":
+            self._strokes = _StateStrokes(self.spec)
+        elif kind == "sensors":
+            self._strokes = _MeasuredStrokes(_MeasuredStrokes.columns(self.spec))
+        elif kind == "controller":
+            self._strokes = lambda obs: self.inner.stroke_estimate()
+        else:
+            self._observer = AdaptiveLQG(self.env, adaptive=False)
+            self._strokes = lambda obs: self._observer.stroke_estimate()
+        self.travel_m = float(self.spec.travel_limit_m)
+
+    def _allocate(self, n: int) -> None:
+        for ctrl in (self.inner, self._observer):
+            if ctrl is not None:
+                ctrl._batch = n
+                ctrl._allocate(n)
+        for name, arr in (("horizon_s", self.horizon_s), ("margin", self.margin)):
+            if arr.ndim == 1 and arr.size != n:
+                raise ValueError(f"{name} has {arr.size} values, one per row, for a batch of "
+                                 f"{n} rows")
+        self.guard_steps = np.zeros((n, self.n_actuators), dtype=int)
+
+    def _reset_rows(self, rows: Array) -> None:
+        for ctrl in (self.inner, self._observer):
+            if ctrl is not None:
+                ctrl._reset_rows(rows)
+
+    def act(self, observation: Array) -> Array:
+        action = np.clip(self.inner.act(observation), -1.0, 1.0)
+        if self._observer is not None:
+            self._observer.act(observation)
+        stroke, rate = self._strokes(observation)
+        tau = self.horizon_s.reshape(-1, 1)
+        predicted = stroke + rate * tau
+        guard = (np.abs(predicted) > self.margin.reshape(-1, 1) * self.travel_m) & (
+            rate * predicted > 0)
+        if guard.any():
+            action = np.where(guard, self.strongest(predicted, rate), action)
+            self.guard_steps += guard
+        self.inner.commanded(action)
+        if self._observer is not None:
+            self._observer.commanded(action)
+        return action
+
+    def strongest(self, predicted: Array, rate: Array) -> Array:
+        """The action (N, k) of the device's strongest force against the stroke's motion
+        (module docstring), for the predicted strokes and rates (m, m/s)."""
+        m = self.spec.action_map
+        if self.spec.device == "active":
+            f_max = m.force_scale_n
+            return m.force_action(np.clip(-f_max / self.travel_m * predicted, -f_max, f_max))
+        if m.mode == "damping":
+            return m.two_state_action(np.ones_like(rate, dtype=bool), rate)
+        return m.force_action(-np.sign(rate) * m.force_scale_n)
+
+
+def guarded(inner: type[Controller]) -> type[GuardedController]:
+    """The registry class ``<inner.name>+guard``: ``inner`` with the guard, wherever both
+    apply; ``make`` accepts ``inner``'s keyword arguments besides ``horizon_s`` and ``margin``."""
+
+    def init(self: GuardedController, env: Any, **kwargs: Any) -> None:
+        GuardedController.__init__(self, env, **kwargs)
+
+    own = [p for p in inspect.signature(GuardedController.__init__).parameters.values()
+           if p.kind is inspect.Parameter.KEYWORD_ONLY]
+    theirs = [p for p in inspect.signature(inner.__init__).parameters.values()
+              if p.kind is inspect.Parameter.KEYWORD_ONLY]
+    positional = list(inspect.signature(GuardedController.__init__).parameters.values())[:2]
+    init.__signature__ = inspect.Signature([*positional, *theirs, *own])  # type: ignore
+    return type(f"Guarded{inner.__name__}", (GuardedController,), {
+        "__init__": init, "__doc__": f"``{inner.name}`` with the end-stop guard "
+        f"(:class:`GuardedController`).", "__module__": __name__,
+        "name": f"{inner.name}+guard", "inner_type": inner, "env_ids": inner.env_ids,
+        "needs_state": inner.needs_state, "action_modes": inner.action_modes})
+
+
+#: The guarded variants, by registry name.
+GUARDED: dict[str, type[GuardedController]] = {
+    cls.name: cls for cls in map(guarded, (Skyhook, TractorLQG, AdaptiveLQG, LQSOFq2, LQRf3))}
+
+
+__all__ = ["DEFAULT_SETTING", "GUARDED", "HORIZON_RANGE_S", "MARGIN_RANGE", "TUNED",
+           "GuardSetting", "GuardedController", "check_guard_parameters", "guarded"]

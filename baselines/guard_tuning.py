@@ -1,0 +1,207 @@
+"""Tuning the end-stop guard's horizon and margin on the validation suite (never on test).
+
+``python -m baselines.guard_tuning --tune ENV_ID [--variant NAME ...] [--out FILE]`` runs, per
+guarded variant of ``ENV_ID`` (:data:`VARIANTS`), the controller without the guard and every
+point of the grid :data:`HORIZON_GRID_S` × :data:`MARGIN_GRID` on the validation suite, in the
+leaderboard's configuration of that controller, and prints and writes (atomically, JSON) the
+mean a_w, the end-stop contacts summed over the suite and the share of actuator-steps the guard
+commanded. All grid points run as the rows of one vector env per scenario duration (the guard
+takes one horizon and margin per row), each row with its scenario's seed, road and speed, as
+:func:`suspension_env.evaluation.evaluate` runs them — the same figures.
+
+The rule (:func:`choose`): the setting with the lowest mean a_w among those with no more
+contacts than the end-stop reference on the same scenarios (:func:`endstop_reference_contacts`),
+ties to the larger margin and the shorter horizon (the lighter guard); if no setting meets it,
+the fewest contacts, then the lowest a_w. The chosen values go into
+:data:`baselines.guard.TUNED`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from baselines.base import Controller, spec_of
+from baselines.env_ids import (
+    FULL_CAR,
+    FULL_CAR_SEMI_ACTIVE,
+    MACPHERSON,
+    QUARTER_CAR,
+    QUARTER_CAR_SEMI_ACTIVE,
+    TRACTOR,
+)
+from baselines.guard import GUARDED, GuardSetting
+from suspension_env.evaluation import get_suite, reference_metrics
+from suspension_env.results_io import write_text_atomic
+from suspension_env.rollout import ConstantPolicy, make_env, rollout
+
+Array = np.ndarray
+
+#: The grid: horizons τ (s) and margins (fractions of the travel).
+HORIZON_GRID_S = (0.01, 0.02, 0.03, 0.05)
+MARGIN_GRID = (0.6, 0.7, 0.8, 0.9)
+
+#: The guarded variants tuned on each env (registry names).
+VARIANTS: dict[str, tuple[str, ...]] = {
+    TRACTOR: ("skyhook+guard", "lqg+guard"),
+    MACPHERSON: ("skyhook+guard", "adaptive_lqg+guard"),
+    QUARTER_CAR_SEMI_ACTIVE: ("skyhook+guard",),
+    FULL_CAR_SEMI_ACTIVE: ("skyhook+guard",),
+    QUARTER_CAR: ("LQSOFq2+guard",),
+    FULL_CAR: ("LQRf3+guard",),
+}
+
+
+@dataclass(frozen=True)
+class TuningRow:
+    """One grid point (``horizon_s`` = ``margin`` = ``None``: the controller unguarded):
+    mean a_w (m/s²) and summed end-stop contacts over the suite, the share of actuator-steps
+    the guard commanded, and whether the contacts are within the end-stop reference's."""
+
+    variant: str
+    horizon_s: float | None
+    margin: float | None
+    mean_a_w: float
+    endstop_contacts: int
+    guard_share: float
+    admissible: bool
+
+
+def configuration(env_id: str, cls: type[Controller]) -> dict[str, str]:
+    """The leaderboard's configuration of ``cls`` on ``env_id`` (as :func:`agents.leaderboard.
+    baseline_entries`): the sensors if it can run on them, else the state; its first mode."""
+    for observation in ("sensors", "state"):
+        modes = [m for m in cls.action_modes if cls.applies_to(env_id, observation, m)]
+        if modes:
+            return {"observation": observation, "action_mode": modes[0]}
+    raise ValueError(f"{cls.name} does not apply to {env_id}")
+
+
+def suite_rollout(env_id: str, suite: str, env_kwargs: dict[str, Any], copies: int,
+                  make_policy: Callable[[Any, int], Any]) -> dict[str, Array]:
+    """``copies`` blocks of the suite's scenarios (block-major rows) in one vector env per
+    duration, the policy built by ``make_policy(env, rows)``: per block the mean a_w (m/s²), the
+    summed contacts and the guard's mean share of actuator-steps (0 for an unguarded policy)."""
+    scenarios = get_suite(env_id, suite).scenarios
+    groups: dict[float, list[int]] = {}
+    for i, s in enumerate(scenarios):
+        groups.setdefault(s.duration_s, []).append(i)
+    a_w = np.zeros((copies, len(scenarios)))
+    contacts = np.zeros((copies, len(scenarios)), dtype=int)
+    share = np.zeros((copies, len(scenarios)))
+    for index in groups.values():
+        rows = [scenarios[i] for i in index] * copies
+        speeds = [s.speed_kmh for s in rows]
+        env = make_env(env_id, len(rows), road="random", speed_kmh=(min(speeds), max(speeds)),
+                       duration_s=rows[0].duration_s, **env_kwargs)
+        try:
+            policy = make_policy(env, len(rows))
+            run = rollout(env, policy, seed=[s.seed for s in rows],
+                          options={"road": [s.road for s in rows], "speed_kmh": speeds})
+        finally:
+            env.close()
+        m = run.info["metrics"]
+        a_w[:, index] = np.asarray(m["a_w"], dtype=float).reshape(copies, -1)
+        contacts[:, index] = np.asarray(m["endstop_contacts"]).reshape(copies, -1)
+        steps = getattr(policy, "guard_steps", None)
+        if steps is not None:
+            share[:, index] = (steps.sum(axis=1) / (run.steps * steps.shape[1])).reshape(
+                copies, -1)
+    return {"a_w": a_w.mean(axis=1), "contacts": contacts.sum(axis=1),
+            "guard_share": share.mean(axis=1)}
+
+
+def endstop_reference_contacts(env_id: str, suite: str = "validation") -> int:
+    """End-stop contacts of the end-stop reference summed over ``suite``: the reference
+    hardware's (``reference_endstop_contacts``), except on Macpherson-v0, whose CVD cannot give
+    the passive damper's force (386–600 N at −1 m/s against 2000 N): there the CVD held at its
+    hardest setting, ``h = 1``."""
+    if env_id != MACPHERSON:
+        return int(sum(m["endstop_contacts"] for m in reference_metrics(env_id, suite)))
+
+    def hardest(env: Any, n: int) -> ConstantPolicy:
+        action = spec_of(env).action_map.action_for_setting(1.0)
+        return ConstantPolicy(np.full((n, 1), action))
+
+    return int(suite_rollout(env_id, suite, {"action_mode": "damping"}, 1, hardest)
+               ["contacts"][0])
+
+
+def choose(rows: Sequence[TuningRow]) -> GuardSetting:
+    """The rule of the module docstring over the guarded ``rows``."""
+    best = min((r for r in rows if r.horizon_s is not None), key=lambda r: (
+        not r.admissible, 0 if r.admissible else r.endstop_contacts, r.mean_a_w, -r.margin,
+        r.horizon_s))
+    return GuardSetting(best.horizon_s, best.margin)
+
+
+def tune(env_id: str, variant: str, *, suite: str = "validation",
+         reference_contacts: int | None = None) -> tuple[list[TuningRow], GuardSetting]:
+    """Every grid point of ``variant`` on ``env_id`` and the controller unguarded (first row),
+    and the chosen setting."""
+    if suite == "test":
+        raise ValueError("suite must not be 'test': the guard is tuned on validation")
+    if variant not in VARIANTS.get(env_id, ()):
+        raise ValueError(f"variant must be one of {list(VARIANTS.get(env_id, ()))} on "
+                         f"{env_id}, got {variant!r}")
+    cls = GUARDED[variant]
+    kwargs, tuned = configuration(env_id, cls), cls.tuned_kwargs(env_id)
+    if reference_contacts is None:
+        reference_contacts = endstop_reference_contacts(env_id, suite)
+    grid = [(h, m) for h in HORIZON_GRID_S for m in MARGIN_GRID]
+
+    def grid_policy(env: Any, n: int) -> Controller:
+        per = n // len(grid)
+        return cls(env, horizon_s=np.repeat([h for h, _ in grid], per),
+                   margin=np.repeat([m for _, m in grid], per), **tuned)
+
+    plain = suite_rollout(env_id, suite, kwargs, 1,
+                          lambda env, n: cls.inner_type(env, **tuned))
+    res = suite_rollout(env_id, suite, kwargs, len(grid), grid_policy)
+    points = [(None, None, plain, 0), *((h, m, res, i) for i, (h, m) in enumerate(grid))]
+    rows = [TuningRow(variant, h, m, float(r["a_w"][i]), int(r["contacts"][i]),
+                      float(r["guard_share"][i]), bool(r["contacts"][i] <= reference_contacts))
+            for h, m, r, i in points]
+    return rows, choose(rows)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m baselines.guard_tuning", description=(
+        "Tune the end-stop guard of each guarded variant on an env's validation suite."))
+    parser.add_argument("--tune", metavar="ENV_ID", required=True, choices=sorted(VARIANTS))
+    parser.add_argument("--variant", action="append", help="only this variant (repeatable)")
+    parser.add_argument("--out", type=Path, help="JSON file of every grid point (atomic)")
+    args = parser.parse_args(argv)
+    env_id = args.tune
+    reference = endstop_reference_contacts(env_id)
+    print(f"{env_id}: end-stop reference {reference} contacts on the validation suite",
+          flush=True)
+    record: dict[str, Any] = {"env_id": env_id, "suite": "validation",
+                              "reference_contacts": reference, "variants": {}}
+    for variant in args.variant or VARIANTS[env_id]:
+        rows, best = tune(env_id, variant, reference_contacts=reference)
+        for r in rows:
+            setting = ("unguarded" if r.horizon_s is None
+                       else f"tau {r.horizon_s * 1e3:.0f} ms, margin {r.margin:.1f}")
+            print(f"  {variant:20s} {setting:26s} a_w {r.mean_a_w:.4f}  contacts "
+                  f"{r.endstop_contacts:3d}  guard {100 * r.guard_share:5.2f} % of steps"
+                  f"{'  admissible' if r.admissible else ''}", flush=True)
+        print(f"  -> ({variant.removesuffix('+guard')!r}, {env_id!r}): {best}", flush=True)
+        record["variants"][variant] = {"rows": [asdict(r) for r in rows], "best": asdict(best)}
+        if args.out is not None:
+            write_text_atomic(args.out, json.dumps(record, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
+__all__ = ["HORIZON_GRID_S", "MARGIN_GRID", "VARIANTS", "TuningRow", "choose", "configuration",
+           "endstop_reference_contacts", "main", "suite_rollout", "tune"]
