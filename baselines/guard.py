@@ -103,9 +103,27 @@ def check_guard_parameters(horizon_s: Any, margin: Any) -> tuple[Array, Array]:
 DEFAULT_SETTING = GuardSetting(horizon_s=0.02, margin=0.9)
 
 #: (controller, env id) → the setting tuned on the validation suite, reproduced by
-#: ``python -m baselines.guard_tuning --tune ENV_ID`` (grid and rule: :mod:`baselines.
-#: guard_tuning`).
-TUNED: dict[tuple[str, str], GuardSetting] = {}
+#: ``python -m baselines.guard_tuning --tune ENV_ID`` (default grid τ ∈ {10, 20, 30, 50} ms ×
+#: margin ∈ {0.6, 0.7, 0.8, 0.9}; rule: :mod:`baselines.guard_tuning`). Validation a_w (m/s²)
+#: and contacts unguarded → guarded; end-stop reference's contacts in brackets:
+TUNED: dict[tuple[str, str], GuardSetting] = {
+    # 0.694, 11 → 0.705, 0 [0]
+    ("skyhook", "suspension/TractorCabin-v0"): GuardSetting(horizon_s=0.02, margin=0.9),
+    # 0.6045, 0 → 0.6054, 0 [0]
+    ("lqg", "suspension/TractorCabin-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.621, 98 → 0.625, 95 [110, the CVD at h = 1]
+    ("skyhook", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.625, 123 → 0.626, 118 [110]: no setting of the grid meets the reference
+    ("adaptive_lqg", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.924, 0 → 0.924, 0 [0]
+    ("skyhook", "suspension/QuarterCarSemiActive-v0"): GuardSetting(horizon_s=0.02, margin=0.9),
+    # 0.454, 0 → 0.454, 0 [0]
+    ("skyhook", "suspension/FullCarSemiActive-v0"): GuardSetting(horizon_s=0.01, margin=0.8),
+    # 0.898, 2 → 0.905, 0 [0]
+    ("LQSOFq2", "suspension/QuarterCar-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.427, 0 → 0.427, 0 [0]
+    ("LQRf3", "suspension/FullCar-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+}
 
 
 # ================================================================================ signals

@@ -9,11 +9,11 @@ commanded. All grid points run as the rows of one vector env per scenario durati
 takes one horizon and margin per row), each row with its scenario's seed, road and speed, as
 :func:`suspension_env.evaluation.evaluate` runs them — the same figures.
 
-The rule (:func:`choose`): the setting with the lowest mean a_w among those with no more
-contacts than the end-stop reference on the same scenarios (:func:`endstop_reference_contacts`),
-ties to the larger margin and the shorter horizon (the lighter guard); if no setting meets it,
-the fewest contacts, then the lowest a_w. The chosen values go into
-:data:`baselines.guard.TUNED`.
+The rule (:func:`choose`): among the settings with no more contacts than the end-stop
+reference on the same scenarios (:func:`endstop_reference_contacts`), the lowest mean a_w at
+the leaderboard's precision (:data:`A_W_RESOLUTION_M_S2`), ties to the lighter guard (the
+larger margin, then the shorter horizon); if no setting meets it, the fewest contacts, then the
+same order. The chosen values go into :data:`baselines.guard.TUNED`.
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ from baselines.env_ids import (
     QUARTER_CAR_SEMI_ACTIVE,
     TRACTOR,
 )
-from baselines.guard import GUARDED, GuardSetting
+from baselines.guard import GUARDED, GuardSetting, check_guard_parameters
 from suspension_env.evaluation import get_suite, reference_metrics
 from suspension_env.results_io import write_text_atomic
 from suspension_env.rollout import ConstantPolicy, make_env, rollout
@@ -47,6 +47,9 @@ Array = np.ndarray
 #: The grid: horizons τ (s) and margins (fractions of the travel).
 HORIZON_GRID_S = (0.01, 0.02, 0.03, 0.05)
 MARGIN_GRID = (0.6, 0.7, 0.8, 0.9)
+
+#: m/s², a_w differences below this (the leaderboard's 3 decimals) do not decide the setting.
+A_W_RESOLUTION_M_S2 = 1e-3
 
 #: The guarded variants tuned on each env (registry names).
 VARIANTS: dict[str, tuple[str, ...]] = {
@@ -137,15 +140,16 @@ def endstop_reference_contacts(env_id: str, suite: str = "validation") -> int:
 def choose(rows: Sequence[TuningRow]) -> GuardSetting:
     """The rule of the module docstring over the guarded ``rows``."""
     best = min((r for r in rows if r.horizon_s is not None), key=lambda r: (
-        not r.admissible, 0 if r.admissible else r.endstop_contacts, r.mean_a_w, -r.margin,
-        r.horizon_s))
+        not r.admissible, 0 if r.admissible else r.endstop_contacts,
+        round(r.mean_a_w / A_W_RESOLUTION_M_S2), -r.margin, r.horizon_s))
     return GuardSetting(best.horizon_s, best.margin)
 
 
 def tune(env_id: str, variant: str, *, suite: str = "validation",
-         reference_contacts: int | None = None) -> tuple[list[TuningRow], GuardSetting]:
-    """Every grid point of ``variant`` on ``env_id`` and the controller unguarded (first row),
-    and the chosen setting."""
+         reference_contacts: int | None = None, horizons_s: Sequence[float] = HORIZON_GRID_S,
+         margins: Sequence[float] = MARGIN_GRID) -> tuple[list[TuningRow], GuardSetting]:
+    """Every grid point (``horizons_s`` × ``margins``) of ``variant`` on ``env_id`` and the
+    controller unguarded (first row), and the chosen setting."""
     if suite == "test":
         raise ValueError("suite must not be 'test': the guard is tuned on validation")
     if variant not in VARIANTS.get(env_id, ()):
@@ -155,7 +159,8 @@ def tune(env_id: str, variant: str, *, suite: str = "validation",
     kwargs, tuned = configuration(env_id, cls), cls.tuned_kwargs(env_id)
     if reference_contacts is None:
         reference_contacts = endstop_reference_contacts(env_id, suite)
-    grid = [(h, m) for h in HORIZON_GRID_S for m in MARGIN_GRID]
+    check_guard_parameters(list(horizons_s), list(margins))
+    grid = [(float(h), float(m)) for h in horizons_s for m in margins]
 
     def grid_policy(env: Any, n: int) -> Controller:
         per = n // len(grid)
@@ -178,6 +183,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--tune", metavar="ENV_ID", required=True, choices=sorted(VARIANTS))
     parser.add_argument("--variant", action="append", help="only this variant (repeatable)")
     parser.add_argument("--out", type=Path, help="JSON file of every grid point (atomic)")
+    parser.add_argument("--horizons", type=float, nargs="+", default=HORIZON_GRID_S,
+                        metavar="S", help=f"horizons τ, s (default {HORIZON_GRID_S})")
+    parser.add_argument("--margins", type=float, nargs="+", default=MARGIN_GRID,
+                        help=f"margins, fractions of the travel (default {MARGIN_GRID})")
     args = parser.parse_args(argv)
     env_id = args.tune
     reference = endstop_reference_contacts(env_id)
@@ -186,7 +195,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     record: dict[str, Any] = {"env_id": env_id, "suite": "validation",
                               "reference_contacts": reference, "variants": {}}
     for variant in args.variant or VARIANTS[env_id]:
-        rows, best = tune(env_id, variant, reference_contacts=reference)
+        rows, best = tune(env_id, variant, reference_contacts=reference,
+                          horizons_s=args.horizons, margins=args.margins)
         for r in rows:
             setting = ("unguarded" if r.horizon_s is None
                        else f"tau {r.horizon_s * 1e3:.0f} ms, margin {r.margin:.1f}")
@@ -203,5 +213,6 @@ def main(argv: Sequence[str] | None = None) -> int:
 if __name__ == "__main__":
     sys.exit(main())
 
-__all__ = ["HORIZON_GRID_S", "MARGIN_GRID", "VARIANTS", "TuningRow", "choose", "configuration",
-           "endstop_reference_contacts", "main", "suite_rollout", "tune"]
+__all__ = ["A_W_RESOLUTION_M_S2", "HORIZON_GRID_S", "MARGIN_GRID", "VARIANTS", "TuningRow",
+           "choose", "configuration", "endstop_reference_contacts", "main", "suite_rollout",
+           "tune"]

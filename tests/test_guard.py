@@ -16,7 +16,7 @@ import baselines
 import suspension_env  # noqa: F401 - registers the environments
 from baselines import guard_tuning
 from baselines.classic import Skyhook
-from baselines.guard import GUARDED, GuardSetting
+from baselines.guard import GUARDED, TUNED, GuardSetting
 from baselines.lq_controllers import LQSOFq2
 from baselines.lqg_tractor import TractorLQG
 from suspension_env.evaluation import evaluate
@@ -48,7 +48,8 @@ def test_leaderboard_offers_the_guarded_variants():
 
 
 @pytest.mark.parametrize(("env_id", "name", "kwargs"), [
-    (QCSA, "skyhook", {}), (TRACTOR, "lqg", {}), (MACPHERSON, "adaptive_lqg", {"action_mode": "force"}),
+    (QCSA, "skyhook", {}), (TRACTOR, "lqg", {}),
+    (MACPHERSON, "adaptive_lqg", {"action_mode": "force"}),
     (MACPHERSON, "skyhook", {"action_mode": "force"})])
 def test_inactive_inside_the_margin_gives_the_controllers_actions(env_id, name, kwargs):
     """On a class A road the predicted stroke stays far inside the travel: every action is the
@@ -131,7 +132,22 @@ def test_tractor_lqg_guard_reads_the_lvdt_and_commands_c_max():
     obs = _observation(spec, rear_deflection_m=-0.046, rear_deflection_rate_m_s=-0.1)
     action, _ = g.predict(obs, episode_start=True)
     assert action[0] == pytest.approx(float(spec.action_map.action_for_setting(spec.damper.c_max)))
+    # the LQG's observer predicts with the force of the action sent, c_max at its rate estimate
+    lqg = g.inner
+    np.testing.assert_allclose(lqg._u_prev, -spec.damper.c_max * lqg._v_hat, rtol=1e-12)
+    np.testing.assert_allclose(lqg._c_pre, spec.damper.c_max, rtol=1e-12)
     env.close()
+
+
+def test_defaults_are_the_tuned_settings_of_every_variant():
+    for env_id, variants in guard_tuning.VARIANTS.items():
+        for variant in variants:
+            cls = GUARDED[variant]
+            assert cls.applies_to(env_id) or cls.applies_to(env_id, "state")
+            setting = TUNED[(cls.inner_type.name, env_id)]
+            env = _env(env_id, **guard_tuning.configuration(env_id, cls), duration_s=0.05)
+            assert baselines.make(variant, env).setting == setting
+            env.close()
 
 
 def test_macpherson_state_guard_uses_the_strut_geometry_and_the_hard_curve():
@@ -229,6 +245,9 @@ def test_tuning_rule_prefers_admissible_then_comfort_then_the_lighter_guard():
             row(0.05, 0.6, 0.70, 0, True), row(0.03, 0.7, 0.62, 1, True),
             row(0.02, 0.8, 0.62, 1, True)]
     assert guard_tuning.choose(rows) == GuardSetting(0.02, 0.8)
+    # a_w closer than the leaderboard's precision: the lighter guard (larger margin)
+    rows = [row(0.01, 0.7, 0.6201, 0, True), row(0.01, 0.9, 0.6204, 0, True)]
+    assert guard_tuning.choose(rows) == GuardSetting(0.01, 0.9)
     rows = [row(0.01, 0.9, 0.55, 3, False), row(0.05, 0.6, 0.70, 2, False)]
     assert guard_tuning.choose(rows) == GuardSetting(0.05, 0.6)
     with pytest.raises(ValueError, match="test"):
