@@ -113,7 +113,9 @@ TUNED: dict[tuple[str, str], GuardSetting] = {
     ("lqg", "suspension/TractorCabin-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
     # 0.621, 98 → 0.625, 95 [110, the CVD at h = 1]
     ("skyhook", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
-    # 0.625, 123 → 0.626, 118 [110]: no setting of the grid meets the reference
+    # 0.625, 123 → 0.626, 118 [110]: no setting meets the reference (the CVD gives at most
+    # 764 N in compression, Table 3); nor does a longer look-ahead (--horizons 0.08 0.12 0.2
+    # --margins 0.3 0.5 0.7: at best 111 contacts, at a_w 0.690)
     ("adaptive_lqg", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
     # 0.924, 0 → 0.924, 0 [0]
     ("skyhook", "suspension/QuarterCarSemiActive-v0"): GuardSetting(horizon_s=0.02, margin=0.9),

@@ -481,7 +481,7 @@ class TractorLQG(Controller):
                 u = f_des
         self._u_prev = u
         self._x_prior = x_filter @ obs.Ad.T + u[:, None] * obs.Bd[:, 0]
-        self._action = action
+        self._action = np.clip(action, -1.0, 1.0)  # as sent (predict clips)
         return action[:, None]
 
     def commanded(self, action: Array) -> None:
