@@ -37,10 +37,12 @@ Signals (only what the controller may observe):
 A controller whose observer predicts with its own command learns the action sent
 (:meth:`~baselines.base.Controller.commanded`).
 
-Registered variants (:data:`GUARDED`): ``<name>+guard`` for skyhook (every semi-active env),
-seed 000's LQG (Ahn et al. 2023), seed 001's adaptive LQG (Sohn et al. 2004) and the best LQ
-design of each active car (Jeong et al. 2022: LQSOFq2, LQRf3). Their horizon and margin
-(:data:`TUNED`) come from the validation suite only (:mod:`baselines.guard_tuning`).
+:class:`EndStopGuard` is the guard itself; :class:`GuardedPolicy` runs any policy with SB3's
+``predict`` (a trained agent) with it. Registered variants (:data:`GUARDED`): ``<name>+guard``
+for skyhook (every semi-active env), seed 000's LQG (Ahn et al. 2023), seed 001's adaptive LQG
+(Sohn et al. 2004) and the best LQ design of each active car (Jeong et al. 2022: LQSOFq2,
+LQRf3). Their horizon and margin (:data:`TUNED`) come from the validation suite only
+(:mod:`baselines.guard_tuning`).
 """
 
 from __future__ import annotations
@@ -52,7 +54,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from baselines.adaptive_lqg import AdaptiveLQG
-from baselines.base import Controller
+from baselines.base import Controller, spec_of
 from baselines.classic import Skyhook
 from baselines.lq_controllers import LQRf3, LQSOFq2
 from baselines.lqg_tractor import TractorLQG
@@ -62,8 +64,9 @@ from suspension_env.plants import full_car, macpherson
 
 Array = np.ndarray
 
-#: s, accepted horizon τ: (0, 0.2]. 0.2 s is a third of the slowest body period of the shipped
-#: plants (tractor cabin ~1.6 Hz); beyond it a linear extrapolation of the stroke says little.
+#: s, accepted horizon τ: (0, 0.2]. 0.2 s is a quarter period of the car body modes (1.2–1.4
+#: Hz, Table 1 of Jeong et al. 2022 and Sohn et al. 2004): over longer, a stroke's linear
+#: extrapolation passes the turn of the motion it predicts.
 HORIZON_RANGE_S = (0.0, 0.2)
 #: Accepted margin (fraction of the travel): (0, 1].
 MARGIN_RANGE = (0.0, 1.0)
@@ -179,14 +182,15 @@ class _MeasuredStrokes:
         return (strokes, rates) if len(strokes) == len(rates) == k else None
 
 
-def _signal_kind(spec: ControllerSpec, inner: type[Controller]) -> str | None:
-    """Where the guard reads strokes: ``"state"``, ``"sensors"``, ``"controller"`` (its
-    ``stroke_estimate``), ``"observer"`` (the frozen seed 001 filter) or ``None``."""
+def _signal_kind(spec: ControllerSpec, inner: type[Controller] | None) -> str | None:
+    """Where the guard reads strokes: ``"state"``, ``"sensors"``, ``"controller"`` (the
+    ``stroke_estimate`` of ``inner``'s observer), ``"observer"`` (the frozen seed 001 filter)
+    or ``None``."""
     if spec.observation == "state":
         return "state" if spec.plant in (*_STROKE_OUTPUTS, "macpherson") else None
     if _MeasuredStrokes.columns(spec) is not None:
         return "sensors"
-    if hasattr(inner, "stroke_estimate"):
+    if inner is not None and hasattr(inner, "stroke_estimate"):
         return "controller"
     if AdaptiveLQG.applies_to(spec.env_id, spec.observation, spec.action_mode):
         return "observer"
@@ -194,20 +198,132 @@ def _signal_kind(spec: ControllerSpec, inner: type[Controller]) -> str | None:
 
 
 # ================================================================================ the guard
+class EndStopGuard:
+    """The guard alone: per row and actuator, the controller's action or the device's
+    strongest opposing force (module docstring), for a batch of observations.
+
+    Parameters
+    ----------
+    env : the suspension-env environment the policy drives (single or vector).
+    horizon_s, margin : τ (s, in (0, 0.2]) and the margin (in (0, 1]), each a number or one
+        per row of the batch (a grid in one vector env).
+    estimate : a callable returning ``(stroke, rate)`` (N, k) of the policy's own observer
+        after each step, or ``None``: then the guard reads them from the observation (state or
+        stroke sensors) or runs its own filter (Macpherson-v0's accelerometer).
+
+    Attributes: ``guard_steps`` (N, k) actuator-steps commanded by the guard since the batch
+    was allocated; ``observer``, the filter it runs (or ``None``).
+    """
+
+    def __init__(self, env: Any, *, horizon_s: Any, margin: Any,
+                 estimate: Any = None) -> None:
+        self.spec = spec_of(env)
+        self.horizon_s, self.margin = check_guard_parameters(horizon_s, margin)
+        self.travel_m = float(self.spec.travel_limit_m)
+        kind = "controller" if estimate is not None else _signal_kind(self.spec, None)
+        self.observer: Controller | None = None
+        if kind == "state":
+            self._strokes = _StateStrokes(self.spec)
+        elif kind == "sensors":
+            self._strokes = _MeasuredStrokes(_MeasuredStrokes.columns(self.spec))
+        elif kind == "controller":
+            self._strokes = lambda obs: estimate()
+        elif kind == "observer":
+            self.observer = AdaptiveLQG(env, adaptive=False)
+            self._strokes = lambda obs: self.observer.stroke_estimate()
+        else:
+            raise ValueError(f"the guard has no stroke signal on {self.spec.env_id} with "
+                             f"observation={self.spec.observation!r}, action_mode="
+                             f"{self.spec.action_mode!r}")
+        self.allocate(1 if self.horizon_s.ndim == self.margin.ndim == 0 else
+                      max(self.horizon_s.size, self.margin.size))
+
+    def allocate(self, n: int) -> None:
+        """Per-row state for a batch of ``n`` rows."""
+        for name, arr in (("horizon_s", self.horizon_s), ("margin", self.margin)):
+            if arr.ndim == 1 and arr.size != n:
+                raise ValueError(f"{name} has {arr.size} values, one per row, for a batch of "
+                                 f"{n} rows")
+        if self.observer is not None:
+            self.observer._batch = n
+            self.observer._allocate(n)
+        self.guard_steps = np.zeros((n, self.spec.n_actuators), dtype=int)
+
+    def reset_rows(self, rows: Array) -> None:
+        """A new episode on ``rows`` (bool mask)."""
+        if self.observer is not None:
+            self.observer._reset_rows(rows)
+
+    def __call__(self, observation: Array, action: Array) -> Array:
+        """The actions (N, k) sent for the policy's ``action`` (N, k) on ``observation``."""
+        action = np.clip(action, -1.0, 1.0)
+        if self.observer is not None:
+            self.observer.act(observation)
+        stroke, rate = self._strokes(observation)
+        predicted = stroke + rate * self.horizon_s.reshape(-1, 1)
+        guard = (np.abs(predicted) > self.margin.reshape(-1, 1) * self.travel_m) & (
+            rate * predicted > 0)
+        if guard.any():
+            action = np.where(guard, self.strongest(predicted, rate), action)
+            self.guard_steps += guard
+        if self.observer is not None:
+            self.observer.commanded(action)
+        return action
+
+    def strongest(self, predicted: Array, rate: Array) -> Array:
+        """The action (N, k) of the device's strongest force against the stroke's motion
+        (module docstring), for the predicted strokes and rates (m, m/s)."""
+        m = self.spec.action_map
+        if self.spec.device == "active":
+            f_max = m.force_scale_n
+            return m.force_action(np.clip(-f_max / self.travel_m * predicted, -f_max, f_max))
+        if m.mode == "damping":
+            return m.two_state_action(np.ones_like(rate, dtype=bool), rate)
+        return m.force_action(-np.sign(rate) * m.force_scale_n)
+
+
+class GuardedPolicy:
+    """Any policy with stable-baselines3's ``predict`` (a trained agent, a user's controller)
+    run with an :class:`EndStopGuard` on ``env``; ``predict`` has the same signature and
+    returns the guarded action. ``horizon_s`` and ``margin`` as :class:`EndStopGuard`
+    (default :data:`DEFAULT_SETTING`)."""
+
+    def __init__(self, policy: Any, env: Any, *, horizon_s: Any = DEFAULT_SETTING.horizon_s,
+                 margin: Any = DEFAULT_SETTING.margin) -> None:
+        if not callable(getattr(policy, "predict", None)):
+            raise TypeError(f"policy must have SB3's predict(), got {type(policy).__name__}")
+        self.policy = policy
+        self.guard = EndStopGuard(env, horizon_s=horizon_s, margin=margin)
+        self._batch: int | None = None
+
+    def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[Array, Any]:
+        action, state = self.policy.predict(observation, state, episode_start, deterministic)
+        obs = np.asarray(observation, dtype=float)
+        single = obs.ndim == 1
+        batch, act = (obs[None], np.asarray(action)[None]) if single else (obs, action)
+        if self._batch != batch.shape[0]:
+            self._batch = batch.shape[0]
+            self.guard.allocate(self._batch)
+        if episode_start is not None:
+            starts = np.asarray(episode_start, dtype=bool).reshape(-1)
+            if starts.any():
+                self.guard.reset_rows(np.broadcast_to(starts, (self._batch,)))
+        out = self.guard(batch, np.asarray(act, dtype=float).reshape(batch.shape[0], -1))
+        out = out.astype(np.float32).reshape(np.shape(act))
+        return (out[0] if single else out), state
+
+
 class GuardedController(Controller):
-    """A controller run with the end-stop guard of this module (module docstring).
+    """A registered controller run with the end-stop guard (module docstring).
 
     Subclasses (one per guarded law, :func:`guarded`) set :attr:`inner_type`; the env must
-    suit both the law and the guard's signals.
+    suit both the law and the guard's signals. Keyword arguments: ``horizon_s`` and ``margin``
+    (:class:`EndStopGuard`; default: the tuned setting of :data:`TUNED` for this env, else
+    :data:`DEFAULT_SETTING`); every other keyword goes to the wrapped controller.
 
-    Keyword arguments: ``horizon_s`` (s, in (0, 0.2]) and ``margin`` (in (0, 1]), each a number
-    or one per row of the batch (a grid in one vector env); default: the tuned setting of
-    :data:`TUNED` for this env, else :data:`DEFAULT_SETTING`. Every other keyword goes to the
-    wrapped controller.
-
-    Attributes: ``inner`` (the wrapped controller), ``setting`` (the :class:`GuardSetting`
-    when scalar), ``guard_steps`` (N, k) actuator-steps the guard has commanded per row since
-    the batch was allocated.
+    Attributes: ``inner`` (the wrapped controller), ``guard`` (its :class:`EndStopGuard`),
+    ``setting`` (the :class:`GuardSetting`, when scalar), ``guard_steps`` (the guard's).
     """
 
     inner_type: ClassVar[type[Controller]]
@@ -224,68 +340,35 @@ class GuardedController(Controller):
                  **kwargs: Any) -> None:
         super().__init__(env)
         tuned = TUNED.get((self.inner_type.name, self.env_id), DEFAULT_SETTING)
-        self.horizon_s, self.margin = check_guard_parameters(
-            tuned.horizon_s if horizon_s is None else horizon_s,
-            tuned.margin if margin is None else margin)
-        self.setting = (GuardSetting(float(self.horizon_s), float(self.margin))
-                        if self.horizon_s.ndim == self.margin.ndim == 0 else None)
+        horizon_s = tuned.horizon_s if horizon_s is None else horizon_s
+        margin = tuned.margin if margin is None else margin
+        check_guard_parameters(horizon_s, margin)  # before the (costly) inner design
         self.inner = self.inner_type(self.env, **kwargs)
-        kind = _signal_kind(self.spec, self.inner_type)
-        self._observer: Controller | None = None
-        if kind == "state":
-            self._strokes = _StateStrokes(self.spec)
-        elif kind == "sensors":
-            self._strokes = _MeasuredStrokes(_MeasuredStrokes.columns(self.spec))
-        elif kind == "controller":
-            self._strokes = lambda obs: self.inner.stroke_estimate()
-        else:
-            self._observer = AdaptiveLQG(self.env, adaptive=False)
-            self._strokes = lambda obs: self._observer.stroke_estimate()
-        self.travel_m = float(self.spec.travel_limit_m)
+        own = _signal_kind(self.spec, self.inner_type) == "controller"  # else measured
+        estimate = self.inner.stroke_estimate if own else None  # type: ignore[attr-defined]
+        self.guard = EndStopGuard(self.env, horizon_s=horizon_s, margin=margin,
+                                  estimate=estimate)
+        g = self.guard
+        self.setting = (GuardSetting(float(g.horizon_s), float(g.margin))
+                        if g.horizon_s.ndim == g.margin.ndim == 0 else None)
+
+    @property
+    def guard_steps(self) -> Array:
+        return self.guard.guard_steps
 
     def _allocate(self, n: int) -> None:
-        for ctrl in (self.inner, self._observer):
-            if ctrl is not None:
-                ctrl._batch = n
-                ctrl._allocate(n)
-        for name, arr in (("horizon_s", self.horizon_s), ("margin", self.margin)):
-            if arr.ndim == 1 and arr.size != n:
-                raise ValueError(f"{name} has {arr.size} values, one per row, for a batch of "
-                                 f"{n} rows")
-        self.guard_steps = np.zeros((n, self.n_actuators), dtype=int)
+        self.inner._batch = n
+        self.inner._allocate(n)
+        self.guard.allocate(n)
 
     def _reset_rows(self, rows: Array) -> None:
-        for ctrl in (self.inner, self._observer):
-            if ctrl is not None:
-                ctrl._reset_rows(rows)
+        self.inner._reset_rows(rows)
+        self.guard.reset_rows(rows)
 
     def act(self, observation: Array) -> Array:
-        action = np.clip(self.inner.act(observation), -1.0, 1.0)
-        if self._observer is not None:
-            self._observer.act(observation)
-        stroke, rate = self._strokes(observation)
-        tau = self.horizon_s.reshape(-1, 1)
-        predicted = stroke + rate * tau
-        guard = (np.abs(predicted) > self.margin.reshape(-1, 1) * self.travel_m) & (
-            rate * predicted > 0)
-        if guard.any():
-            action = np.where(guard, self.strongest(predicted, rate), action)
-            self.guard_steps += guard
+        action = self.guard(observation, self.inner.act(observation))
         self.inner.commanded(action)
-        if self._observer is not None:
-            self._observer.commanded(action)
         return action
-
-    def strongest(self, predicted: Array, rate: Array) -> Array:
-        """The action (N, k) of the device's strongest force against the stroke's motion
-        (module docstring), for the predicted strokes and rates (m, m/s)."""
-        m = self.spec.action_map
-        if self.spec.device == "active":
-            f_max = m.force_scale_n
-            return m.force_action(np.clip(-f_max / self.travel_m * predicted, -f_max, f_max))
-        if m.mode == "damping":
-            return m.two_state_action(np.ones_like(rate, dtype=bool), rate)
-        return m.force_action(-np.sign(rate) * m.force_scale_n)
 
 
 def guarded(inner: type[Controller]) -> type[GuardedController]:
@@ -314,4 +397,5 @@ GUARDED: dict[str, type[GuardedController]] = {
 
 
 __all__ = ["DEFAULT_SETTING", "GUARDED", "HORIZON_RANGE_S", "MARGIN_RANGE", "TUNED",
-           "GuardSetting", "GuardedController", "check_guard_parameters", "guarded"]
+           "EndStopGuard", "GuardSetting", "GuardedController", "GuardedPolicy",
+           "check_guard_parameters", "guarded"]

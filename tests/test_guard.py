@@ -16,7 +16,7 @@ import baselines
 import suspension_env  # noqa: F401 - registers the environments
 from baselines import guard_tuning
 from baselines.classic import Skyhook
-from baselines.guard import GUARDED, TUNED, GuardSetting
+from baselines.guard import GUARDED, TUNED, GuardedPolicy, GuardSetting
 from baselines.lq_controllers import LQSOFq2
 from baselines.lqg_tractor import TractorLQG
 from suspension_env.evaluation import evaluate
@@ -252,3 +252,18 @@ def test_tuning_rule_prefers_admissible_then_comfort_then_the_lighter_guard():
     assert guard_tuning.choose(rows) == GuardSetting(0.05, 0.6)
     with pytest.raises(ValueError, match="test"):
         guard_tuning.tune(QCSA, "skyhook+guard", suite="test")
+
+
+def test_any_predict_policy_runs_with_the_guard_as_the_registered_variant_does():
+    """GuardedPolicy around a plain skyhook (any object with SB3's predict) sends what the
+    registered skyhook+guard sends, step for step, on a road where the guard acts."""
+    kwargs = {"road": "E", "speed_kmh": 10.0, "duration_s": 3.0, "observation": "state"}
+    runs = []
+    for build in (lambda env: GuardedPolicy(Skyhook(env), env, **LIGHT),
+                  lambda env: baselines.make("skyhook+guard", env, **LIGHT)):
+        runs.append(rollout(TRACTOR, make_policy=build, num_envs=2, env_kwargs=kwargs,
+                            seed=[0, 1], record=("observation",)))
+    np.testing.assert_array_equal(runs[0].records["observation"], runs[1].records["observation"])
+    assert runs[0].info["metrics"]["endstop_contacts"].sum() == 0
+    with pytest.raises(TypeError, match="predict"):
+        GuardedPolicy(object(), _env(QCSA))
