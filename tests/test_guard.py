@@ -101,7 +101,7 @@ def test_outward_beyond_the_margin_commands_the_hardest_damper(mode):
     obs = _observation(spec, stroke_m=-0.0935, stroke_rate_m_s=-0.1)
     action, _ = g.predict(obs, episode_start=True)
     assert action[0] == 1.0
-    # beyond the margin but moving inward: the controller's own action
+    # moving inward beyond the margin, or outward inside it: the controller's own action
     plain = Skyhook(env)
     for stroke, rate in ((0.099, -0.01), (0.5 * 0.9 * travel, 0.1)):
         obs = _observation(spec, stroke_m=stroke, stroke_rate_m_s=rate)
