@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from baselines.base import Controller, spec_of
+from baselines.base import Controller
 from baselines.env_ids import (
     FULL_CAR,
     FULL_CAR_SEMI_ACTIVE,
@@ -40,7 +40,7 @@ from baselines.env_ids import (
 from baselines.guard import GUARDED, GuardSetting, check_guard_parameters
 from suspension_env.evaluation import get_suite, reference_metrics
 from suspension_env.results_io import write_text_atomic
-from suspension_env.rollout import ConstantPolicy, make_env, rollout
+from suspension_env.rollout import make_env, rollout
 
 Array = np.ndarray
 
@@ -122,19 +122,10 @@ def suite_rollout(env_id: str, suite: str, env_kwargs: dict[str, Any], copies: i
 
 
 def endstop_reference_contacts(env_id: str, suite: str = "validation") -> int:
-    """End-stop contacts of the end-stop reference summed over ``suite``: the reference
-    hardware's (``reference_endstop_contacts``), except on Macpherson-v0, whose CVD cannot give
-    the passive damper's force (386–600 N at −1 m/s against 2000 N): there the CVD held at its
-    hardest setting, ``h = 1``."""
-    if env_id != MACPHERSON:
-        return int(sum(m["endstop_contacts"] for m in reference_metrics(env_id, suite)))
-
-    def hardest(env: Any, n: int) -> ConstantPolicy:
-        action = spec_of(env).action_map.action_for_setting(1.0)
-        return ConstantPolicy(np.full((n, 1), action))
-
-    return int(suite_rollout(env_id, suite, {"action_mode": "damping"}, 1, hardest)
-               ["contacts"][0])
+    """End-stop contacts of the end-stop reference summed over ``suite``
+    (:func:`suspension_env.evaluation.reference_metrics`' ``endstop_reference_contacts``: the
+    reference hardware's, except on Macpherson-v0, where it is the CVD held at h = 1)."""
+    return int(sum(m["endstop_reference_contacts"] for m in reference_metrics(env_id, suite)))
 
 
 def choose(rows: Sequence[TuningRow]) -> GuardSetting:
