@@ -8,7 +8,13 @@ needs no torch.
 from __future__ import annotations
 
 import argparse
+import signal
+import sys
+import threading
 from pathlib import Path
+from types import FrameType
+
+from suspension_env.results_io import OutputError, check_writable
 
 
 def _reproduce(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
@@ -18,6 +24,12 @@ def _reproduce(args: argparse.Namespace, parser: argparse.ArgumentParser) -> Non
     if unknown:
         parser.error(f"--sections: unknown {unknown}; valid values: "
                      f"{', '.join(reproduce.SECTIONS)}")
+    try:
+        check_writable(args.out, "--out", folder=True)
+        if args.json is not None:
+            check_writable(args.json, "--json", folder=False)
+    except OutputError as error:
+        parser.error(str(error))
     budget = reproduce.QUICK if args.quick else reproduce.FULL
     rows = reproduce.reproduce(args.sections, budget, progress=True)
     written = reproduce.write_report(rows, args.out, args.json)
@@ -33,20 +45,22 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
                           args.force)
     except (ValueError, FileExistsError) as error:
         parser.error(str(error))
-    run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps, seed=args.seed,
-                             n_envs=args.n_envs, out=args.out, progress_bar=not args.no_progress,
-                             evaluations=args.evaluations, suite=args.selection_suite,
-                             torch_threads=args.torch_threads, params=args.params or (),
-                             tensorboard_log=args.tensorboard_log, verbose=args.verbose,
-                             force=args.force)
+    try:  # the run's name is claimed before training: another run of it is refused
+        run_dir = training.train(args.algo, args.env_id, timesteps=args.timesteps,
+                                 seed=args.seed, n_envs=args.n_envs, out=args.out,
+                                 progress_bar=not args.no_progress,
+                                 evaluations=args.evaluations, suite=args.selection_suite,
+                                 torch_threads=args.torch_threads, params=args.params or (),
+                                 tensorboard_log=args.tensorboard_log, verbose=args.verbose,
+                                 force=args.force)
+    except (OutputError, FileExistsError) as error:
+        parser.error(str(error))
     print(f"wrote {run_dir}")
 
 
 def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
-    """Usage errors, before any evaluation runs, for the env ids, baseline names, shifts and
-    output folder of ``leaderboard`` and ``generalisation``."""
-    import os
-
+    """Usage errors, before any evaluation runs, for the env ids, baseline names, shifts, own
+    controllers, run folders and output paths of ``leaderboard`` and ``generalisation``."""
     import baselines
     import suspension_env
     from agents.generalisation import SHIFTS
@@ -69,19 +83,30 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
             if env_id not in ranked:
                 parser.error(f"--run: {path} was trained on {env_id}, not among the envs "
                              f"ranked ({', '.join(ranked)})")
-    folder = args.out.resolve()
-    while not folder.exists():  # the nearest existing ancestor must be a writable folder
-        folder = folder.parent
-    if not folder.is_dir() or not os.access(folder, os.W_OK):
-        parser.error(f"--out: cannot create or write {args.out} ({folder} is not a writable "
-                     "folder)")
+    if getattr(args, "controller", None):
+        from agents.leaderboard import user_entry
+
+        for spec in args.controller:
+            try:
+                user_entry(spec)
+            except ValueError as error:
+                parser.error(str(error))
+    try:
+        check_writable(args.out, "--out", folder=True)
+        if getattr(args, "json", None) is not None:
+            check_writable(args.json, "--json", folder=False)
+    except OutputError as error:
+        parser.error(str(error))
 
 
-def _leaderboard(args: argparse.Namespace) -> None:
+def _leaderboard(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from agents import leaderboard
 
-    leaderboard.main(args.env, args.suite, args.controllers, args.controller or [], args.out,
-                     args.json, args.run or ())
+    try:  # OutputError comes from claiming --out, before any evaluation
+        leaderboard.main(args.env, args.suite, args.controllers, args.controller or [],
+                         args.out, args.json, args.run or (), force=args.force)
+    except OutputError as error:
+        parser.error(str(error))
 
 
 def _sweep(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
@@ -120,15 +145,24 @@ def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> No
     try:
         if zoo.read_run(args.run_dir).layout != "suspension-bench":
             parser.error(f"{args.run_dir} is already an rl-baselines3-zoo run")
-    except FileNotFoundError as error:
+        check_writable(args.out, "--out", folder=True)
+    except (FileNotFoundError, OutputError) as error:
         parser.error(str(error))
     print(f"wrote {zoo.export_run(args.run_dir, args.out)}")
 
 
-def _generalisation(args: argparse.Namespace) -> None:
+def _generalisation(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from agents import generalisation
 
-    generalisation.main(args.env, args.suite, args.shifts, args.controllers, args.out)
+    try:  # OutputError comes from claiming --out, before any evaluation
+        generalisation.main(args.env, args.suite, args.shifts, args.controllers, args.out,
+                            force=args.force)
+    except OutputError as error:
+        parser.error(str(error))
+
+
+_FORCE_OUT = ("write into --out even if it holds files the tools did not write (they are "
+              "kept; default: refuse)")
 
 
 def _add_run_arguments(parser: argparse.ArgumentParser, what: str) -> None:
@@ -198,6 +232,7 @@ def main(argv: list[str] | None = None) -> None:
                        "env; repeatable")
     board.add_argument("--out", type=Path, default=Path("leaderboard"))
     board.add_argument("--json", type=Path, help="also write the JSON rows here")
+    board.add_argument("--force", action="store_true", help=_FORCE_OUT)
     board.set_defaults(func=_leaderboard)
     gen = sub.add_parser("generalisation", help="the shipped agents and the baselines on "
                          "shifted suites (unseen speed, rougher road, double sensor noise, "
@@ -210,6 +245,7 @@ def main(argv: list[str] | None = None) -> None:
     gen.add_argument("--controllers", nargs="+", metavar="NAME",
                      help="only these registered baselines (default: all that apply)")
     gen.add_argument("--out", type=Path, default=Path("generalisation"))
+    gen.add_argument("--force", action="store_true", help=_FORCE_OUT)
     gen.set_defaults(func=_generalisation)
     sw = sub.add_parser("sweep", help="seeds × a hyperparameter grid of train on Ray Tune "
                         "(local Ray, or a cluster with --address); one results table")
@@ -237,10 +273,24 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if args.func in (_leaderboard, _generalisation):
         _check_ranking_args(sub.choices[args.command], args)
-    if args.func in (_train, _reproduce, _sweep, _export_zoo):
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _interrupt) if main_thread else None
+    try:
         args.func(args, sub.choices[args.command])
-        return
-    args.func(args)
+    except KeyboardInterrupt as interrupt:
+        code = 128 + (interrupt.args[0] if interrupt.args else signal.SIGINT)
+        print(f"{parser.prog}: interrupted by signal {code - 128}; its partial outputs are "
+              "removed", file=sys.stderr)
+        raise SystemExit(code) from None
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _interrupt(signum: int, frame: FrameType | None) -> None:
+    """SIGTERM (what ``timeout`` and job schedulers send) as SIGINT: ``KeyboardInterrupt``,
+    so every partial output is removed on the way out."""
+    raise KeyboardInterrupt(signum)
 
 
 if __name__ == "__main__":

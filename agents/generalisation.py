@@ -37,7 +37,7 @@ from agents import leaderboard
 from suspension_env import evaluation
 from suspension_env._validation import check_choice
 from suspension_env.envs.core import RANDOMIZE_PREFIXES, randomized_fields
-from suspension_env.results_io import write_folder_atomic, write_text_atomic
+from suspension_env.results_io import claim_folder, write_text_atomic
 from suspension_env.roads import ROAD_CLASSES
 
 SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
@@ -149,19 +149,21 @@ def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
 
 
 def main(env_ids: Sequence[str] | None, suite: str, shifts: Sequence[str] | None,
-         names: Sequence[str] | None, out_dir: Path) -> None:
+         names: Sequence[str] | None, out_dir: Path, force: bool = False) -> None:
     """The ``suspension-bench generalisation`` command: ``generalisation.md`` and ``.json``
-    in ``out_dir``, replaced as one set."""
+    in ``out_dir``, claimed before any work and written as one set (as
+    :func:`agents.leaderboard.main` writes its folder)."""
     ids = list(env_ids or suspension_env.ENV_IDS)
     for env_id in ids:
         check_choice("env", env_id, list(suspension_env.ENV_IDS))
-    rows = run(ids, suite, list(shifts or SHIFTS), names)
-    table = markdown(rows)
-    write_folder_atomic(out_dir, lambda folder: [
-        write_text_atomic(folder / "generalisation.json",
-                          json.dumps(rows, indent=1, allow_nan=False)),
-        write_text_atomic(folder / "generalisation.md",
-                          f"# Generalisation\n\nSuite `{suite}` and its shifts (see "
-                          "`agents/generalisation.py`).\n\n" + table)])
+    with claim_folder(out_dir, force=force) as out:
+        rows = run(ids, suite, list(shifts or SHIFTS), names)
+        table = markdown(rows)
+        out.write(lambda folder: [
+            write_text_atomic(folder / "generalisation.json",
+                              json.dumps(rows, indent=1, allow_nan=False)),
+            write_text_atomic(folder / "generalisation.md",
+                              f"# Generalisation\n\nSuite `{suite}` and its shifts (see "
+                              "`agents/generalisation.py`).\n\n" + table)])
     print(table)
     print(f"wrote {out_dir / 'generalisation.md'} and {out_dir / 'generalisation.json'}")

@@ -35,8 +35,9 @@ import baselines
 import suspension_env
 from suspension_env import evaluation
 from suspension_env.results_io import (
+    check_writable,
+    claim_folder,
     save_figure_atomic,
-    write_folder_atomic,
     write_text_atomic,
 )
 
@@ -125,13 +126,23 @@ def agent_entries(env_id: str) -> list[Entry]:
 def user_entry(spec: str) -> Entry:
     """``module:attribute`` — a policy object with SB3's ``predict``, or a callable building one
     from the env (``attribute(env) -> policy``); it runs on the env's default arguments. The
-    module is imported from the current folder too, as ``python -m`` would."""
+    module is imported from the current folder too, as ``python -m`` would; ``ValueError``
+    naming ``spec`` when it cannot be imported or lacks the attribute."""
     module_name, _, attribute = spec.partition(":")
     if not module_name or not attribute:
         raise ValueError(f"--controller must be module:attribute, got {spec!r}")
     if os.getcwd() not in sys.path:  # the user's own folder, as ``python -m`` would
         sys.path.insert(0, os.getcwd())
-    obj = getattr(importlib.import_module(module_name), attribute)
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as error:  # whatever the module raises while it is imported
+        raise ValueError(f"--controller {spec}: importing {module_name} failed: "
+                         f"{type(error).__name__}: {error}") from error
+    try:
+        obj = getattr(module, attribute)
+    except AttributeError:
+        raise ValueError(f"--controller {spec}: module {module_name} has no attribute "
+                         f"{attribute!r}") from None
     if hasattr(obj, "predict"):
         return Entry(spec, {}, lambda env: obj, "user")
     if callable(obj):
@@ -498,14 +509,19 @@ def trace_figures(rows: Sequence[dict[str, Any]], names: Sequence[str] | None,
 
 def main(env_ids: Sequence[str] | None, suite: str, names: Sequence[str] | None,
          user_specs: Sequence[str], out_dir: Path, json_path: Path | None,
-         run_dirs: Sequence[Path] = ()) -> None:
-    """The ``suspension-bench leaderboard`` command: ``out_dir`` is replaced as one set of
-    files (:func:`~suspension_env.results_io.write_folder_atomic`)."""
+         run_dirs: Sequence[Path] = (), force: bool = False) -> None:
+    """The ``suspension-bench leaderboard`` command. Before any evaluation ``out_dir`` is
+    claimed (:func:`~suspension_env.results_io.claim_folder`: ``OutputError`` when another
+    process writes it or it holds files the tools did not write, unless ``force``, which keeps
+    them) and ``json_path`` checked writable; ``out_dir`` is then written as one set."""
     ids = list(env_ids or suspension_env.ENV_IDS)
-    extra = [*(user_entry(s) for s in user_specs), *(run_entry(r) for r in run_dirs)]
-    rows = run(ids, suite, names, extra)
-    written = write_folder_atomic(out_dir, lambda folder: write(rows, folder) + trace_figures(
-        rows, names, extra, folder))
+    with claim_folder(out_dir, force=force) as out:
+        if json_path is not None:
+            check_writable(json_path, "--json", folder=False)
+        extra = [*(user_entry(s) for s in user_specs), *(run_entry(r) for r in run_dirs)]
+        rows = run(ids, suite, names, extra)
+        written = out.write(lambda folder: write(rows, folder) + trace_figures(
+            rows, names, extra, folder))
     if json_path is not None:
         written.append(write_text_atomic(json_path, json.dumps(rows, indent=1,
                                                                allow_nan=False)))

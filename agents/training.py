@@ -17,9 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import inspect
-import os
 import shlex
-import shutil
 import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -39,6 +37,7 @@ from agents.vec_env import make_sb3_vec_env
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
 from suspension_env.results_io import (
+    claim_folder,
     save_figure_atomic,
     write_file_atomic,
     write_text_atomic,
@@ -173,10 +172,13 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     lowest ISO 2631 a_w — as ``model.zip`` with its normalisation
     statistics, and the whole curve in ``evaluations.npz``.
 
-    The run is written into a hidden ``.<name>.partial-<pid>`` folder beside its final place
-    and renamed when it ends, so a folder named ``<run_name>`` always holds one finished run;
-    a finished run is replaced only with ``force`` (else ``FileExistsError`` before training),
-    and a failed or interrupted one leaves nothing behind.
+    The run folder's name is claimed for the whole run (an exclusive lock,
+    :func:`~suspension_env.results_io.claim_folder`): a second run of that name is refused at
+    once (``OutputError``), and what a killed run of that name left is removed. The run is
+    written into a hidden ``.<name>.partial-<pid>`` folder beside its final place and renamed
+    when it ends, so a folder named ``<run_name>`` always holds one finished run; a finished
+    run is replaced only with ``force`` (else ``FileExistsError`` before training), and a
+    failed or interrupted one leaves nothing behind.
 
     ``params`` overrides the YAML's hyperparameters (:func:`parse_overrides`; the run folder's
     name then carries their digest, :func:`run_name`). ``tensorboard_log`` is SB3's TensorBoard
@@ -194,31 +196,27 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
                   "torch_threads": torch_threads})
     check_choice("suite", suite, ("validation", "smoke"))
     check_choice("verbose", verbose, (0, 1, 2))
-    run_dir = final.with_name(f".{final.name}.partial-{os.getpid()}")
-    shutil.rmtree(run_dir, ignore_errors=True)
-    run_dir.mkdir(parents=True)
-    try:
-        best = _train_into(run_dir, algo, env_id, hp, timesteps, seed, n_envs, progress_bar,
-                           evaluations, suite, torch_threads, tensorboard_log, verbose,
-                           callbacks, report)
-        command = ["suspension-bench", "train", algo, env_id, f"--timesteps {timesteps}",
-                   f"--seed {seed}", f"--n-envs {n_envs}", f"--evaluations {evaluations}",
-                   f"--selection-suite {suite}", f"--torch-threads {torch_threads}"]
-        if params:
-            command.append("--params " + " ".join(shlex.quote(p) for p in params))
-        config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
-                  "n_envs": n_envs, "hyperparams": hp, "overrides": overrides,
-                  "selection_suite": suite, "selected_at_timestep": best,
-                  "package_version": suspension_env.__version__, "command": " ".join(command),
-                  "python": sys.version.split()[0]}
-        write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
-        _plot_evaluations(run_dir)
-        if final.exists():  # force: the finished run it replaces goes only now
-            shutil.rmtree(final)
-        run_dir.rename(final)
-    except BaseException:
-        shutil.rmtree(run_dir, ignore_errors=True)
-        raise
+    with claim_folder(final, force=force, exclusive=True) as claim:
+
+        def fill(run_dir: Path) -> list[Path]:
+            best = _train_into(run_dir, algo, env_id, hp, timesteps, seed, n_envs,
+                               progress_bar, evaluations, suite, torch_threads,
+                               tensorboard_log, verbose, callbacks, report)
+            command = ["suspension-bench", "train", algo, env_id, f"--timesteps {timesteps}",
+                       f"--seed {seed}", f"--n-envs {n_envs}", f"--evaluations {evaluations}",
+                       f"--selection-suite {suite}", f"--torch-threads {torch_threads}"]
+            if params:
+                command.append("--params " + " ".join(shlex.quote(p) for p in params))
+            config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
+                      "n_envs": n_envs, "hyperparams": hp, "overrides": overrides,
+                      "selection_suite": suite, "selected_at_timestep": best,
+                      "package_version": suspension_env.__version__,
+                      "command": " ".join(command), "python": sys.version.split()[0]}
+            write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
+            _plot_evaluations(run_dir)
+            return sorted(run_dir.iterdir())
+
+        claim.write(fill)
     return final
 
 

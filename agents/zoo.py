@@ -24,7 +24,12 @@ from typing import Any
 
 import yaml
 
-from suspension_env.results_io import write_folder_atomic, write_text_atomic
+from suspension_env.results_io import (
+    OutputError,
+    check_writable,
+    claim_folder,
+    write_text_atomic,
+)
 
 #: ``suspension-bench train``'s files in a run folder.
 CONFIG, MODEL, NORMALIZATION = "config.yml", "model.zip", "normalization.npz"
@@ -128,10 +133,7 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
     if run.layout != "suspension-bench":
         raise ValueError(f"{run.path} is already a zoo run")
     hp, name = run.config["hyperparams"], zoo_env_name(run.env_id)
-    algo_dir = Path(logs) / run.config["algo"]
-    taken = [int(p.name.rpartition("_")[2]) for p in algo_dir.glob(f"{name}_*")
-             if p.name.rpartition("_")[2].isdigit()]
-    final = algo_dir / f"{name}_{max(taken, default=0) + 1}"
+    algo_dir = check_writable(logs, "--out", folder=True) / run.config["algo"]
     args = {"algo": run.config["algo"], "env": run.env_id, "seed": run.config["seed"],
             "env_kwargs": run.env_kwargs or None, "gym_packages": ["suspension_env"]}
 
@@ -161,5 +163,17 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
             written.append(params / "vecnormalize.pkl")
         return written
 
-    write_folder_atomic(final, write)
-    return final
+    taken = [int(p.name.rpartition("_")[2]) for p in algo_dir.glob(f"{name}_*")
+             if p.name.rpartition("_")[2].isdigit()]
+    first = max(taken, default=0) + 1
+    for n in range(first, first + 100):  # the next free n: a concurrent export may take one
+        final = algo_dir / f"{name}_{n}"
+        try:
+            out = claim_folder(final, exclusive=True)
+        except OutputError as error:
+            refused = error
+            continue
+        with out:
+            out.write(write)
+        return final
+    raise refused

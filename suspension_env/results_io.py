@@ -1,13 +1,38 @@
-"""Results files written atomically: a reader never sees a half-written table or figure."""
+"""Results files written atomically, into output folders that hold only their own files.
+
+A reader never sees a half-written table or figure (:func:`write_file_atomic`), and an output
+folder is written as one set (:meth:`OutputFolder.write`): built in a hidden ``.<name>.partial-
+<pid>`` folder beside it, then renamed into place, with a manifest of what it holds
+(:data:`MANIFEST`). A folder is claimed before any work (:func:`claim_folder`): one writer at a
+time (an exclusive lock on ``.<name>.lock`` beside it, released by the kernel if the process
+dies), replaced only if it is absent, empty or holds nothing but the files of its manifest;
+files the tools did not write are never deleted. The claim also removes what a killed writer
+of that name left behind.
+"""
 
 from __future__ import annotations
 
+import errno
+import json
+import logging
 import os
 import shutil
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
+from types import TracebackType
 from typing import Any
+
+#: The manifest an output folder carries: the files the tools wrote there (relative paths).
+MANIFEST = ".suspension-bench-manifest.json"
+
+_log = logging.getLogger(__name__)
+
+
+class OutputError(ValueError):
+    """An output path the tools will not write as asked — files they did not write, another
+    process writing it, a path that cannot be written — found before any work; the command
+    line reports it as a usage error."""
 
 
 def write_file_atomic(path: Path, write: Callable[[str], None], suffix: str) -> Path:
@@ -53,24 +78,193 @@ def save_figure_atomic(fig: Any, path: Path, dpi: int = 120) -> Path:
         plt.close(fig)
 
 
-def write_folder_atomic(folder: Path, fill: Callable[[Path], list[Path]]) -> list[Path]:
-    """Replace ``folder`` as one set: ``fill(tmp)`` writes every file into a fresh hidden
-    folder beside it (and returns them), which then takes ``folder``'s place; files of an
-    earlier run that this one did not write are gone with the old folder. Returns the files
-    at their final paths. A failure leaves ``folder`` as it was."""
+def check_writable(path: Path | str, what: str, folder: bool) -> Path:
+    """``path`` resolved, or ``OutputError`` (naming it as ``what``, e.g. ``"--json"``) when it
+    cannot be written: a folder where a file is wanted (or the reverse), or a nearest existing
+    ancestor that is not a writable folder."""
+    path = Path(path).resolve()
+    if path.exists() and path.is_dir() != folder:
+        raise OutputError(f"{what}: {path} is a {'file' if folder else 'folder'}, not a "
+                          f"{'folder' if folder else 'file'}")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise OutputError(f"{what}: {path} is not writable")
+    ancestor = path.parent
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir() or not os.access(ancestor, os.W_OK | os.X_OK):
+        raise OutputError(f"{what}: cannot create or write {path} ({ancestor} is not a "
+                          "writable folder)")
+    return path
+
+
+def foreign_files(folder: Path) -> list[Path]:
+    """The files in ``folder`` (recursively) that its manifest does not list: all of them
+    without a manifest. Empty for an absent folder."""
     folder = Path(folder)
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    tmp = folder.with_name(f".{folder.name}.partial-{os.getpid()}")
-    old = folder.with_name(f".{folder.name}.old-{os.getpid()}")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
+    if not folder.is_dir():
+        return []
     try:
-        written = fill(tmp)
-        if folder.exists():
-            os.rename(folder, old)
-        os.rename(tmp, folder)
-    except BaseException:
+        own = set(json.loads((folder / MANIFEST).read_text(encoding="utf-8"))["files"])
+    except (OSError, ValueError, KeyError, TypeError):
+        own = set()
+    return sorted(p for p in folder.rglob("*") if not p.is_dir() and p.name != MANIFEST
+                  and p.relative_to(folder).as_posix() not in own)
+
+
+class _Lock:
+    """An exclusive, non-blocking ``flock`` on ``path`` (created if absent), released by the
+    kernel when the holder dies; the holder removes the file when it releases it."""
+
+    def __init__(self, path: Path) -> None:
+        import fcntl  # POSIX; imported here so that the rest of the module works anywhere
+
+        self.path = path
+        while True:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as error:
+                holder = os.pread(fd, 64, 0).decode(errors="replace").strip() or "unknown"
+                os.close(fd)
+                if error.errno in (errno.EAGAIN, errno.EACCES):
+                    raise BlockingIOError(holder) from None
+                raise
+            try:  # the file a releasing holder removed meanwhile is not the lock: try again
+                same = os.stat(path).st_ino == os.fstat(fd).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, str(os.getpid()).encode(), 0)
+        self._fd: int | None = fd
+
+    def release(self) -> None:
+        if self._fd is not None:
+            os.unlink(self.path)  # while still held: no one can take the removed file
+            os.close(self._fd)
+            self._fd = None
+
+
+class OutputFolder:
+    """An output folder claimed by this process (see :func:`claim_folder`); a context manager
+    that releases the claim on exit."""
+
+    def __init__(self, path: Path, force: bool, exclusive: bool, lock: _Lock) -> None:
+        self.path, self.force, self.exclusive, self._lock = path, force, exclusive, lock
+        self._partial = path.with_name(f".{path.name}.partial-{os.getpid()}")
+        self._old = path.with_name(f".{path.name}.old-{os.getpid()}")
+
+    def write(self, fill: Callable[[Path], list[Path]]) -> list[Path]:
+        """Write the folder as one set: ``fill(tmp)`` writes every file into a fresh hidden
+        folder beside it and returns them (the manifest lists every file there); then that
+        folder takes the place of the old one
+        (whose files were all the tools' own, or with ``exclusive`` and ``force``, a finished
+        run), or, where the old folder holds files the tools did not write (``force``), each
+        file moves in beside them and the files of the old manifest not written again are
+        removed. Returns the files at their final paths. A failure leaves the folder as it
+        was."""
+        tmp, folder = self._partial, self.path
         shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir(parents=True)
+        try:
+            written = fill(tmp)
+            names = sorted(p.relative_to(tmp).as_posix() for p in tmp.rglob("*")
+                           if not p.is_dir())  # everything there, listed or not
+            write_text_atomic(tmp / MANIFEST, json.dumps({"files": names}, indent=1) + "\n")
+            if folder.is_dir() and not self.exclusive and foreign_files(folder):
+                self._merge(names)
+            else:
+                if folder.exists():
+                    os.rename(folder, self._old)
+                os.rename(tmp, folder)
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        shutil.rmtree(self._old, ignore_errors=True)
+        return [folder / Path(p).relative_to(tmp) for p in written]
+
+    def _merge(self, names: list[str]) -> None:
+        """Move the new files of ``self._partial`` into the folder, beside files the tools did
+        not write; the old manifest's files not written again go, the manifest last."""
+        folder, tmp = self.path, self._partial
+        stale = {p.relative_to(folder).as_posix() for p in folder.rglob("*")
+                 if not p.is_dir()} - {f.relative_to(folder).as_posix()
+                                       for f in foreign_files(folder)} - set(names)
+        for name in names:
+            (folder / name).parent.mkdir(parents=True, exist_ok=True)
+            os.replace(tmp / name, folder / name)
+        for name in stale - {MANIFEST}:
+            (folder / name).unlink(missing_ok=True)
+        os.replace(tmp / MANIFEST, folder / MANIFEST)
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    def release(self) -> None:
+        self._lock.release()
+
+    def __enter__(self) -> OutputFolder:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, value: BaseException | None,
+                 traceback: TracebackType | None) -> None:
+        self.release()
+
+
+def claim_folder(folder: Path | str, *, force: bool = False, exclusive: bool = False,
+                 what: str = "--out") -> OutputFolder:
+    """Claim ``folder`` for writing before any work, or raise :class:`OutputError` (naming it
+    as ``what``).
+
+    Refused: a path that cannot be written (:func:`check_writable`); a folder another process
+    has claimed (one writer at a time); a folder holding files the tools did not write
+    (:func:`foreign_files`) unless ``force`` (they are then kept); with ``exclusive``, a
+    folder that exists and is not empty (a finished run) unless ``force`` (it is then replaced
+    whole). Leftovers of a killed writer of this name are removed (logged): hidden partial
+    folders, and an old set moved aside but not yet replaced, which is put back."""
+    path = check_writable(folder, what, folder=True)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        lock = _Lock(path.with_name(f".{path.name}.lock"))
+    except BlockingIOError as error:
+        raise OutputError(f"{what}: {path} is being written by another process (pid "
+                          f"{error}); wait for it to finish or choose another folder") from None
+    try:
+        _clear_leftovers(path)
+        if exclusive and path.is_dir() and any(path.iterdir()) and not force:
+            raise OutputError(f"{what}: {path} holds a finished run: pass --force "
+                              "(force=True) to replace it")
+        foreign = [] if exclusive else foreign_files(path)
+        if foreign and not force:
+            shown = ", ".join(str(p.relative_to(path)) for p in foreign[:5])
+            raise OutputError(f"{what}: {path} holds {len(foreign)} file(s) the tools did not "
+                              f"write ({shown}{', …' if len(foreign) > 5 else ''}); choose "
+                              "another folder, or pass --force (force=True) to write there "
+                              "anyway (those files are kept)")
+    except BaseException:
+        lock.release()
         raise
-    shutil.rmtree(old, ignore_errors=True)
-    return [folder / Path(p).relative_to(tmp) for p in written]
+    return OutputFolder(path, force, exclusive, lock)
+
+
+def _clear_leftovers(path: Path) -> None:
+    """Under the claim no live process writes ``path``: its hidden partial and old folders are
+    a killed writer's. An old set whose replacement never arrived goes back in place."""
+    for old in sorted(path.parent.glob(f".{path.name}.old-*")):
+        if not path.exists():
+            os.rename(old, path)
+            _log.warning("restored %s from %s, left by an interrupted writer", path, old)
+        else:
+            shutil.rmtree(old, ignore_errors=True)
+            _log.warning("removed %s, left by an interrupted writer", old)
+    for partial in sorted(path.parent.glob(f".{path.name}.partial-*")):
+        shutil.rmtree(partial, ignore_errors=True)
+        _log.warning("removed %s, left by an interrupted writer", partial)
+
+
+def write_folder_atomic(folder: Path, fill: Callable[[Path], list[Path]], *,
+                        force: bool = False, exclusive: bool = False) -> list[Path]:
+    """Claim ``folder`` (:func:`claim_folder`), write it as one set (:meth:`OutputFolder.write`)
+    and release it. Returns the files at their final paths."""
+    with claim_folder(folder, force=force, exclusive=exclusive) as out:
+        return out.write(fill)

@@ -10,6 +10,7 @@ import pytest
 
 import baselines
 from agents import cli, leaderboard
+from suspension_env.results_io import write_folder_atomic, write_text_atomic
 
 
 class HalfForce:
@@ -89,8 +90,8 @@ def test_unknown_shifts_are_a_usage_error(capsys):
 
 def test_the_output_folder_is_replaced_as_one_set(tmp_path):
     out = tmp_path / "board"
-    out.mkdir()
-    (out / "FullCar_v0_a_w.png").write_bytes(b"stale, from an earlier run")
+    write_folder_atomic(out, lambda folder: [  # an earlier run's set, with its manifest
+        write_text_atomic(folder / "FullCar_v0_a_w.png", "stale, from an earlier run")])
     cli.main(["leaderboard", "--env", "suspension/QuarterCar-v0", "--suite", "smoke",
               "--controllers", "passive", "--out", str(out), "--json",
               str(tmp_path / "rows.json")])

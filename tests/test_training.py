@@ -166,7 +166,8 @@ def test_a_run_is_written_aside_and_appears_whole_with_user_callbacks_and_tensor
                    n_envs=1, progress_bar=False, evaluations=1, suite="smoke", verbose=0,
                    callbacks=[Watch()], tensorboard_log=tmp_path / "tb")
     assert seen and not any(done for done, _ in seen)
-    assert all(names == [f".seed2.partial-{os.getpid()}"] for _, names in seen)
+    assert all(sorted(names) == [".seed2.lock", f".seed2.partial-{os.getpid()}"]
+               for _, names in seen)  # the claimed name, the run written aside
     assert (final / "config.yml").exists() and (final / "model.zip").exists()
     assert list((tmp_path / "tb").rglob("events.out.tfevents.*"))
 
