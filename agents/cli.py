@@ -72,13 +72,15 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
         if unknown:
             parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
     if getattr(args, "run", None):
-        from agents.zoo import read_run
+        from agents.zoo import check_run, read_run
 
         for path in args.run:
             try:
-                env_id = read_run(path).env_id
-            except (FileNotFoundError, KeyError) as error:
+                run = read_run(path)
+                check_run(run)
+            except (FileNotFoundError, ValueError) as error:
                 parser.error(f"--run: {error}")
+            env_id = run.env_id
             ranked = args.env or suspension_env.ENV_IDS
             if env_id not in ranked:
                 parser.error(f"--run: {path} was trained on {env_id}, not among the envs "
@@ -143,10 +145,12 @@ def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> No
     from agents import zoo
 
     try:
-        if zoo.read_run(args.run_dir).layout != "suspension-bench":
+        run = zoo.read_run(args.run_dir)
+        if run.layout != "suspension-bench":
             parser.error(f"{args.run_dir} is already an rl-baselines3-zoo run")
+        zoo.check_run(run)
         check_writable(args.out, "--out", folder=True)
-    except (FileNotFoundError, OutputError) as error:
+    except (FileNotFoundError, ValueError) as error:  # ValueError: RunFolderError, OutputError
         parser.error(str(error))
     print(f"wrote {zoo.export_run(args.run_dir, args.out)}")
 

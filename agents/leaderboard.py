@@ -155,9 +155,10 @@ def run_entry(path: Path | str) -> Entry:
     (:func:`agents.zoo.read_run`) — ranked on its own env with the env arguments it was
     trained with."""
     from agents.training import TrainedAgent
-    from agents.zoo import read_run
+    from agents.zoo import check_run, read_run
 
     run = read_run(path)
+    check_run(run)  # a damaged run is refused before any evaluation, naming its folder
     return Entry(f"{run.config['algo'].upper()} ({run.path})", run.env_kwargs,
                  lambda env: TrainedAgent.load(run.path), "user", env_id=run.env_id)
 

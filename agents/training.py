@@ -370,13 +370,19 @@ class TrainedAgent:
     @classmethod
     def load(cls, run_dir: Path | str) -> TrainedAgent:
         """The policy of a run folder: one written by :func:`train`, or an rl-baselines3-zoo
-        run (``<logs>/<algo>/<env name>_<n>/``, its final model; :func:`agents.zoo.read_run`).
+        run (``<logs>/<algo>/<env name>_<n>/``, its final model; :func:`agents.zoo.read_run`),
+        checked first (:func:`agents.zoo.check_run`: ``RunFolderError`` naming the folder).
         See the class's security note: a zoo run's ``vecnormalize.pkl`` is a pickle too."""
-        from agents.zoo import load_zoo_normalization, read_run
+        from agents.zoo import RunFolderError, check_run, load_zoo_normalization, read_run
 
         run = read_run(run_dir)
+        check_run(run)  # the files belong together, before the model is unpickled
         hp = run.config["hyperparams"]
-        model = _algorithm(run.config["algo"]).load(run.model, device="cpu")
+        try:
+            model = _algorithm(run.config["algo"]).load(run.model, device="cpu")
+        except Exception as error:  # whatever SB3's or torch's reader raises
+            raise RunFolderError(f"run folder {run.path}: {run.model.name} cannot be loaded "
+                                 f"({type(error).__name__}: {error})") from error
         normalization = None
         if run.normalization is not None:
             if run.layout == "suspension-bench":

@@ -16,12 +16,15 @@ run arbitrary code. Read only run folders you trust.
 
 from __future__ import annotations
 
+import json
 import pickle
 import shutil
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from suspension_env.results_io import (
@@ -77,18 +80,26 @@ class RunFolder:
         return dict(self.config["hyperparams"].get("env_kwargs") or {})
 
 
+class RunFolderError(ValueError):
+    """A run folder that cannot be loaded; the message names the folder and what is wrong."""
+
+
 def read_run(path: Path | str) -> RunFolder:
     """The run folder ``path``: ``suspension-bench train``'s (``config.yml``, ``model.zip``)
-    or rl-baselines3-zoo's (see the module doc); ``FileNotFoundError`` for anything else."""
+    or rl-baselines3-zoo's (see the module doc); ``FileNotFoundError`` for anything else,
+    :class:`RunFolderError` for a config that is not a mapping with the keys a run needs."""
     path = Path(path)
     if (path / CONFIG).is_file():
-        config = yaml.safe_load((path / CONFIG).read_text(encoding="utf-8"))
+        config = _read_mapping(path, path / CONFIG, yaml.SafeLoader,
+                               ("algo", "env_id", "seed", "hyperparams"))
+        if not isinstance(config["hyperparams"], dict):
+            raise RunFolderError(f"run folder {path}: {CONFIG}'s hyperparams must be a mapping")
         normalization = path / NORMALIZATION if config["hyperparams"].get("normalize") else None
         return _checked(RunFolder(path, "suspension-bench", config, path / MODEL, normalization))
     params = [p.parent for p in sorted(path.glob("*/args.yml")) if (p.parent / CONFIG).is_file()]
     if len(params) == 1:
-        args = _read_zoo_yaml(params[0] / "args.yml")
-        hp = _read_zoo_yaml(params[0] / CONFIG)
+        args = _read_mapping(path, params[0] / "args.yml", _ZooLoader, ("algo", "env", "seed"))
+        hp = _read_mapping(path, params[0] / CONFIG, _ZooLoader, ())
         hp["env_kwargs"] = args.get("env_kwargs") or hp.get("env_kwargs") or {}  # zoo's order
         config = {"algo": args["algo"], "env_id": args["env"], "seed": args["seed"],
                   "hyperparams": hp, "layout": "rl-zoo3"}
@@ -100,8 +111,21 @@ def read_run(path: Path | str) -> RunFolder:
                             "<env name>/config.yml, <env name>.zip)")
 
 
-def _read_zoo_yaml(path: Path) -> dict[str, Any]:
-    return yaml.load(path.read_text(encoding="utf-8"), Loader=_ZooLoader)  # a safe loader
+def _read_mapping(run: Path, path: Path, loader: type, keys: tuple[str, ...]) -> dict[str, Any]:
+    """The YAML mapping in ``path`` (a safe ``loader``) holding ``keys``, else
+    :class:`RunFolderError` naming the run folder ``run``."""
+    try:
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=loader)  # a safe loader
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        raise RunFolderError(f"run folder {run}: {path.name} is not valid YAML "
+                             f"({str(error).splitlines()[0]})") from None
+    if not isinstance(data, dict):
+        raise RunFolderError(f"run folder {run}: {path.name} must be a mapping, got "
+                             f"{type(data).__name__}")
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise RunFolderError(f"run folder {run}: {path.name} lacks {', '.join(missing)}")
+    return data
 
 
 def _checked(run: RunFolder) -> RunFolder:
@@ -109,6 +133,80 @@ def _checked(run: RunFolder) -> RunFolder:
     if missing:
         raise FileNotFoundError(f"run folder {run.path} lacks {', '.join(map(str, missing))}")
     return run
+
+
+def check_run(run: RunFolder) -> None:
+    """:class:`RunFolderError` naming the folder unless its files belong together: a readable
+    stable-baselines3 zip (every member passes its CRC check), an algorithm and a registered
+    env id whose observation (times the history) and action sizes are the model's, and
+    normalisation statistics of the model's observation size, finite. It unpickles nothing
+    but zoo's ``vecnormalize.pkl``, as loading the run would (see the module's security
+    note)."""
+    import gymnasium as gym
+
+    import suspension_env
+    from agents.training import ALGOS, history_length
+
+    def refuse(what: str) -> RunFolderError:
+        return RunFolderError(f"run folder {run.path}: {what}")
+
+    if run.config["algo"] not in ALGOS:
+        raise refuse(f"algo must be one of {ALGOS}, got {run.config['algo']!r}")
+    if run.env_id not in suspension_env.ENV_IDS:
+        raise refuse(f"env_id {run.env_id!r} is not a registered env (one of "
+                     f"{', '.join(suspension_env.ENV_IDS)})")
+    observed, acted = _model_spaces(run.model, refuse)
+    try:
+        n_frames = history_length(run.config["hyperparams"])
+        with gym.make(run.env_id, **run.env_kwargs) as env:
+            expected = (env.observation_space.shape[0] * n_frames,), env.action_space.shape
+    except (TypeError, ValueError) as error:
+        raise refuse(f"its env or env_kwargs are refused: {error}") from None
+    if (observed, acted) != expected:
+        raise refuse(f"the model observes {observed} and acts {acted}, but {run.env_id} with "
+                     f"the config's env_kwargs and a {n_frames}-frame history observes "
+                     f"{expected[0]} and acts {expected[1]}: the config and the model are "
+                     "not from one run")
+    if run.normalization is not None:
+        mean, var = _normalization_statistics(run, refuse)
+        if mean.shape != observed or var.shape != observed:
+            raise refuse(f"{run.normalization.name} holds statistics of shape {mean.shape}, "
+                         f"the model observes {observed}")
+        if not (np.all(np.isfinite(mean)) and np.all(np.isfinite(var)) and np.all(var >= 0)):
+            raise refuse(f"{run.normalization.name} holds non-finite or negative statistics")
+
+
+def _model_spaces(model: Path, refuse: Any) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """The observation and action shapes an SB3 zip records (its ``data`` JSON)."""
+    try:
+        with zipfile.ZipFile(model) as archive:
+            bad = archive.testzip()
+            data = None if bad else json.loads(archive.read("data"))
+    except (zipfile.BadZipFile, OSError, KeyError, ValueError, EOFError) as error:
+        raise refuse(f"{model.name} is not a readable stable-baselines3 model "
+                     f"({type(error).__name__}: {error})") from None
+    if bad:
+        raise refuse(f"{model.name} is corrupted: its member {bad!r} fails the CRC check")
+    try:
+        return (tuple(data["observation_space"]["_shape"]),
+                tuple(data["action_space"]["_shape"]))
+    except (KeyError, TypeError):
+        raise refuse(f"{model.name} records no observation or action space") from None
+
+
+def _normalization_statistics(run: RunFolder, refuse: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The observation mean and variance of the run's normalisation file."""
+    try:
+        if run.layout == "suspension-bench":
+            from agents.training import ObservationNormalization
+
+            stats = ObservationNormalization.load(run.normalization)
+            return np.asarray(stats.mean), np.asarray(stats.var)
+        norm = load_zoo_normalization(run.normalization)
+        return np.asarray(norm.obs_rms.mean), np.asarray(norm.obs_rms.var)
+    except Exception as error:  # a damaged file fails anywhere in numpy's or pickle's reader
+        raise refuse(f"{run.normalization.name} cannot be read ({type(error).__name__}: "
+                     f"{error})") from None
 
 
 def load_zoo_normalization(path: Path) -> Any:
@@ -123,7 +221,6 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
     ``logs``: ``<logs>/<algo>/<env name>_<n>/`` with the next free ``n``, which
     ``python -m rl_zoo3.enjoy --algo <algo> --env <env id> --gym-packages suspension_env -f
     <logs> --exp-id <n>`` runs. Returns that folder."""
-    import numpy as np
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from agents.training import ObservationNormalization, history_length

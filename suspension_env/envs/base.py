@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import functools
+import os
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
@@ -21,6 +22,34 @@ from suspension_env.envs.spec import ControllerSpec, build_spec
 from suspension_env.envs.stability import check_substep_stability
 
 Array = np.ndarray
+
+
+def available_memory_bytes() -> int:
+    """Memory this machine can still give a process (bytes): Linux's ``MemAvailable``, else
+    the physical memory."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def check_memory(core: SuspensionCore) -> None:
+    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road under each
+    wheel at every substep, the observation noise, …; their size is known when they are
+    allocated, before reset fills them) exceed :func:`available_memory_bytes`."""
+    need = sum(a.nbytes for a in vars(core.ep).values() if isinstance(a, np.ndarray))
+    available = available_memory_bytes()
+    if need > available:
+        per_env = need / core.num_envs
+        raise ValueError(
+            f"num_envs={core.num_envs} needs about {need / 1e9:.3g} GB of episode buffers "
+            f"({per_env / 1e6:.3g} MB per env for duration_s={core.config.duration_s:g} s at "
+            f"physics_dt={core.config.physics_dt:g} s), more than the {available / 1e9:.3g} GB "
+            f"available: at most {int(available // per_env)} envs fit (or shorten duration_s)")
 
 
 def _check_action(action: Any, shape: tuple[int, ...]) -> Array:
@@ -42,7 +71,12 @@ class _Common:
         config = make_config(self.definition_type, **kwargs)
         self.definition = self.definition_type(config)
         check_substep_stability(self.definition)
-        self.core = SuspensionCore(self.definition, num_envs)
+        try:  # the episode buffers are allocated untouched: reset would fill them
+            self.core = SuspensionCore(self.definition, num_envs)
+        except MemoryError:
+            raise ValueError(f"num_envs={num_envs}: the episode buffers of duration_s="
+                             f"{config.duration_s:g} s do not fit in memory") from None
+        check_memory(self.core)
         self.config = config
         k = self.core.n_actuators
         obs_dim = (len(self.core.plant.state_names) if config.observation == "state"

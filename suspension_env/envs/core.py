@@ -41,9 +41,11 @@ from suspension_env.devices import ActuatorOutput, Device
 from suspension_env.envs.batched_plant import BatchedPlant, LinearBatchedPlant
 from suspension_env.envs.composed_step import ComposedStep
 from suspension_env.roads import (
+    ISO8608_BAND_CPM,
     ROAD_CLASSES,
     RoadTimeSeries,
     kmh_to_mps,
+    max_speed_mps,
     one_minus_cos_bump,
     paved_unpaved_paved_profile,
     profile_time_series,
@@ -138,10 +140,11 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
                          f"control_dt={v['control_dt']!r}, physics_dt={v['physics_dt']!r}")
     if v["duration_s"] < v["control_dt"]:
         raise ValueError(f"duration_s must be >= control_dt, got {v['duration_s']!r}")
+    _check_speed("speed_kmh", high, v["physics_dt"], speed)
     check_choice("observation", v["observation"], OBSERVATION_MODES)
     check_nonnegative("sensor_noise", v["sensor_noise"])
     check_nonnegative("actuator_lag_s", v["actuator_lag_s"])
-    check_nonnegative("actuator_delay_s", v["actuator_delay_s"])
+    _check_delay(v["actuator_delay_s"], v["control_dt"], v["duration_s"])
     check_choice("action_mode", v["action_mode"], definition.action_modes)
     check_choice("comfort_weighting", v["comfort_weighting"], (None, "Wk", "Wd"))
 
@@ -171,6 +174,32 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
         action_mode=v["action_mode"], reward_weights=weights,
         comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
         paved_unpaved_classes=(str(classes[0]), str(classes[1])))
+
+
+def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
+    """``ValueError`` unless ``speed_kmh`` is at most the fastest speed whose ISO 8608 road the
+    physics step resolves (:func:`~suspension_env.roads.max_speed_mps`): faster, the road's
+    shortest waves pass a wheel within one physics step."""
+    limit = max_speed_mps(physics_dt) * 3.6
+    if speed_kmh > limit:
+        raise ValueError(f"{name} must lie in (0, {limit:.6g}] km/h at physics_dt={physics_dt:g}"
+                         f" s (the road's ISO 8608 band, up to {ISO8608_BAND_CPM[1]:g} cycles/m,"
+                         f" resolved at the physics step), got {given!r}")
+
+
+def _check_delay(delay_s: Any, control_dt: float, duration_s: float) -> None:
+    """``ValueError`` unless ``delay_s`` is a whole number of control steps, shorter than the
+    episode: the device takes one command per control step and holds its setting over it, so
+    a delay is exact only in whole steps (never rounded in silence)."""
+    check_nonnegative("actuator_delay_s", delay_s)
+    steps = delay_s / control_dt
+    if abs(steps - round(steps)) > _RATIO_TOL * max(steps, 1.0):
+        raise ValueError(f"actuator_delay_s must be a whole number of control steps (control_dt"
+                         f"={control_dt:g} s: 0, {control_dt:g}, {2 * control_dt:g}, … s), got "
+                         f"{delay_s!r}")
+    if delay_s >= duration_s:
+        raise ValueError(f"actuator_delay_s must be < duration_s={duration_s:g} s (the "
+                         f"actuator would never act), got {delay_s!r}")
 
 
 def _check_mapping(name: str, value: Any, keys: Iterable[str], values: str) -> Mapping:
@@ -357,6 +386,7 @@ class PlantDefinition(ABC):
         if "speed_kmh" in options:
             speed = options["speed_kmh"]
             check_positive("options['speed_kmh']", speed)
+            _check_speed("options['speed_kmh']", speed, self.config.physics_dt, speed)
         else:
             low, high = self.config.speed_kmh
             speed = low if low == high else float(rng.uniform(low, high))

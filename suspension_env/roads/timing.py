@@ -242,6 +242,15 @@ def auto_dx_m(speed_mps: float, dt_s: float, band_cpm: tuple[float, float]) -> f
     return max(speed_mps * dt_s, 1.0 / (_SAMPLES_PER_WAVELENGTH * float(band_cpm[1])))
 
 
+def max_speed_mps(dt_s: float, band_cpm: tuple[float, float] = ISO8608_BAND_CPM) -> float:
+    """The fastest speed (m/s) whose road ``band_cpm`` the time samples ``dt_s`` apart resolve:
+    the band's top temporal frequency ``v · n_high`` at most their Nyquist frequency
+    ``1 / (2 dt)``, i.e. the road travelled per sample at most half the shortest wavelength
+    (what :func:`~suspension_env.roads.iso8608.iso8608` requires of ``dx_m``)."""
+    check_positive("dt_s", dt_s)
+    return 0.5 / (float(band_cpm[1]) * dt_s)
+
+
 def road_time_series(
     road_class: str | None,
     speed_mps: float,
@@ -308,6 +317,7 @@ __all__ = [
     "correlated_pair",
     "interpolate_profile",
     "kmh_to_mps",
+    "max_speed_mps",
     "profile_time_series",
     "road_time_series",
     "road_velocity",
