@@ -120,6 +120,7 @@ def _sweep(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
 
     try:  # usage errors before Ray starts: the grid, every trial's overrides and folder
         grid = sweep.parse_grid(args.grid or ())
+        check_writable(args.out, "--out", folder=True)
         sweep.plan(args.algo, args.env_id, args.seeds, grid, args.out.resolve(), args.force)
         from agents.training import check_counts
 

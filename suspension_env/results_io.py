@@ -142,7 +142,7 @@ class _Lock:
 
     def release(self) -> None:
         if self._fd is not None:
-            os.unlink(self.path)  # while still held: no one can take the removed file
+            self.path.unlink(missing_ok=True)  # while still held: no one takes a removed file
             os.close(self._fd)
             self._fd = None
 
@@ -164,7 +164,8 @@ class OutputFolder:
         run), or, where the old folder holds files the tools did not write (``force``), each
         file moves in beside them and the files of the old manifest not written again are
         removed. Returns the files at their final paths. A failure leaves the folder as it
-        was."""
+        was; so does an ``exclusive`` folder that appeared meanwhile without ``force``
+        (``OutputError``: the new set is kept beside it as ``<name>.conflict-<pid>``)."""
         tmp, folder = self._partial, self.path
         shutil.rmtree(tmp, ignore_errors=True)
         tmp.mkdir(parents=True)
@@ -175,6 +176,12 @@ class OutputFolder:
             write_text_atomic(tmp / MANIFEST, json.dumps({"files": names}, indent=1) + "\n")
             if folder.is_dir() and not self.exclusive and foreign_files(folder):
                 self._merge(names)
+            elif self.exclusive and not self.force and folder.exists():
+                kept = folder.with_name(f"{folder.name}.conflict-{os.getpid()}")
+                os.rename(tmp, kept)  # someone outside the claim wrote it: keep both
+                raise OutputError(f"{folder} appeared while this run was written, by a writer "
+                                  f"that did not claim it; it is left as it is and this run "
+                                  f"is kept in {kept}")
             else:
                 if folder.exists():
                     os.rename(folder, self._old)

@@ -210,6 +210,21 @@ def test_a_finished_run_is_never_replaced_without_force(tmp_path):
     assert sorted(_tree(run)) == [MANIFEST, "config.yml"]  # replaced whole
 
 
+def test_the_final_rename_never_replaces_a_run_that_appeared_meanwhile(tmp_path):
+    run = tmp_path / "seed0"
+
+    def fill(folder):
+        write_text_atomic(run / "model.zip", "written meanwhile, not under the claim")
+        return _fill("model.zip")(folder)
+
+    with pytest.raises(OutputError, match="appeared while this run was written"):
+        write_folder_atomic(run, fill, exclusive=True)
+    assert _tree(run) == {"model.zip": "written meanwhile, not under the claim"}
+    kept = tmp_path / f"seed0.conflict-{os.getpid()}"
+    assert _tree(kept)["model.zip"] == "model.zip"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["seed0", kept.name]
+
+
 # ------------------------------------------------------------------------- make-time refusals
 def test_speeds_the_road_cannot_resolve_are_refused_at_make():
     limit = 3.6 * 0.5 / (2.83 * 0.001)  # km/h: ISO 8608's 2.83 cycles/m at the 1 ms step
