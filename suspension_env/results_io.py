@@ -97,18 +97,29 @@ def check_writable(path: Path | str, what: str, folder: bool) -> Path:
     return path
 
 
-def foreign_files(folder: Path) -> list[Path]:
-    """The files in ``folder`` (recursively) that its manifest does not list: all of them
-    without a manifest. Empty for an absent folder."""
-    folder = Path(folder)
-    if not folder.is_dir():
-        return []
+def _manifest(folder: Path) -> set[str]:
+    """The files ``folder``'s manifest lists (none without a readable one)."""
     try:
-        own = set(json.loads((folder / MANIFEST).read_text(encoding="utf-8"))["files"])
+        return set(json.loads((folder / MANIFEST).read_text(encoding="utf-8"))["files"])
     except (OSError, ValueError, KeyError, TypeError):
-        own = set()
-    return sorted(p for p in folder.rglob("*") if not p.is_dir() and p.name != MANIFEST
-                  and p.relative_to(folder).as_posix() not in own)
+        return set()
+
+
+def foreign_files(folder: Path, limit: int | None = None) -> list[Path]:
+    """The files in ``folder`` (recursively) that its manifest does not list — all of them
+    without a manifest — the first ``limit`` found if given (a big tree is not walked whole
+    to refuse it). Empty for an absent folder."""
+    folder = Path(folder)
+    own, found = _manifest(folder), []
+    for root, dirs, files in os.walk(folder):
+        dirs.sort()  # the same files found first every time
+        for name in sorted(files):
+            path = Path(root) / name
+            if name != MANIFEST and path.relative_to(folder).as_posix() not in own:
+                found.append(path)
+                if limit is not None and len(found) >= limit:
+                    return sorted(found)
+    return sorted(found)
 
 
 class _Lock:
@@ -159,13 +170,13 @@ class OutputFolder:
     def write(self, fill: Callable[[Path], list[Path]]) -> list[Path]:
         """Write the folder as one set: ``fill(tmp)`` writes every file into a fresh hidden
         folder beside it and returns them (the manifest lists every file there); then that
-        folder takes the place of the old one
-        (whose files were all the tools' own, or with ``exclusive`` and ``force``, a finished
-        run), or, where the old folder holds files the tools did not write (``force``), each
-        file moves in beside them and the files of the old manifest not written again are
-        removed. Returns the files at their final paths. A failure leaves the folder as it
-        was; so does an ``exclusive`` folder that appeared meanwhile without ``force``
-        (``OutputError``: the new set is kept beside it as ``<name>.conflict-<pid>``)."""
+        folder takes the place of the old one (whose files were all the tools' own, or with
+        ``exclusive`` and ``force``, a finished run), or, where the old folder holds files the
+        tools did not write (``force``), each file moves in beside them and the files of the
+        old manifest not written again are removed. Returns the files at their final paths.
+        A failure leaves the folder as it was; so does an ``exclusive`` folder that was filled
+        meanwhile, without ``force`` (``OutputError``: the new set is kept beside it as
+        ``<name>.conflict-<pid>``)."""
         tmp, folder = self._partial, self.path
         shutil.rmtree(tmp, ignore_errors=True)
         tmp.mkdir(parents=True)
@@ -174,9 +185,9 @@ class OutputFolder:
             names = sorted(p.relative_to(tmp).as_posix() for p in tmp.rglob("*")
                            if not p.is_dir())  # everything there, listed or not
             write_text_atomic(tmp / MANIFEST, json.dumps({"files": names}, indent=1) + "\n")
-            if folder.is_dir() and not self.exclusive and foreign_files(folder):
+            if folder.is_dir() and not self.exclusive and foreign_files(folder, limit=1):
                 self._merge(names)
-            elif self.exclusive and not self.force and folder.exists():
+            elif self.exclusive and not self.force and _filled(folder):
                 kept = folder.with_name(f"{folder.name}.conflict-{os.getpid()}")
                 os.rename(tmp, kept)  # someone outside the claim wrote it: keep both
                 raise OutputError(f"{folder} appeared while this run was written, by a writer "
@@ -196,14 +207,13 @@ class OutputFolder:
         """Move the new files of ``self._partial`` into the folder, beside files the tools did
         not write; the old manifest's files not written again go, the manifest last."""
         folder, tmp = self.path, self._partial
-        stale = {p.relative_to(folder).as_posix() for p in folder.rglob("*")
-                 if not p.is_dir()} - {f.relative_to(folder).as_posix()
-                                       for f in foreign_files(folder)} - set(names)
+        stale = _manifest(folder) - set(names)
         for name in names:
             (folder / name).parent.mkdir(parents=True, exist_ok=True)
             os.replace(tmp / name, folder / name)
-        for name in stale - {MANIFEST}:
-            (folder / name).unlink(missing_ok=True)
+        for name in stale:
+            if (folder / name).is_file():
+                (folder / name).unlink()
         os.replace(tmp / MANIFEST, folder / MANIFEST)
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -230,6 +240,8 @@ def claim_folder(folder: Path | str, *, force: bool = False, exclusive: bool = F
     whole). Leftovers of a killed writer of this name are removed (logged): hidden partial
     folders, and an old set moved aside but not yet replaced, which is put back."""
     path = check_writable(folder, what, folder=True)
+    if path == path.parent:
+        raise OutputError(f"{what}: the root folder {path} cannot be an output folder")
     path.parent.mkdir(parents=True, exist_ok=True)
     try:
         lock = _Lock(path.with_name(f".{path.name}.lock"))
@@ -238,20 +250,25 @@ def claim_folder(folder: Path | str, *, force: bool = False, exclusive: bool = F
                           f"{error}); wait for it to finish or choose another folder") from None
     try:
         _clear_leftovers(path)
-        if exclusive and path.is_dir() and any(path.iterdir()) and not force:
+        if exclusive and _filled(path) and not force:
             raise OutputError(f"{what}: {path} holds a finished run: pass --force "
                               "(force=True) to replace it")
-        foreign = [] if exclusive else foreign_files(path)
-        if foreign and not force:
+        foreign = [] if exclusive or force else foreign_files(path, limit=6)
+        if foreign:
             shown = ", ".join(str(p.relative_to(path)) for p in foreign[:5])
-            raise OutputError(f"{what}: {path} holds {len(foreign)} file(s) the tools did not "
-                              f"write ({shown}{', …' if len(foreign) > 5 else ''}); choose "
-                              "another folder, or pass --force (force=True) to write there "
-                              "anyway (those files are kept)")
+            raise OutputError(f"{what}: {path} holds files the tools did not write ({shown}"
+                              f"{', …' if len(foreign) > 5 else ''}); choose another folder, "
+                              "or pass --force (force=True) to write there anyway (those "
+                              "files are kept)")
     except BaseException:
         lock.release()
         raise
     return OutputFolder(path, force, exclusive, lock)
+
+
+def _filled(path: Path) -> bool:
+    """Whether ``path`` exists as anything but an empty folder."""
+    return path.exists() and (not path.is_dir() or any(path.iterdir()))
 
 
 def _clear_leftovers(path: Path) -> None:

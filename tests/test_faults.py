@@ -63,7 +63,7 @@ def test_a_foreign_file_in_out_survives_and_is_refused_before_any_work(tmp_path,
         cli.main([*BOARD, "--out", str(out)])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
-    assert "2 file(s) the tools did not write (precious.txt, sub/data.csv)" in err
+    assert "holds files the tools did not write (precious.txt, sub/data.csv)" in err
     assert "--force" in err
     assert _tree(out) == {"precious.txt": "kept by the user", "sub/data.csv": "1,2"}
     assert sorted(p.name for p in tmp_path.iterdir()) == ["board"]  # no lock, no partial
@@ -86,7 +86,7 @@ def test_an_own_folder_is_replaced_as_one_set_and_force_keeps_foreign_files(tmp_
     write_folder_atomic(out, _fill("a.md"))  # its own files only: replaced whole
     assert _tree(out) == {"a.md": "a.md", MANIFEST: (out / MANIFEST).read_text()}
     (out / "notes.txt").write_text("mine")
-    with pytest.raises(OutputError, match=r"1 file\(s\) the tools did not write \(notes.txt\)"):
+    with pytest.raises(OutputError, match=r"files the tools did not write \(notes.txt\)"):
         write_folder_atomic(out, _fill("c.md"))
     assert (out / "a.md").exists()  # refused: nothing changed
     write_folder_atomic(out, _fill("c.md"), force=True)
