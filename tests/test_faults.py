@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 import suspension_env
-from agents import cli, leaderboard
+from agents import cli, generalisation, leaderboard
 from suspension_env.envs import base
 from suspension_env.results_io import (
     MANIFEST,
@@ -52,15 +52,19 @@ def _no_work(*args, **kwargs):
 
 
 # --------------------------------------------------------------- output folders, --out, --json
+@pytest.mark.parametrize("command", ["leaderboard", "generalisation"])
 def test_a_foreign_file_in_out_survives_and_is_refused_before_any_work(tmp_path, capsys,
-                                                                        monkeypatch):
+                                                                        monkeypatch, command):
     out = tmp_path / "board"
     (out / "sub").mkdir(parents=True)
     (out / "precious.txt").write_text("kept by the user")
     (out / "sub" / "data.csv").write_text("1,2")
     monkeypatch.setattr(leaderboard, "run", _no_work)
+    monkeypatch.setattr(generalisation, "run", _no_work)
+    argv = BOARD if command == "leaderboard" else [
+        "generalisation", "--env", "suspension/QuarterCar-v0", "--suite", "smoke"]
     with pytest.raises(SystemExit) as exit_info:
-        cli.main([*BOARD, "--out", str(out)])
+        cli.main([*argv, "--out", str(out)])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
     assert "holds files the tools did not write (precious.txt, sub/data.csv)" in err
@@ -118,6 +122,17 @@ def test_concurrent_writers_one_wins_the_other_is_told(tmp_path):
         first.write(_fill("a.md"))
     write_folder_atomic(out, _fill("b.md"))  # released: the next writer gets it
     assert sorted(_tree(out)) == [MANIFEST, "b.md"]
+
+
+def test_an_export_takes_the_next_free_zoo_folder_while_another_is_written(tmp_path):
+    from agents import zoo
+
+    taken = tmp_path / "ppo" / "suspension-QuarterCar-v0_1"
+    with claim_folder(taken, exclusive=True):  # another export is writing _1
+        assert zoo.export_run(SHIPPED, tmp_path) == tmp_path / "ppo" / taken.name.replace(
+            "_1", "_2")
+    assert sorted(p.name for p in (tmp_path / "ppo").iterdir()) == [
+        "suspension-QuarterCar-v0_2"]
 
 
 _WRITER = """
