@@ -80,14 +80,17 @@ class TractorCabinEnv(SuspensionEnv):
     "sine_sweep", "paved_unpaved" with ``paved_unpaved_classes`` (default ("E", "F"))),
     ``speed_kmh`` (default drawn from (3, 10)), ``duration_s``,
     ``control_dt`` (0.01 s), ``physics_dt`` (0.001 s), ``observation``, ``sensor_noise`` (1),
-    ``actuator_lag_s`` (0), ``actuator_delay_s`` (0), ``action_mode``, ``reward_weights``,
+    ``actuator_lag_s`` (0), ``actuator_delay_s`` (0; whole control steps, shorter than the
+    episode), ``action_mode``, ``reward_weights``,
     ``comfort_weighting`` (None, "Wk", "Wd"), ``params`` (a
     :class:`~suspension_env.plants.tractor.TractorParams`), ``randomize`` (None, or relative
     half-ranges ``{"mass": r, "stiffness": r, "damping": r}`` with r ≤ 0.5: each episode scales
     every mass and inertia (``m_*``, ``I_*``), stiffness (``k_*``) or damping (``c_*``, ``b_*``)
     field by its own factor from U(1 − r, 1 + r); ``env.unwrapped.episode_params`` is the draw,
     reward scales stay nominal). ``reset(options={"road": …, "speed_kmh": …})`` overrides the
-    scenario for one episode. Unknown arguments raise ``TypeError``.
+    scenario for one episode. Speeds are at most what ``physics_dt`` resolves of the road
+    (636 km/h at 1 ms; :func:`~suspension_env.roads.max_speed_mps`). Unknown arguments raise
+    ``TypeError``.
 
     Every step's ``info`` holds the physical signals (SI units): ``acc`` (cabin acceleration at
     the control instant, the end of the step: a sample, do not score a ride on it),
