@@ -6,6 +6,7 @@ leave nothing a later run trips on, and arguments refused when they are given, n
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -13,6 +14,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import gymnasium as gym
@@ -151,10 +153,19 @@ except OutputError as error:
 """
 
 
-def _python(*args: str, **kwargs) -> subprocess.Popen:
+@contextlib.contextmanager
+def _python(*args: str) -> Iterator[subprocess.Popen]:
+    """``python *args`` from the repository, killed on the way out if still running (a
+    failing test leaves no training behind)."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    return subprocess.Popen([sys.executable, *args], cwd=ROOT, env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, **kwargs)
+    process = subprocess.Popen([sys.executable, *args], cwd=ROOT, env=env, text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        yield process
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
 
 
 def _wait_for(condition, timeout_s: float = 120.0) -> None:
@@ -168,12 +179,13 @@ def _wait_for(condition, timeout_s: float = 120.0) -> None:
 def test_two_processes_writing_one_folder_one_wins_and_a_kill_leaves_nothing_lost(tmp_path):
     out = tmp_path / "out"
     write_folder_atomic(out, _fill("old.md"))
-    slow = _python("-c", _WRITER, str(out), "slow", "60")
-    _wait_for(lambda: list(tmp_path.glob(".out.partial-*")))
-    fast = _python("-c", _WRITER, str(out), "fast", "0")
-    assert fast.wait(60) == 2 and "being written by another process" in fast.stdout.read()
-    slow.send_signal(signal.SIGKILL)  # kill -9 mid-write: the old set is intact
-    slow.wait(60)
+    with _python("-c", _WRITER, str(out), "slow", "60") as slow:
+        _wait_for(lambda: list(tmp_path.glob(".out.partial-*")))
+        with _python("-c", _WRITER, str(out), "fast", "0") as fast:
+            assert fast.wait(60) == 2
+            assert "being written by another process" in fast.stdout.read()
+        slow.send_signal(signal.SIGKILL)  # kill -9 mid-write: the old set is intact
+        slow.wait(60)
     assert sorted(_tree(out)) == [MANIFEST, "old.md"]
     left = sorted(p.name for p in tmp_path.iterdir())
     assert left == [".out.lock", f".out.partial-{slow.pid}", "out"]
@@ -202,15 +214,15 @@ TRAIN = ["-m", "agents.cli", "train", "ppo", "suspension/QuarterCar-v0", "--time
 
 def test_two_trains_of_one_run_never_both_succeed_and_sigterm_leaves_nothing(tmp_path, capsys):
     runs = tmp_path / "ppo" / "QuarterCar-v0"
-    first = _python(*TRAIN, "--out", str(tmp_path))
-    _wait_for(lambda: list(runs.glob(".seed0.partial-*")))
-    with pytest.raises(SystemExit) as exit_info:  # the same run, meanwhile: refused at once
-        cli.main([*TRAIN[2:], "--out", str(tmp_path)])
-    assert exit_info.value.code == 2
-    assert "seed0 is being written by another process" in capsys.readouterr().err
-    first.send_signal(signal.SIGTERM)  # what timeout and job schedulers send
-    assert first.wait(120) == 128 + signal.SIGTERM
-    assert "interrupted by signal 15" in first.stderr.read()
+    with _python(*TRAIN, "--out", str(tmp_path)) as first:
+        _wait_for(lambda: list(runs.glob(".seed0.partial-*")))
+        with pytest.raises(SystemExit) as exit_info:  # the same run, meanwhile: refused
+            cli.main([*TRAIN[2:], "--out", str(tmp_path)])
+        assert exit_info.value.code == 2
+        assert "seed0 is being written by another process" in capsys.readouterr().err
+        first.send_signal(signal.SIGTERM)  # what timeout and job schedulers send
+        assert first.wait(120) == 128 + signal.SIGTERM
+        assert "interrupted by signal 15" in first.stderr.read()
     assert list(runs.iterdir()) == []  # handled as SIGINT: no partial run, no lock
 
 
