@@ -479,10 +479,9 @@ class SuspensionCore:
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
-        # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces.
-        import scipy.linalg
-
-        self._step_sums = scipy.linalg.block_diag(*(np.ones((1, S * m)) for m in (1, k, w, k)))
+        # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces: a
+        # block-diagonal row of ones per group.
+        self._step_sums = np.repeat(np.eye(4), [S * m for m in (1, k, w, k)], axis=1)
         #: Use the composed control step where it applies (``False``: always the substep loop,
         #: the reference the tests compare it with).
         self.compose = True
