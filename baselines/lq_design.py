@@ -423,15 +423,21 @@ def quarter_sof_cost(name: str, K_sof: Array, params: QuarterCarParams | None = 
     return lq_cost(A, B, V, quarter_car_weights(p, limits))
 
 
-@functools.lru_cache(maxsize=64)
 def design_quarter_sof(name: str, params: QuarterCarParams | None = None,
                        limits: BrysonLimits | None = None, seed: int = 1) -> Design:
     """LQSOFq1, q2 or q3: ``K_SOF`` minimising eq (29) by CMA-ES (deterministic for ``seed``).
 
-    Cached: the same arguments return the same :class:`Design`.
+    Cached on the resolved arguments: ``params=None`` and ``QuarterCarParams()``, positional or
+    keyword, return the same :class:`Design`.
     """
     check_choice("name", name, QUARTER_SOF)
-    p = resolve_params(params, QuarterCarParams)
+    return _design_quarter_sof(name, resolve_params(params, QuarterCarParams),
+                               resolve_params(limits, BrysonLimits), seed)
+
+
+@functools.lru_cache(maxsize=64)
+def _design_quarter_sof(name: str, p: QuarterCarParams, limits: BrysonLimits, seed: int
+                        ) -> Design:
     res = cma_minimize(lambda k: quarter_sof_cost(name, k, p, limits),
                        _quarter_sof_scale(name, p), seed=seed)
     C_s, D_s = quarter_sof_output(name, p)
@@ -491,13 +497,18 @@ def _full_sof_scale(name: str, p: FullCarParams) -> Array:
     return np.array([k, b])
 
 
-@functools.lru_cache(maxsize=64)
 def design_full_sof(name: str, params: FullCarParams | None = None,
                     limits: BrysonLimits | None = None, seed: int = 1) -> Design:
     """LQSOFfq4 (from LQSOFq3, eqs 40–44), or LQSOFfq5 / fr5 / fq6 / fr6 by CMA-ES on eq (47) /
-    (53) with objective eq (20) (``fq``) or eq (21) (``fr``). Cached."""
+    (53) with objective eq (20) (``fq``) or eq (21) (``fr``). Cached on the resolved arguments,
+    as :func:`design_quarter_sof`."""
     check_choice("name", name, ("LQSOFfq4", *FULL_SOF_OBJECTIVE))
-    p = resolve_params(params, FullCarParams)
+    return _design_full_sof(name, resolve_params(params, FullCarParams),
+                            resolve_params(limits, BrysonLimits), seed)
+
+
+@functools.lru_cache(maxsize=64)
+def _design_full_sof(name: str, p: FullCarParams, limits: BrysonLimits, seed: int) -> Design:
     if name == "LQSOFfq4":
         q3 = design_quarter_sof("LQSOFq3", quarter_car_of(p), limits, seed)
         free, evaluations = q3.free, 0

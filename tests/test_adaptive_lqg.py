@@ -25,6 +25,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import scipy.signal
+from conftest import seed001_run_env
 
 import baselines
 import suspension_env  # noqa: F401 - registers the envs
@@ -117,7 +118,7 @@ def test_els_identifies_a_known_arma_model() -> None:
         theta, _ = els.update(np.array([value, value]))
     np.testing.assert_allclose(theta[0], theta_true, atol=0.05)
     np.testing.assert_array_equal(theta[0], theta[1])
-    assert els.sigma2[0] == pytest.approx(0.0, abs=1.0)  # λ = 1: σ̂² of a short window is 0
+    assert els.sigma2[0] == 0.0  # λ = 1: σ̂² of a short window is exactly 0
 
 
 def test_els_forgetting_tracks_a_parameter_change() -> None:
@@ -174,11 +175,14 @@ def test_roughness_of_iso_roads_orders_classes() -> None:
         g = np.asarray(g[100:])
         g = g[np.isfinite(g) & (g > 0)]
         estimates[cls] = math.exp(np.mean(np.log(g)))
+    # One class apart is a factor 4 in G_d(n0) (measured 3.6); ±25 % keeps the ratios of no
+    # class step (1) and of two (16) far outside.
     ratio = estimates["F"] / estimates["E"]
-    assert 2.0 < ratio < 8.0, estimates
-    # absolute level: biased low by the short (λ = 0.9) memory, within a factor 4 of the truth
+    assert 3.0 < ratio < 5.0, estimates
+    # Absolute level: biased low by the short (λ = 0.9) memory (measured 0.35 and 0.31 of the
+    # class mean), inside the limits of the next smoother class: 1/8 to 1/2 of the true mean.
     for cls, g in estimates.items():
-        assert 0.25 < g / ROAD_CLASSES[cls].mean_m3 < 4.0, estimates
+        assert 0.125 < g / ROAD_CLASSES[cls].mean_m3 < 0.5, estimates
 
 
 # ----------------------------------------------------------------------------- design
@@ -266,17 +270,20 @@ def test_controller_runs_and_sees_the_rougher_surface() -> None:
 @pytest.fixture(scope="module")
 def run_de(seed001_reference_de) -> dict[str, float]:
     """RMS body acceleration (m/s²) over seed 001's 30 s run on classes D/E (report seed); the
-    passive record is ``reproduce._passive_run``'s, shared with test_reproduce (conftest.py)."""
+    passive record is the session's (conftest.py), shared with test_reproduce."""
     from baselines import reproduce
     from baselines.classic import conventional_skyhook
     from suspension_env import metrics
+    from suspension_env.rollout import rollout
 
-    budget, classes = reproduce.FULL, ("D", "E")
+    def acc(policy) -> np.ndarray:
+        run = rollout(seed001_run_env(("D", "E")), make_policy=policy, seed=reproduce.REPORT_SEED,
+                      record=("acc_substeps",))
+        return run.records["acc_substeps"].reshape(-1)
+
     return {"passive": metrics.rms(seed001_reference_de["acc"]),
-            "skyhook": metrics.rms(reproduce._macpherson_run(conventional_skyhook, budget,
-                                                             classes)),
-            "adaptive_lqg": metrics.rms(reproduce._macpherson_run(alqg.AdaptiveLQG, budget,
-                                                                  classes))}
+            "skyhook": metrics.rms(acc(conventional_skyhook)),
+            "adaptive_lqg": metrics.rms(acc(alqg.AdaptiveLQG))}
 
 
 def test_skyhook_and_adaptive_lqg_beat_passive_on_the_run(run_de) -> None:

@@ -254,7 +254,9 @@ def test_add_state_acceleration_is_the_envs(mode):
     for _ in range(50):
         action, _ = ctrl.predict(obs, episode_start=start)
         start[:] = False
-        c_next = ctrl._c.copy()  # the coefficient the env applies during this step
+        # The coefficient the controller chose for this step: ADD keeps it as internal state
+        # and has no public accessor (info['setting'] is the device's, after eq 31).
+        c_next = ctrl._c.copy()
         obs, *_, info = envs.step(action)
         o = obs.astype(float)
         v_rel = ctrl.observer(o)["v_rel"]

@@ -46,6 +46,8 @@ def test_composed_step_equals_the_substep_loop_in_and_out_of_contact(env_id):
 
 
 def test_the_composed_step_is_used_where_it_applies():
+    # Which integrator runs is an implementation choice with no public switch; the private
+    # attribute is the contract this test pins (the results are compared above).
     assert gym.make("suspension/QuarterCar-v0").unwrapped.core._composed is not None
     assert gym.make("suspension/Macpherson-v0").unwrapped.core._composed is None
     env = gym.make("suspension/QuarterCar-v0", randomize={"mass": 0.1}).unwrapped

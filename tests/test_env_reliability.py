@@ -173,7 +173,11 @@ def test_the_stated_bound_is_where_the_simulation_really_diverges(monkeypatch):
     env = gym.make("suspension/TractorCabin-v0", params=TractorParams(m_c=1.1 * bound),
                    road="E", speed_kmh=10.0, duration_s=4.0)
     n, info, acc = _run_to_end(env, action=hard)
-    assert n == 400 and np.all(np.isfinite(acc)) and info["metrics"]["max_stroke"] < 1.0
+    # A ride inside the travel (measured 3.3 mm of the ±50 mm): a growing state would reach
+    # the end-stops within a few steps.
+    travel = env.unwrapped.definition.travel_limit_m
+    assert n == 400 and np.all(np.isfinite(acc)) and info["metrics"]["max_stroke"] < travel
+    assert info["metrics"]["endstop_contacts"] == 0
 
 
 def test_the_extreme_randomised_draw_is_checked_too():
@@ -192,6 +196,8 @@ def test_a_light_wheel_is_refused_on_the_semi_active_cars():
 def test_every_default_env_is_stable_with_margin_of_its_own():
     for env_id in ENV_IDS:
         d = gym.make(env_id).unwrapped.definition
+        # The margin (spectral radius of the worst substep map) is what the public check
+        # compares with 1 without returning it: the private helper is the contract here.
         assert stability._worst(d, d.params).radius < 1.0
 
 

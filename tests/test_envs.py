@@ -56,17 +56,33 @@ def test_every_environment_of_the_mission_is_registered():
         assert vec.env_id == env_id
 
 
+# The checkers report most problems as warnings: any warning fails these tests.
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("observation", ["sensors", "state"])
 @pytest.mark.parametrize("env_id", ENV_IDS)
-def test_gymnasium_env_checker_passes(env_id):
-    env = gym.make(env_id, **SHORT)
+def test_gymnasium_env_checker_passes_without_a_warning(env_id, observation):
+    env = gym.make(env_id, observation=observation, **SHORT)
     check_env(env.unwrapped, skip_render_check=True)
 
 
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("observation", ["sensors", "state"])
 @pytest.mark.parametrize("env_id", ENV_IDS)
-def test_stable_baselines3_env_checker_passes(env_id):
+def test_stable_baselines3_env_checker_passes_without_a_warning(env_id, observation):
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    sb3_check_env(gym.make(env_id, **SHORT), warn=True)
+    sb3_check_env(gym.make(env_id, observation=observation, **SHORT), warn=True)
+
+
+@pytest.mark.filterwarnings("error")
+def test_the_checkers_warnings_are_errors_here():
+    """The strict checker tests can fail: an infinite observation bound, which the env checker
+    only warns about, raises under their filter."""
+    env = gym.make("suspension/QuarterCar-v0", **SHORT).unwrapped
+    env.observation_space = gym.spaces.Box(-np.inf, np.inf, env.observation_space.shape,
+                                           dtype=np.float32)
+    with pytest.raises(UserWarning, match="infinity"):
+        check_env(env, skip_render_check=True)
 
 
 @pytest.mark.parametrize("env_id", ENV_IDS)
@@ -109,8 +125,8 @@ def test_vector_env_equals_single_envs_across_an_autoreset(env_id):
                 for key, value in info["metrics"].items():
                     assert v_info["metrics"][key][i] == value
         done = v_trunc | v_term
-    # A vector env without explicit seeds after its first reset keeps its own streams.
-    assert np.all(np.isfinite(v_obs))
+    # After the autoreset (no seed given), each row still draws what its single env draws.
+    np.testing.assert_array_equal(v_obs, np.stack(s_obs))
 
 
 @pytest.mark.parametrize("env_id", SEMI_ACTIVE_IDS)
@@ -146,8 +162,9 @@ def test_long_random_rollout_stays_finite_and_bounded(env_id):
         obs, reward, _, _, info = vec.step(rng.uniform(-1, 1, vec.action_space.shape))
         assert np.all(np.isfinite(obs)) and np.all(np.isfinite(reward))
         max_stroke = max(max_stroke, float(np.abs(info["stroke"]).max()))
-    # The end-stops hold the travel: nothing grows without bound.
-    assert max_stroke < 0.5
+    # The end-stops hold the travel: random actions on class E press the bump stops
+    # (measured 1.4-2.2 × the travel: their rubber's compression), nothing grows further.
+    assert max_stroke < 2.5 * vec.unwrapped.definition.travel_limit_m
 
 
 def test_bad_arguments_raise_clear_errors():
@@ -220,10 +237,16 @@ def test_comfort_scale_follows_the_road_and_the_penalty_is_capped():
 def test_mid_range_hardware_scores_about_minus_one_per_step_on_every_class():
     vec = gym.make_vec("suspension/TractorCabin-v0", num_envs=2,
                        vectorization_mode="vector_entry_point", road="random")
+    per_class = []
     for road, speed in (("A", 5.0), ("C", 6.5), ("E", 10.0)):
         vec.reset(seed=[3, 4], options={"road": road, "speed_kmh": speed})
         comfort = [vec.step(np.zeros((2, 1)))[4]["rewards"]["comfort"] for _ in range(1000)]
-        assert -2.0 < np.mean(comfort) < -0.4, road
+        per_class.append(-np.mean(comfort))
+    # Unscaled, class E's mean square would be 4⁴ = 256 × class A's (a factor 4 per class); the
+    # scale brings the three within a factor 2.5 (measured 0.89, 0.92, 1.96), their geometric
+    # mean within 20 % of 1 (measured 1.17).
+    assert max(per_class) / min(per_class) < 2.5, per_class
+    assert np.exp(np.mean(np.log(per_class))) == pytest.approx(1.0, rel=0.2), per_class
 
 
 def test_env_exposes_its_linear_model_and_parameters():

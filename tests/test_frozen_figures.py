@@ -1,25 +1,20 @@
-"""The leaderboard and the reproduction do not move: exact diffs against reference JSONs.
+"""The figures users quote do not move: today's output against the pinned files of tests/data/.
 
-The slow tests rerun ``suspension-bench leaderboard`` and ``reproduce --quick`` (several minutes
-each) and compare them field by field with the references in ``$SUSPENSION_FROZEN_REFERENCE``
-(default ``/work/ref_out``: ``leaderboard/leaderboard.json`` and ``reproduce_quick.json``, written
-by the code before a refactoring); they skip when the references are absent.
+``tests/pinned_figures.py`` says what each file holds and how to write it again
+(``python -m tests.pinned_figures``). The comparison itself (:mod:`baselines.frozen_figures`)
+is tested first: one ulp anywhere in a pinned file is reported at its key.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import os
-import subprocess
-import sys
 from pathlib import Path
 
+import pinned_figures
 import pytest
 
-from baselines.frozen_figures import compare_files, differences, main
-
-REFERENCE = Path(os.environ.get("SUSPENSION_FROZEN_REFERENCE", "/work/ref_out"))
+from baselines.frozen_figures import differences, main
 
 
 def test_differences_are_exact() -> None:
@@ -33,6 +28,17 @@ def test_differences_are_exact() -> None:
     assert differences({"a": 1}, {"b": 1}) == ["$.a: missing in the new file",
                                                "$.b: not in the reference"]
     assert differences({"ok": True}, {"ok": 1}) == ["$.ok: True != 1"]
+    assert differences({"x": math.nan}, {"x": 1.0}) == ["$.x: nan != 1.0"]
+
+
+def test_a_relative_tolerance_accepts_last_bits_only() -> None:
+    one_ulp = {"a_w": 0.3, "n": [1.0, math.nextafter(2.0, 3.0)]}
+    assert differences({"a_w": 0.1 + 0.2, "n": [1, 2]}, one_ulp, rel=1e-9) == []
+    assert differences({"a_w": 0.3}, {"a_w": 0.3 * (1 + 1e-8)}, rel=1e-9) == [
+        f"$.a_w: 0.3 != {0.3 * (1 + 1e-8)!r}"]
+    assert differences({"x": math.nan}, {"x": 0.0}, rel=0.5) == ["$.x: nan != 0.0"]
+    with pytest.raises(ValueError, match=r"rel must be a number in \[0, 1\)"):
+        differences({}, {}, rel=-1e-9)
 
 
 def test_main_exit_code(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -41,26 +47,73 @@ def test_main_exit_code(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
     b.write_text(json.dumps({"k": {"ours": 1.5000000000000002}}))
     assert main([str(a), str(a)]) == 0 and "identical" in capsys.readouterr().out
     assert main([str(a), str(b)]) == 1 and "$.k.ours" in capsys.readouterr().out
+    assert main([str(a), str(b), "--rel", "1e-9"]) == 0
 
 
-def _run(*args: str) -> None:
-    subprocess.run([sys.executable, "-m", "agents.cli", *args], check=True,
-                   env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])})
+def _floats(data, path="$"):
+    """(path, value) of every float in parsed JSON, in :func:`differences`' path notation."""
+    if isinstance(data, dict):
+        for key, value in data.items():
+            yield from _floats(value, f"{path}.{key}")
+    elif isinstance(data, list):
+        for i, value in enumerate(data):
+            yield from _floats(value, f"{path}[{i}]")
+    elif isinstance(data, float):
+        yield path, data
+
+
+def _nudge(data, target):
+    """A copy of ``data`` with the float at path ``target`` one ulp higher."""
+    def walk(node, path):
+        if isinstance(node, dict):
+            return {k: walk(v, f"{path}.{k}") for k, v in node.items()}
+        if isinstance(node, list):
+            return [walk(v, f"{path}[{i}]") for i, v in enumerate(node)]
+        return math.nextafter(node, math.inf) if path == target else node
+    return walk(data, "$")
+
+
+@pytest.mark.parametrize("name", sorted(pinned_figures.PRODUCERS))
+def test_one_ulp_anywhere_in_a_pinned_file_fails_the_comparison_at_its_key(name) -> None:
+    """The pinned comparison (``pinned_figures.moved``) fed the pinned file itself, once as is
+    and once each with its first, middle and last float moved by one ulp."""
+    pinned = json.loads(pinned_figures.path(name).read_text(encoding="utf-8"))
+    floats = list(_floats(pinned))
+    assert len(floats) > 20, "a pinned file holds the figures, not a placeholder"
+    assert pinned_figures.moved(name, pinned) == []
+    for key, value in (floats[0], floats[len(floats) // 2], floats[-1]):
+        found = pinned_figures.moved(name, _nudge(pinned, key))
+        assert found == [f"{key}: {value!r} != {math.nextafter(value, math.inf)!r}"]
+        assert key in pinned_figures.report(name, found)
+
+
+def test_pinned_files_are_the_repositorys_own() -> None:
+    repo = Path(__file__).resolve().parents[1]
+    assert pinned_figures.DATA == repo / "tests" / "data"
+    assert sorted(p.stem for p in pinned_figures.DATA.glob("*.json")) == sorted(
+        pinned_figures.PRODUCERS)
+    with pytest.raises(ValueError, match="name must be one of"):
+        pinned_figures.path("../../etc/passwd")
+
+
+def _assert_pinned(name: str, new) -> None:
+    found = pinned_figures.moved(name, new)
+    assert not found, pinned_figures.report(name, found)
+
+
+def test_reproduce_quick_is_pinned(reproduce_quick_report) -> None:
+    _assert_pinned("reproduce_quick", reproduce_quick_report[1])
+
+
+def test_smoke_leaderboard_is_pinned(smoke_leaderboard) -> None:
+    _assert_pinned("leaderboard_smoke", smoke_leaderboard)
+
+
+def test_shipped_agents_on_the_smoke_suites_are_pinned(shipped_agents_smoke) -> None:
+    _assert_pinned("shipped_agents_smoke", shipped_agents_smoke)
 
 
 @pytest.mark.slow
-def test_reproduction_is_frozen(tmp_path: Path) -> None:
-    reference = REFERENCE / "reproduce_quick.json"
-    if not reference.exists():
-        pytest.skip(f"no reference {reference}")
-    _run("reproduce", "--quick", "--json", str(tmp_path / "r.json"), "--out", str(tmp_path / "r"))
-    assert compare_files(reference, tmp_path / "r.json") == []
-
-
-@pytest.mark.slow
-def test_leaderboard_is_frozen(tmp_path: Path) -> None:
-    reference = REFERENCE / "leaderboard" / "leaderboard.json"
-    if not reference.exists():
-        pytest.skip(f"no reference {reference}")
-    _run("leaderboard", "--out", str(tmp_path / "b"), "--json", str(tmp_path / "b.json"))
-    assert compare_files(reference, tmp_path / "b.json") == []
+def test_test_suite_leaderboard_is_pinned() -> None:
+    """The leaderboard the README shows (test suite, agents chosen on validation): minutes."""
+    _assert_pinned("leaderboard_test", pinned_figures.PRODUCERS["leaderboard_test"]())

@@ -332,25 +332,18 @@ def test_unknown_field_and_wrong_type_rejected():
 
 def test_passivity_violations_count_substeps_once_whatever_the_number_of_actuators():
     """``passivity_violations`` = physics substeps at which at least one of the four
-    actuators injected power (f · v_rel > 0), counted here from the substep record itself."""
-    env = gym.make("suspension/FullCar-v0", duration_s=2.0).unwrapped
-    core, records = env.core, []
-    signals_over = core._signals_over
-
-    def spy(*args):
-        sig = signals_over(*args)
-        records.append((sig["device_force"].copy(), sig["stroke_rate"].copy()))
-        return sig
-
-    core._signals_over = spy
+    actuators injected power (f · v_rel > 0), counted here from the public per-step record
+    with one substep per control step (``control_dt = physics_dt``), so each step's ``force``
+    and ``stroke_rate`` are those of its only substep."""
+    env = gym.make("suspension/FullCar-v0", duration_s=0.5, control_dt=0.001)
     env.reset(seed=0)
     rng = np.random.default_rng(0)
-    truncated = False
+    forces, rates, truncated = [], [], False
     while not truncated:
         *_, truncated, info = env.step(rng.uniform(-1, 1, 4))
-    force = np.concatenate([f for f, _ in records], axis=1)[0]  # (T·S, 4)
-    rate = np.concatenate([v for _, v in records], axis=1)[0]
-    injecting = force * rate > 1e-9  # (T·S, 4): per actuator and substep
+        forces.append(info["force"])
+        rates.append(info["stroke_rate"])
+    injecting = np.array(forces) * np.array(rates) > 1e-9  # (T, 4): per actuator and substep
     count = info["metrics"]["passivity_violations"]
-    assert count == int(injecting.any(axis=1).sum()) <= 2000  # 200 steps × 10 substeps
+    assert 0 < count == int(injecting.any(axis=1).sum()) <= 500  # 500 steps, one substep each
     assert count < int(injecting.sum())  # not per actuator

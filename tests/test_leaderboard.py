@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 
 import numpy as np
 import pytest
 
-import baselines
 from agents import cli, leaderboard
 
 
@@ -30,15 +30,16 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     cli.main(["leaderboard", "--env", env_id, "--suite", "smoke", "--out", str(tmp_path),
               "--controller", "test_leaderboard:half_force"])
     rows = json.loads((tmp_path / "leaderboard.json").read_text())
-    names = {r["controller"] for r in rows}
-    expected = {e.name for e in leaderboard.baseline_entries(env_id)}
-    assert expected == {n if baselines.REGISTRY[n].applies_to(env_id) else f"{n} (state)"
-                        for n in baselines.available(env_id, "state")}
-    agents = {e.name for e in leaderboard.agent_entries(env_id)}
-    assert names == expected | agents | {"test_leaderboard:half_force"}
     kinds = {r["controller"]: r["kind"] for r in rows}
-    assert {kinds[n] for n in agents} <= {"agent"}
-    assert kinds["test_leaderboard:half_force"] == "user"
+    # Seed 002's quarter-car designs and the passive car (README's leaderboard), written out
+    # rather than asked of the code under test; LQRq needs the full state.
+    baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3"}
+    assert {n for n, k in kinds.items() if k == "baseline"} == baselines_expected
+    # One row per shipped algorithm: the seed of three best on validation.
+    agents = sorted(n for n, k in kinds.items() if k == "agent")
+    assert [n.split()[0] for n in agents] == ["PPO", "SAC"]
+    assert all(re.fullmatch(r"(PPO|SAC) \(seed[012] of 3\)", n) for n in agents), agents
+    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 8
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)
@@ -54,12 +55,22 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     assert (tmp_path / "QuarterCar_v0_acc.png").stat().st_size > 1000
 
 
-def test_semi_active_rows_never_inject_power_whatever_they_command():
+SEMI_ACTIVE_IDS = ("suspension/TractorCabin-v0", "suspension/Macpherson-v0",
+                   "suspension/QuarterCarSemiActive-v0", "suspension/FullCarSemiActive-v0")
+
+
+def test_semi_active_rows_never_inject_power_whatever_they_command(smoke_leaderboard,
+                                                                    shipped_agents_smoke):
     """The physics check (device power f · v_rel ≤ 0 on every recorded step) holds for every
-    controller, including force-mode ones whose active commands the device replaces."""
-    rows = leaderboard.run(["suspension/TractorCabin-v0"], "smoke", progress=False)
-    assert all(r["passivity_violations"] == 0 for r in rows)
-    by_name = {r["controller"]: r for r in rows}
+    controller, including force-mode ones whose active commands the device replaces (the
+    session's smoke leaderboard and shipped agents, conftest.py)."""
+    rows = [r for r in smoke_leaderboard if r["env_id"] in SEMI_ACTIVE_IDS]
+    assert {r["env_id"] for r in rows} == set(SEMI_ACTIVE_IDS)
+    agents = {k: m for k, m in shipped_agents_smoke.items()
+              if f"suspension/{k.split('/')[1]}" in SEMI_ACTIVE_IDS}
+    assert len(agents) == 2 * 3 * len(SEMI_ACTIVE_IDS)  # PPO and SAC, three seeds each
+    assert all(m["passivity_violations"] == 0 for m in [*rows, *agents.values()])
+    by_name = {r["controller"]: r for r in rows if r["env_id"] == "suspension/TractorCabin-v0"}
     assert by_name["lqr (state)"]["infeasible_commands"] > 0  # force mode: active commands
     assert by_name["lqg"]["infeasible_commands"] == 0  # damping mode: eq (31) in the controller
 

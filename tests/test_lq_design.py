@@ -151,11 +151,12 @@ def test_lqsofq3_reproduces_table_3_and_beats_the_published_cost():
     d = lq.design_quarter_sof("LQSOFq3")
     assert np.all(np.abs(d.free / K_SOF3_TABLE3 - 1.0) < 0.05)
     assert d.cost <= lq.published_cost("LQSOFq3")
-    # Another engineer's independent numbers: minimum near (31758, 2895), cost 453.3 there vs
-    # 462.7 at the published gains.
-    np.testing.assert_allclose(d.free, [31758, 2895], rtol=1e-3)
-    assert d.cost == pytest.approx(453.3, abs=0.05)
-    assert lq.published_cost("LQSOFq3") == pytest.approx(462.7, abs=0.05)
+    # The published gains' cost by the hand-written model and quadrature (not lq_cost); the
+    # minimum itself is checked by Nelder-Mead below.
+    A, B, Q, N, R = _quarter_car_by_hand()
+    C3 = np.array([[1.0, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, -1.0]])
+    published = _cost_by_quadrature(A, B, K_SOF3_TABLE3.reshape(1, 2) @ C3, Q, N, R)
+    assert lq.published_cost("LQSOFq3") == pytest.approx(published, rel=1e-6)
     # V_q3 = [q1, −q1, q2, −q2], eq (42).
     q1, q2 = d.free
     np.testing.assert_allclose(d.F, [[q1, -q1, q2, -q2]], rtol=1e-12)
@@ -194,20 +195,35 @@ def test_the_three_quarter_car_sof_designs_reach_the_same_state_feedback():
 
 
 def test_cma_es_is_deterministic_and_leaves_the_global_random_state_alone():
-    lq.design_quarter_sof.cache_clear()
     # cma's default sampler is the legacy global np.random; ours must not touch it.
+    def cost(k: np.ndarray) -> float:
+        return lq.quarter_sof_cost("LQSOFq2", k)
+
     np.random.seed(123)  # noqa: NPY002
     before = np.random.get_state()[1].copy()  # noqa: NPY002
-    a = lq.design_quarter_sof("LQSOFq2", seed=7)
+    scale = np.array([M_Q, B_S])  # N/(m/s²) and N·s/m: the passive hardware's scales
+    a = lq.cma_minimize(cost, scale, seed=7)
     np.testing.assert_array_equal(np.random.get_state()[1], before)  # noqa: NPY002
-    lq.design_quarter_sof.cache_clear()
-    b = lq.design_quarter_sof("LQSOFq2", seed=7)
-    np.testing.assert_array_equal(a.free, b.free)
+    b = lq.cma_minimize(cost, scale, seed=7)
+    np.testing.assert_array_equal(a.x, b.x)
     assert a.evaluations == b.evaluations > 0
+    assert a.cost == cost(a.x) < cost(np.zeros(2))  # better than the passive start
     with pytest.raises(ValueError):
         lq.cma_minimize(lambda x: math.inf, np.ones(2))  # unstable start
+    design = lq.design_quarter_sof("LQSOFq2")
     with pytest.raises(ValueError):
-        a.F[0, 0] = 0.0  # cached designs are read-only
+        design.F[0, 0] = 0.0  # cached designs are read-only
+
+
+def test_the_design_cache_keys_on_the_resolved_arguments():
+    """Defaults given or left out, positionally or by keyword: one CMA-ES run, one design."""
+    first = lq.design_quarter_sof("LQSOFq3")
+    assert lq.design_quarter_sof("LQSOFq3", quarter_car.QuarterCarParams(),
+                                 lq.BrysonLimits(), 1) is first
+    assert lq.design_quarter_sof(name="LQSOFq3", seed=1, limits=None) is first
+    assert lq.design("LQSOFq3") is first
+    assert lq.design_full_sof("LQSOFfq4") is lq.design_full_sof(
+        "LQSOFfq4", full_car.FullCarParams(), None, 1)
 
 
 # ------------------------------------------------------------------------ full car

@@ -301,11 +301,21 @@ def table3_accuracy():
     return _accuracy(TABLE3_SENSOR_NOISE)
 
 
-def test_table3_noise_calibration_reproduces_the_rear_deflection_accuracy(table3_accuracy):
-    """The calibrated LVDT noise gives Table 3's 99.26 % for the measured state."""
-    for acc in table3_accuracy:
-        assert set(acc) == set(TABLE3_SIGNALS)
-        assert acc["rear_deflection"] == pytest.approx(99.26, abs=0.3)
+@pytest.fixture(scope="module")
+def default_lvdt_accuracy():
+    """The same at the env's default LVDT noise (0.1 mm, 14 × Table 3's)."""
+    return _accuracy(1.0)
+
+
+def test_the_lvdt_noise_sets_the_accuracy_of_the_measured_deflection(table3_accuracy,
+                                                                     default_lvdt_accuracy):
+    """TABLE3_SENSOR_NOISE was calibrated to give Table 3's 99.26 % (so asserting that figure
+    here would test the calibration against itself; the figure is pinned with the reproduction,
+    tests/data/reproduce_quick.json, seed000/table3/rear_deflection). What the calibration
+    relies on: the measured deflection's accuracy falls as the LVDT noise grows."""
+    for calibrated, coarse in zip(table3_accuracy, default_lvdt_accuracy, strict=True):
+        assert set(calibrated) == set(TABLE3_SIGNALS)
+        assert coarse["rear_deflection"] < calibrated["rear_deflection"] < 100.0
 
 
 def test_observer_cabin_accuracy_on_table3_setting(table3_accuracy):
@@ -316,9 +326,9 @@ def test_observer_cabin_accuracy_on_table3_setting(table3_accuracy):
         assert acc["cabin_vertical_acceleration"] >= 70.0  # Table 3: 79.87 %; acceptance 60 %
 
 
-def test_band_limited_road_model_beats_eq_37_white_road():
+def test_band_limited_road_model_beats_eq_37_white_road(default_lvdt_accuracy):
     """At the env's default LVDT noise (0.1 mm) the ISO band in the road model pays."""
-    white, band = _accuracy(1.0, "white"), _accuracy(1.0)
+    white, band = _accuracy(1.0, "white"), default_lvdt_accuracy
     for w, b in zip(white, band, strict=True):
         assert b["rear_deflection"] >= 90.0 and w["rear_deflection"] >= 90.0
         assert b["cabin_vertical_acceleration"] > w["cabin_vertical_acceleration"] + 5.0

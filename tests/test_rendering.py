@@ -80,6 +80,7 @@ def test_human_mode_steps_and_draws_on_a_non_interactive_backend():
     env.reset(seed=0)
     env.step(np.zeros(1))  # draws the frame into the (here invisible) window
     assert env.render() is None
+    # render() returns None in human mode: the window's figure (private) is what was drawn.
     assert env.unwrapped._view._figure.axes[-1].lines  # the comfort trace was drawn
     env.close()
 

@@ -3,15 +3,13 @@ seed 002's random-road rows meet the issue's acceptance targets on the frozen te
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import math
 
 import gymnasium as gym
 import pytest
+from conftest import seed001_run_env
 
-from agents import cli
 from baselines import reproduce
 from baselines.lq_controllers import LQRfq, LQRq
 
@@ -39,15 +37,14 @@ EXPECTED = [
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("reproduction")
-    printed = io.StringIO()
-    with contextlib.redirect_stdout(printed):
-        cli.main(["reproduce", "--quick", "--out", str(out), "--json", str(out / "flat.json")])
+def report(reproduce_quick_report):
+    """The session's ``reproduce --quick`` (conftest.py; its figures are pinned in
+    tests/data/reproduce_quick.json): the output folder and the flat JSON."""
+    out, data, printed = reproduce_quick_report
     # The closing message lists every file the command wrote.
-    listed = {line.strip() for line in printed.getvalue().split("wrote:")[1].splitlines()}
+    listed = {line.strip() for line in printed.split("wrote:")[1].splitlines()}
     assert {str(p) for p in out.iterdir()} == listed - {""}
-    return out, json.loads((out / "flat.json").read_text())
+    return out, data
 
 
 def test_every_listed_key_is_written_with_finite_ours(report):
@@ -97,7 +94,7 @@ def test_seed001_headline_is_the_env_default_on_which_passive_stays_off_the_end_
         "E", "F")
     # D/E: the session's shared reference episode (conftest.py), the same env, seed and call.
     contacts = {("D", "E"): seed001_reference_de["metrics"]["endstop_contacts"]}
-    env = reproduce._macpherson_env(reproduce.FULL, ("E", "F"))
+    env = seed001_run_env(("E", "F"))
     env.reset(seed=reproduce.REPORT_SEED)
     contacts[("E", "F")] = env.unwrapped.reference_metrics()["endstop_contacts"]
     assert contacts[("D", "E")] <= 6 and contacts[("E", "F")] >= 30, contacts
@@ -109,19 +106,18 @@ def test_unknown_sections_are_rejected():
 
 
 # ------------------------------------------------------- seed 002 on the frozen test suite
-# The issue's acceptance targets, on the physics-rate record: the passive quarter car's a_w, and
-# the reduction of seed 002's LQR against it at the env's 10 ms and at 1 ms (the paper's ideal
-# actuator). Measured: passive 1.2825 m/s²; LQRq 23.6 %, LQRfq 31.7 % at 10 ms; LQRq 53.1 % at
-# 1 ms (LQRfq 55.8 %).
+# The issue's acceptance targets, on the physics-rate record: the reduction of seed 002's LQR
+# against the passive car at the env's 10 ms and at 1 ms (the paper's ideal actuator). The
+# figures themselves (passive a_w, each reduction) are pinned by the test-suite leaderboard
+# (tests/data/leaderboard_test.json) and the full reproduction's suite_a_w rows; these tests
+# hold the targets. Slow (the 45-scenario test suites, at 1 ms ten times the control steps):
+# .ci/run runs them.
 @pytest.fixture(scope="module")
 def quarter_car_suite():
     return reproduce.suite_ride("suspension/QuarterCar-v0", LQRq, "test")
 
 
-def test_passive_quarter_car_a_w_on_the_test_suite(quarter_car_suite):
-    assert quarter_car_suite["reference_a_w"] == pytest.approx(1.28, abs=0.03)
-
-
+@pytest.mark.slow
 def test_lqr_reduces_a_w_on_the_test_suite_at_10_ms(quarter_car_suite):
     assert quarter_car_suite["reduction_a_w"] >= 20.0
     assert quarter_car_suite["endstop_contacts"] == 0
@@ -130,6 +126,7 @@ def test_lqr_reduces_a_w_on_the_test_suite_at_10_ms(quarter_car_suite):
     assert full["endstop_contacts"] == 0
 
 
+@pytest.mark.slow
 def test_lqr_reduces_a_w_by_half_with_an_ideal_1_ms_actuator(quarter_car_suite):
     one_ms = reproduce.suite_ride("suspension/QuarterCar-v0", LQRq, "test",
                                   **reproduce.CONTROL_PERIODS["/1ms"])

@@ -55,10 +55,11 @@ def test_welch_psd_level_at_n0_and_slope(road_class):
     n, psd = _welch(z)
     gd = ROAD_CLASSES[road_class].mean_m3
     # level at n0: Welch / eq (32) averaged over the one-third octave around n0 (9 bins); over
-    # 40 seeds of class C this stays within ±0.17 dB
+    # 40 seeds of class C this stays within ±0.17 dB (these seeds: −0.03 … +0.11 dB), so 0.3 dB
+    # (7 % in level, a twentieth of the 6 dB between classes) binds
     third = (n >= 0.1 / 2 ** (1 / 6)) & (n <= 0.1 * 2 ** (1 / 6))
     level_db = 10 * np.log10(np.mean(psd[third] / (gd * (n[third] / 0.1) ** -2.0)))
-    assert abs(level_db) < 1.0
+    assert abs(level_db) < 0.3
     inside = (n > 0.02) & (n < 2.5)
     slope = np.polyfit(np.log(n[inside]), np.log(psd[inside]), 1)[0]
     assert slope == pytest.approx(-2.0, abs=0.15)
@@ -72,7 +73,8 @@ def test_other_waviness_and_band_are_respected():
     slope = np.polyfit(np.log(n[inside]), np.log(psd[inside]), 1)[0]
     assert slope == pytest.approx(-3.0, abs=0.15)
     third = (n >= 0.1 / 2 ** (1 / 6)) & (n <= 0.1 * 2 ** (1 / 6))
-    assert abs(10 * np.log10(np.mean(psd[third] / iso8608_psd(n[third], 1e-4, 3.0)))) < 1.0
+    # measured −0.03 dB; 0.3 dB as for waviness 2 above
+    assert abs(10 * np.log10(np.mean(psd[third] / iso8608_psd(n[third], 1e-4, 3.0)))) < 0.3
     # Outside the band: at least 30 dB below the eq (32) law (only window leakage remains).
     above = (n > 1.5) & (n < 8.0)
     assert np.all(psd[above] < 1e-3 * iso8608_psd(n[above], 1e-4, 3.0))

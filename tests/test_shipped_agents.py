@@ -2,24 +2,27 @@
 
 from __future__ import annotations
 
+import json
 import shlex
 from pathlib import Path
 
+import pinned_figures
 import pytest
 import yaml
 
 import suspension_env
 from agents import leaderboard, training
+from baselines.frozen_figures import differences
 from suspension_env import evaluation
 
-RUNS = sorted(p.parent for p in leaderboard.TRAINED_DIR.glob("*/*/*/model.zip"))
+RUNS = pinned_figures.shipped_runs()
 
 
 def test_a_ppo_and_a_sac_agent_ship_for_every_env():
-    shipped = {(run.parts[-3], run.parts[-2]) for run in RUNS}
-    expected = {(algo, env_id.split("/")[1]) for algo in training.ALGOS
-                for env_id in suspension_env.ENV_IDS}
-    assert shipped == expected
+    shipped = {tuple(run.parts[-3:]) for run in RUNS}
+    expected = {(algo, env_id.split("/")[1], f"seed{seed}") for algo in ("ppo", "sac")
+                for env_id in suspension_env.ENV_IDS for seed in range(3)}
+    assert shipped == expected  # three training seeds each (README, "Train an agent")
 
 
 def test_the_shipped_folder_is_under_10_mb():
@@ -27,22 +30,30 @@ def test_the_shipped_folder_is_under_10_mb():
     assert size < 10 * 2**20
 
 
-@pytest.mark.parametrize("run", RUNS, ids=lambda run: "/".join(run.parts[-3:-1]))
-def test_shipped_agent_loads_records_its_command_and_evaluates_deterministically(run: Path):
+@pytest.mark.parametrize("run", RUNS, ids=pinned_figures.run_key)
+def test_shipped_agent_records_its_command_and_evaluates_to_its_pinned_figures(
+        run: Path, shipped_agents_smoke):
+    """Loaded and evaluated once a session (conftest.py), each run gives the smoke-suite
+    figures pinned in tests/data/shipped_agents_smoke.json, to the bit: loading and evaluating
+    are deterministic across sessions, not only within one."""
     config = yaml.safe_load((run / "config.yml").read_text())
     env_id = config["env_id"]
     assert config["command"].startswith(f"suspension-bench train {config['algo']} {env_id}")
     assert run.parts[-2] == env_id.split("/")[1]
-    kwargs = config["hyperparams"].get("env_kwargs") or {}
-    first = evaluation.evaluate(training.TrainedAgent.load(run), env_id, "smoke",
-                                env_kwargs=kwargs)
-    second = evaluation.evaluate(training.TrainedAgent.load(run), env_id, "smoke",
-                                 env_kwargs=kwargs)
-    assert first.per_scenario == second.per_scenario
+    pinned = json.loads(pinned_figures.path("shipped_agents_smoke").read_text())
+    key = pinned_figures.run_key(run)
+    moved = differences(pinned[key], shipped_agents_smoke[key], rel=pinned_figures.REL)
+    assert not moved, pinned_figures.report("shipped_agents_smoke", moved)
+
+
+#: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): PPO 600k
+#: and SAC 150k steps take 2.3-8 and 3.6-6.5 min each on a 2-core machine, so the 36 shipped
+#: runs (about 2.6 hours) would not fit its 90 minutes.
+RETRAINED = [leaderboard.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0" for algo in training.ALGOS]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("run", RUNS, ids=lambda run: "/".join(run.parts[-3:]))
+@pytest.mark.parametrize("run", RETRAINED, ids=pinned_figures.run_key)
 def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: Path, tmp_path):
     """The run's recorded command, run again, gives a policy within 1 % of the shipped one's
     test-suite a_w (minutes per run: slow)."""

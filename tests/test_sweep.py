@@ -63,7 +63,7 @@ def test_tune_receives_every_validation_score(local_ray, tmp_path):
     sweep.sweep("ppo", ENV_ID, seeds=(0,), out=tmp_path, timesteps=256, n_envs=2,
                 evaluations=2, suite="smoke", verbose=0)
     results = tune.Tuner.restore(str(tmp_path / "tune" / "ppo_QuarterCar-v0"),
-                                 sweep._trial).get_results()
+                                 sweep._trial).get_results()  # Tune restores by trainable
     history = results[0].metrics_dataframe
     run_dir = results[0].metrics["run_dir"]
     curve = np.load(f"{run_dir}/evaluations.npz")

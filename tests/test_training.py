@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
 import pytest
 import yaml
 
@@ -22,11 +23,14 @@ def test_smoke_training_writes_a_loadable_run_folder(algo, tmp_path):
         assert (run / name).exists(), name
     config = yaml.safe_load((run / "config.yml").read_text())
     assert config["seed"] == 3 and config["timesteps"] == 300 and config["package_version"]
-    agent = training.TrainedAgent.load(run)
-    first = evaluation.evaluate(agent, "suspension/QuarterCar-v0", "smoke")
-    second = evaluation.evaluate(training.TrainedAgent.load(run), "suspension/QuarterCar-v0",
+    # The kept policy, loaded and evaluated again, scores what training recorded for it on
+    # the selection suite (evaluations.npz at the selected timestep), to the bit.
+    log = np.load(run / "evaluations.npz")
+    [kept] = np.flatnonzero(log["timesteps"] == config["selected_at_timestep"])
+    result = evaluation.evaluate(training.TrainedAgent.load(run), "suspension/QuarterCar-v0",
                                  "smoke")
-    assert first.per_scenario == second.per_scenario
+    assert result.aggregate["a_w"] == log["a_w"][kept]
+    assert result.aggregate["endstop_contacts"] == log["endstop_contacts"][kept]
 
 
 def test_hyperparameters_cover_every_env():
@@ -58,7 +62,6 @@ def test_shipped_agents_enter_the_leaderboard(tmp_path, monkeypatch):
 def test_trained_agent_sees_what_sb3s_wrappers_showed_the_model(tmp_path):
     """TrainedAgent's history + normalisation = SB3's VecFrameStack + VecNormalize, step by step."""
     import gymnasium as gym
-    import numpy as np
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
 
@@ -92,8 +95,6 @@ def test_trained_agent_sees_what_sb3s_wrappers_showed_the_model(tmp_path):
 
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
 def test_same_seed_and_settings_give_the_same_run(algo, tmp_path):
-    import numpy as np
-
     runs = []
     for out in ("a", "b"):
         cli.main(["train", algo, "suspension/QuarterCarSemiActive-v0", "--timesteps", "300",

@@ -1,4 +1,8 @@
-"""The shared input checks name the parameter and the accepted range."""
+"""The shared input checks name the parameter and the accepted range.
+
+``suspension_env._validation`` is private to the package (its public functions raise what it
+raises); the module itself is under test here, so its names are the contract.
+"""
 
 from __future__ import annotations
 

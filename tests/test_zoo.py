@@ -6,12 +6,14 @@ runs them."""
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+import pinned_figures
 import pytest
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecFrameStack
@@ -147,9 +149,10 @@ def test_leaderboard_refuses_a_run_of_another_env(zoo_runs, tmp_path, capsys):
 def test_shipped_run_exported_to_zoo_runs_under_enjoy(tmp_path):
     cli.main(["export-zoo", str(SHIPPED), "--out", str(tmp_path)])
     exported = tmp_path / "ppo" / f"{zoo.zoo_env_name(ENV_ID)}_1"
-    ours = evaluation.evaluate(training.TrainedAgent.load(SHIPPED), ENV_ID, "smoke")
+    # The exported copy scores the shipped run's pinned smoke figures (tests/data/).
+    pinned = json.loads(pinned_figures.path("shipped_agents_smoke").read_text())
     again = evaluation.evaluate(training.TrainedAgent.load(exported), ENV_ID, "smoke")
-    assert ours.per_scenario == again.per_scenario
+    assert again.aggregate == pinned[pinned_figures.run_key(SHIPPED)]
     out = _zoo("rl_zoo3.enjoy", "--algo", "ppo", "--env", ENV_ID, "-f", str(tmp_path),
                "--exp-id", "1", "-n", "1001", "--no-render", cwd=tmp_path)
     assert "Mean episode length: 1000.00" in out

@@ -48,7 +48,10 @@ class _Common:
         obs_dim = (len(self.core.plant.state_names) if config.observation == "state"
                    else len(self.definition.sensor_names)) + k
         self.single_action_space = gym.spaces.Box(-1.0, 1.0, (k,), dtype=np.float32)
-        self.single_observation_space = gym.spaces.Box(-np.inf, np.inf, (obs_dim,),
+        # Physical signals have no hard bound: the largest float32, as Gymnasium's CartPole
+        # bounds its velocities (an infinite bound is a warning of Gymnasium's env checker).
+        high = np.finfo(np.float32).max
+        self.single_observation_space = gym.spaces.Box(-high, high, (obs_dim,),
                                                        dtype=np.float32)
 
     @property

@@ -1,0 +1,170 @@
+"""The figures users quote, pinned in ``tests/data/``: what produces each file, and the command
+that writes them again.
+
+=============================  ===============================================  ============
+file                           what it holds                                    checked by
+=============================  ===============================================  ============
+``reproduce_quick.json``       ``suspension-bench reproduce --quick --json``     default run
+``leaderboard_smoke.json``     ``suspension-bench leaderboard --suite smoke``   default run
+                               rows (``--json``) of every registered baseline
+                               on every env
+``shipped_agents_smoke.json``  every shipped run's metrics on its env's smoke   default run
+                               suite (``agents/trained/<algo>/<env>/<seed>``)
+``leaderboard_test.json``      ``suspension-bench leaderboard --json`` rows:    slow, .ci/run
+                               the test suite, shipped agents included
+=============================  ===============================================  ============
+
+The smoke leaderboard leaves the shipped agents out and ``shipped_agents_smoke.json`` pins
+them run by run instead: choosing which seed ships scores the reference hardware on the
+45-scenario validation suite, 4 minutes of simulation (2.5 of them the Macpherson strut's),
+more than the whole default run may spend. The test-suite leaderboard pins the choice.
+
+Every figure is compared exactly (:func:`baselines.frozen_figures.differences`, ``REL``); a
+failing test lists each key that moved. A change that moves a figure writes the files again in
+the same commit and says why in its message. From the repository's root::
+
+    python -m tests.pinned_figures                   # every file (the test suite: minutes)
+    python -m tests.pinned_figures reproduce_quick   # some of them
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import json
+import sys
+import tempfile
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+from unittest import mock
+
+DATA = Path(__file__).resolve().parent / "data"
+
+#: Relative tolerance of the comparison: 0, every float bit for bit. A change that only
+#: reorders floating-point operations (a compiled kernel) may set 1e-9 here, in its commit:
+#: nine digits above double rounding (1e-16) and six below the three digits the README prints.
+REL = 0.0
+
+
+def json_copy(data: Any) -> Any:
+    """``data`` as it reads back from the JSON the commands write (finite numbers only)."""
+    return json.loads(json.dumps(data, allow_nan=False))
+
+
+def reproduce_quick(out: Path) -> tuple[dict[str, Any], str]:
+    """``suspension-bench reproduce --quick --out OUT --json OUT/flat.json``: the flat JSON and
+    what the command printed."""
+    from agents import cli
+
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        cli.main(["reproduce", "--quick", "--out", str(out), "--json", str(out / "flat.json")])
+    return json.loads((out / "flat.json").read_text(encoding="utf-8")), printed.getvalue()
+
+
+def leaderboard_rows(suite: str, agents: bool = True) -> list[dict[str, Any]]:
+    """The rows ``suspension-bench leaderboard --suite SUITE --json`` writes, every env;
+    without ``agents``, as on a checkout without ``agents/trained/``."""
+    import suspension_env
+    from agents import leaderboard
+
+    if agents:
+        return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite, progress=False))
+    with tempfile.TemporaryDirectory() as empty, \
+            mock.patch.object(leaderboard, "TRAINED_DIR", Path(empty)):
+        return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite, progress=False))
+
+
+def shipped_runs() -> list[Path]:
+    """Every shipped run folder, ``agents/trained/<algo>/<env>/<seed>``, sorted."""
+    from agents import leaderboard
+
+    return sorted(p.parent for p in leaderboard.TRAINED_DIR.glob("*/*/*/model.zip"))
+
+
+def run_key(run: Path) -> str:
+    """``<algo>/<env>/<seed>``: a shipped run's name in ``shipped_agents_smoke.json``."""
+    return "/".join(run.parts[-3:])
+
+
+def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
+    """Each shipped run, loaded with ``TrainedAgent.load``, on its env's smoke suite with the
+    env arguments it was trained with: the aggregate metrics, by :func:`run_key`."""
+    import yaml
+
+    from agents import training
+    from suspension_env import evaluation
+
+    out = {}
+    for run in shipped_runs():
+        config = yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
+        result = evaluation.evaluate(training.TrainedAgent.load(run), config["env_id"], "smoke",
+                                     env_kwargs=config["hyperparams"].get("env_kwargs") or {})
+        out[run_key(run)] = result.aggregate
+    return json_copy(out)
+
+
+def _reproduce_quick_figures() -> dict[str, Any]:
+    with tempfile.TemporaryDirectory() as out:
+        return reproduce_quick(Path(out))[0]
+
+
+#: Pinned file stem → the function producing its content.
+PRODUCERS: dict[str, Callable[[], Any]] = {
+    "reproduce_quick": _reproduce_quick_figures,
+    "leaderboard_smoke": lambda: leaderboard_rows("smoke", agents=False),
+    "shipped_agents_smoke": shipped_agents_smoke,
+    "leaderboard_test": lambda: leaderboard_rows("test"),
+}
+
+
+def path(name: str) -> Path:
+    """The pinned file of ``name`` (a key of :data:`PRODUCERS`)."""
+    if name not in PRODUCERS:
+        raise ValueError(f"name must be one of {sorted(PRODUCERS)}, got {name!r}")
+    return DATA / f"{name}.json"
+
+
+def moved(name: str, new: Any) -> list[str]:
+    """Every figure of ``new`` (parsed JSON) that differs from the pinned file ``name``, as
+    :func:`baselines.frozen_figures.differences` lists them; empty when nothing moved."""
+    from baselines.frozen_figures import differences
+
+    reference = json.loads(path(name).read_text(encoding="utf-8"))
+    return differences(reference, json_copy(new), rel=REL)
+
+
+def report(name: str, moved_keys: Sequence[str]) -> str:
+    """The failure message of a pinned comparison: the count, every moved key, the fix."""
+    return "\n".join([f"{len(moved_keys)} figure(s) of tests/data/{name}.json moved:",
+                      *moved_keys,
+                      f"if the change is meant to move them: python -m tests.pinned_figures "
+                      f"{name} (and say why in the commit message)"])
+
+
+def write(name: str, data: Any) -> Path:
+    """Pin ``data`` as ``tests/data/<name>.json`` (written atomically)."""
+    from suspension_env.results_io import write_text_atomic
+
+    return write_text_atomic(path(name), json.dumps(json_copy(data), indent=1,
+                                                   allow_nan=False) + "\n")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m tests.pinned_figures",
+                                     description="write the pinned figures of tests/data/ again")
+    parser.add_argument("names", nargs="*", metavar="NAME",
+                        help=f"among {', '.join(PRODUCERS)} (default: all)")
+    args = parser.parse_args(argv)
+    unknown = [n for n in args.names if n not in PRODUCERS]
+    if unknown:
+        parser.error(f"unknown {unknown}; valid values: {', '.join(PRODUCERS)}")
+    for name in args.names or PRODUCERS:
+        print(f"wrote {write(name, PRODUCERS[name]())}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
