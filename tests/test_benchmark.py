@@ -62,8 +62,18 @@ def test_json_has_positive_finite_figures(quick_run):
     assert r["vector"]["num_envs"] == benchmark.NUM_ENVS == 1024
     assert r["bare_update"]["kind"] == "matmul"
     assert r["bare_update"]["n"] == 4 and r["bare_update"]["columns"] == 6
-    assert set(r["pass"]) == {"T1", "T2", "T3", "T4", "T5"}
-    assert all(isinstance(v, bool) for v in r["pass"].values())
+    # Each verdict follows from the run's own figures and the README's targets (written out
+    # here, not read from the module): a timing cannot be pinned, its verdict can be checked.
+    cp = data["cartpole"]["steps_per_s"]
+    assert r["ratio_step_time_default_vs_cartpole"] == cp / r["single_default"]["steps_per_s"]
+    assert r["fraction_of_bare_update"] == (r["vector"]["physics_rows_per_s"]
+                                            / r["bare_update"]["rows_per_s"])
+    assert r["pass"] == {
+        "T1": r["ratio_step_time_default_vs_cartpole"] <= 2.5,
+        "T2": r["ratio_step_time_one_substep_vs_cartpole"] <= 2.0,
+        "T3": r["fraction_of_bare_update"] >= 0.15,
+        "T4": max(r["reset_ms_single"], r["reset_ms_per_vector_row"]) <= 2.0,
+        "T5": r["vector_memory_mb"] <= 200.0}
     assert set(data["targets"]) == {"T1", "T2", "T3", "T4", "T5"}
     assert r["max_ratios"] == {"T1": 2.5, "T2": 2.0}  # a one-actuator env
     assert data["blas_threads"] == 1

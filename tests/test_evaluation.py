@@ -41,8 +41,13 @@ def test_evaluation_equals_single_env_episodes_and_their_reference():
     env_id = "suspension/QuarterCarSemiActive-v0"
     result = evaluation.evaluate(ConstantPolicy(0.3, 1), env_id, "validation")
     assert len(result.per_scenario) == len(result.scenarios)
-    # every scenario (random roads at two speeds and the bump, batched by duration)
+    # The first seed of every cell (random roads at two speeds and the bump, batched by
+    # duration): one episode each by hand, where all 45 would take a minute.
+    cells = {}
     for s, m in zip(result.scenarios, result.per_scenario, strict=True):
+        cells.setdefault((s.road, s.speed_kmh), (s, m))
+    assert len(cells) == 9  # A-D at 40 and 80 km/h, and the bump
+    for s, m in cells.values():
         env = make_env(env_id, road=s.road, speed_kmh=s.speed_kmh, duration_s=s.duration_s)
         env.reset(seed=s.seed)
         truncated = False

@@ -96,6 +96,13 @@ def test_pinned_files_are_the_repositorys_own() -> None:
         pinned_figures.path("../../etc/passwd")
 
 
+def test_regenerating_an_unknown_file_is_a_usage_error(capsys) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        pinned_figures.main(["leaderboard_tset"])
+    assert exit_info.value.code == 2
+    assert "unknown ['leaderboard_tset']; valid values: reproduce_quick" in capsys.readouterr().err
+
+
 def _assert_pinned(name: str, new) -> None:
     found = pinned_figures.moved(name, new)
     assert not found, pinned_figures.report(name, found)

@@ -90,7 +90,10 @@ def test_sb3_make_vec_env_with_its_defaults_works():
 
     venv = make_vec_env("suspension/QuarterCar-v0", n_envs=2, seed=0)  # asks for rgb_array
     obs = venv.reset()
-    assert obs.shape == (2, *venv.observation_space.shape)
+    # SB3 seeds env i with seed + i: each row is that env's own first observation.
+    for i in range(2):
+        alone, _ = gym.make("suspension/QuarterCar-v0").reset(seed=i)
+        np.testing.assert_array_equal(obs[i], alone)
     venv.step(np.zeros((2, 1)))
     venv.close()
 
