@@ -1,23 +1,18 @@
 """The figures users quote, pinned in ``tests/data/``: what produces each file, and the command
 that writes them again.
 
-=============================  ===============================================  ============
-file                           what it holds                                    checked by
-=============================  ===============================================  ============
-``reproduce_quick.json``       ``suspension-bench reproduce --quick --json``     default run
-``leaderboard_smoke.json``     ``suspension-bench leaderboard --suite smoke``   default run
-                               rows (``--json``) of every registered baseline
-                               on every env
-``shipped_agents_smoke.json``  every shipped run's metrics on its env's smoke   default run
-                               suite (``agents/trained/<algo>/<env>/<seed>``)
-``leaderboard_test.json``      ``suspension-bench leaderboard --json`` rows:    slow, .ci/run
-                               the test suite, shipped agents included
-=============================  ===============================================  ============
+- ``reproduce_quick.json``: ``suspension-bench reproduce --quick --json`` (default run);
+- ``leaderboard_smoke.json``: the rows of ``suspension-bench leaderboard --suite smoke --json``
+  for every registered baseline on every env (default run);
+- ``shipped_agents_smoke.json``: every shipped run (``agents/trained/<algo>/<env>/<seed>``) on
+  its env's smoke suite (default run);
+- ``leaderboard_test.json``: the rows of ``suspension-bench leaderboard --json``, the test
+  suite with the shipped agents (a slow test; ``.ci/run`` runs it).
 
 The smoke leaderboard leaves the shipped agents out and ``shipped_agents_smoke.json`` pins
 them run by run instead: choosing which seed ships scores the reference hardware on the
-45-scenario validation suite, 4 minutes of simulation (2.5 of them the Macpherson strut's),
-more than the whole default run may spend. The test-suite leaderboard pins the choice.
+42–45-scenario validation suites, 250 s of CPU here (150 of them the Macpherson strut's), half of
+what the whole default run may spend. The test-suite leaderboard pins the choice.
 
 Every figure is compared exactly (:func:`baselines.frozen_figures.differences`, ``REL``); a
 failing test lists each key that moved. A change that moves a figure writes the files again in
