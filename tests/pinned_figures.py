@@ -59,6 +59,21 @@ def reproduce_quick(out: Path) -> tuple[dict[str, Any], str]:
     return json.loads((out / "flat.json").read_text(encoding="utf-8")), printed.getvalue()
 
 
+@contextlib.contextmanager
+def one_torch_thread() -> Any:
+    """PyTorch on one intra-op thread, as the CLI runs the agents (``--torch-threads 1``): an
+    agent's figures depend on the thread count in their last bits (~1e-9), so every pinned
+    agent figure is computed, and compared, at one thread whatever ran before in the process."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
 def leaderboard_rows(suite: str, agents: bool = True) -> list[dict[str, Any]]:
     """The rows ``suspension-bench leaderboard --suite SUITE --json`` writes, every env;
     without ``agents``, as on a checkout without ``agents/trained/``."""
@@ -66,7 +81,9 @@ def leaderboard_rows(suite: str, agents: bool = True) -> list[dict[str, Any]]:
     from agents import leaderboard
 
     if agents:
-        return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite, progress=False))
+        with one_torch_thread():
+            return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite,
+                                             progress=False))
     with tempfile.TemporaryDirectory() as empty, \
             mock.patch.object(leaderboard, "TRAINED_DIR", Path(empty)):
         return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite, progress=False))
@@ -93,11 +110,13 @@ def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
     from suspension_env import evaluation
 
     out = {}
-    for run in shipped_runs():
-        config = yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
-        result = evaluation.evaluate(training.TrainedAgent.load(run), config["env_id"], "smoke",
-                                     env_kwargs=config["hyperparams"].get("env_kwargs") or {})
-        out[run_key(run)] = result.aggregate
+    with one_torch_thread():
+        for run in shipped_runs():
+            config = yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
+            result = evaluation.evaluate(
+                training.TrainedAgent.load(run), config["env_id"], "smoke",
+                env_kwargs=config["hyperparams"].get("env_kwargs") or {})
+            out[run_key(run)] = result.aggregate
     return json_copy(out)
 
 
