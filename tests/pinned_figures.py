@@ -18,7 +18,7 @@ Every figure is compared exactly (:func:`baselines.frozen_figures.differences`, 
 failing test lists each key that moved. A change that moves a figure writes the files again in
 the same commit and says why in its message. From the repository's root::
 
-    python -m tests.pinned_figures                   # every file (the test suite: minutes)
+    python -m tests.pinned_figures                   # every file (test suite: ~45 CPU-min)
     python -m tests.pinned_figures reproduce_quick   # some of them
 """
 
