@@ -32,15 +32,17 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
               "--controller", "test_leaderboard:half_force"])
     rows = json.loads((tmp_path / "leaderboard.json").read_text())
     kinds = {r["controller"]: r["kind"] for r in rows}
-    # Seed 002's quarter-car designs and the passive car (README's leaderboard), written out
-    # rather than asked of the code under test; LQRq needs the full state.
-    baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3"}
+    # Seed 002's quarter-car designs, the best one end-stop guarded, and the passive car
+    # (README's leaderboard), written out rather than asked of the code under test; LQRq
+    # needs the full state.
+    baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3",
+                          "LQSOFq2+guard"}
     assert {n for n, k in kinds.items() if k == "baseline"} == baselines_expected
     # One row per shipped algorithm: the seed of three best on validation.
     agents = sorted(n for n, k in kinds.items() if k == "agent")
     assert [n.split()[0] for n in agents] == ["PPO", "SAC"]
     assert all(re.fullmatch(r"(PPO|SAC) \(seed[012] of 3\)", n) for n in agents), agents
-    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 8
+    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 9
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)
