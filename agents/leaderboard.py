@@ -186,6 +186,7 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
 
     work = [(env_id, entry) for env_id in env_ids for entry in entries(env_id, names, extra)]
     bar = tqdm(work, desc="leaderboard", unit="controller", disable=not progress)
+    references = {env_id: _reference_names(env_id) for env_id in env_ids}
     rows = []
     for env_id, entry in bar:
         bar.set_postfix_str(f"{env_id.split('/')[1]}: {entry.name}")
@@ -193,7 +194,7 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
                                      make_policy=entry.make_policy)
         rows.append({"env_id": env_id, "controller": entry.name, "kind": entry.kind,
                      "suite": suite, "scenarios": len(result.scenarios), **result.aggregate,
-                     **contact_rate(result), **_reference_names(env_id),
+                     **contact_rate(result), **references[env_id],
                      **seed_spread(env_id, suite, entry, result)})
     return rank_rows(rows)
 
