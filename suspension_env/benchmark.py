@@ -13,15 +13,19 @@
 * the reset time of a single env and of the vector env (per row), and the memory the vector
   env allocates (``tracemalloc`` peak over construction, reset and a few steps);
 
-and prints a Markdown table with the figures against five targets (per env class: the one-
+* ``import suspension_env`` beyond NumPy's import, and the compiled step's warm-up: a fresh
+  process making, resetting and stepping an env with numba's cache empty (cold: the kernel is
+  compiled) and filled (cached), each in a subprocess;
+
+and prints a Markdown table with the figures against the targets (per env class: the one-
 actuator envs, the full cars, the nonlinear Macpherson strut):
 
-1. single-env step time at the default configuration ≤ 2.5 / 6 / 15 × CartPole-v1's;
-2. single-env step time with ``control_dt = physics_dt`` ≤ 2 / 5 / 5 × CartPole-v1's (the
-   Macpherson figure, unstated by the issue that set these targets, is taken as the full cars');
-3. vector physics throughput (env-steps/s × substeps) ≥ 15 % of the bare update's rows/s;
-4. reset ≤ 2 ms, for a single env and per row of the vector env at ``N = 1024``;
-5. memory of the vector env at ``N = 1024`` ≤ 200 MB.
+1. single-env step time at the default configuration ≤ 3 / 5 / 10 × CartPole-v1's;
+2. single-env step time with ``control_dt = physics_dt`` ≤ 2 / 4 / 4 × CartPole-v1's;
+3. vector physics throughput (env-steps/s × substeps) ≥ 30 % of the bare update's rows/s;
+4. reset ≤ 1 ms, for a single env and per row of the vector env at ``N = 1024``;
+5. memory of the vector env at ``N = 1024`` ≤ 100 MB;
+6. ``import suspension_env`` ≤ 1 s beyond NumPy's.
 
 BLAS is pinned to one thread for the whole run (``threadpoolctl``): OpenBLAS threads small
 products on this 2-core machine, which makes them slower and the figures noisy, and both the
@@ -72,16 +76,25 @@ Array = np.ndarray
 NUM_ENVS = 1024
 #: Targets 1 and 2: single-env step time / CartPole-v1's, (default config, one substep).
 MAX_RATIOS = {
-    "suspension/TractorCabin-v0": (2.5, 2.0), "suspension/QuarterCar-v0": (2.5, 2.0),
-    "suspension/QuarterCarSemiActive-v0": (2.5, 2.0), "suspension/FullCar-v0": (6.0, 5.0),
-    "suspension/FullCarSemiActive-v0": (6.0, 5.0), "suspension/Macpherson-v0": (15.0, 5.0),
+    "suspension/TractorCabin-v0": (3.0, 2.0), "suspension/QuarterCar-v0": (3.0, 2.0),
+    "suspension/QuarterCarSemiActive-v0": (3.0, 2.0), "suspension/FullCar-v0": (5.0, 4.0),
+    "suspension/FullCarSemiActive-v0": (5.0, 4.0), "suspension/Macpherson-v0": (10.0, 4.0),
 }
 #: Target 3: vector physics throughput ≥ this fraction of the bare batched update's.
-MIN_FRACTION_BARE = 0.15
+MIN_FRACTION_BARE = 0.30
 #: Target 4: reset time (ms), single env and per row of the vector env.
-MAX_RESET_MS = 2.0
+MAX_RESET_MS = 1.0
 #: Target 5: memory of the vector env at NUM_ENVS rows (MB).
-MAX_VECTOR_MEMORY_MB = 200.0
+MAX_VECTOR_MEMORY_MB = 100.0
+#: Target 6: ``import suspension_env`` beyond NumPy's import (s).
+MAX_IMPORT_S = 1.0
+#: The fresh process of the warm-up figures: make, reset and step one env (the kernel's one
+#: compilation serves every env).
+_WARM_UP_SCRIPT = ("import time; t = time.perf_counter(); import gymnasium as gym, suspension_env; "
+                   "env = gym.make('suspension/QuarterCar-v0'); env.reset(seed=0); "
+                   "env.step(env.action_space.sample()); print(time.perf_counter() - t)")
+_IMPORT_SCRIPT = ("import time, numpy; t = time.perf_counter(); import suspension_env; "
+                  "print(time.perf_counter() - t)")
 #: The one-substep configuration: control_dt = physics_dt = 1 ms, 1 s (1000-step) episodes.
 ONE_SUBSTEP_KWARGS = {"control_dt": 0.001, "physics_dt": 0.001, "duration_s": 1.0}
 CARTPOLE_ID = "CartPole-v1"
@@ -95,6 +108,7 @@ TARGETS = (
     f"T4: reset <= {MAX_RESET_MS:g} ms (single env, and per row of the vector env at "
     f"N = {NUM_ENVS})",
     f"T5: vector env memory at N = {NUM_ENVS} <= {MAX_VECTOR_MEMORY_MB:g} MB",
+    f"T6: import suspension_env <= {MAX_IMPORT_S:g} s beyond NumPy's import",
 )
 
 
@@ -293,11 +307,34 @@ def bare_update_rows_per_s(plant: Any, budget: Budget, num_envs: int = NUM_ENVS,
             **shape}
 
 
+def fresh_process_s(script: str, cold_cache: bool = False) -> float:
+    """Seconds ``script`` (which prints them) measures in a fresh interpreter; with
+    ``cold_cache`` numba's cache is an empty directory, so the kernel compiles."""
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, **({"NUMBA_CACHE_DIR": cache} if cold_cache else {})}
+        done = subprocess.run([sys.executable, "-c", script], env=env, check=True,
+                              capture_output=True, text=True)
+    return float(done.stdout.strip().splitlines()[-1])
+
+
+def start_up(repeats: int) -> dict[str, float]:
+    """The import (best of ``repeats``) and the warm-up, cold and cached (s)."""
+    fresh_process_s(_WARM_UP_SCRIPT)  # fills the cache
+    return {"import_s": min(fresh_process_s(_IMPORT_SCRIPT) for _ in range(repeats)),
+            "warm_up_cold_s": fresh_process_s(_WARM_UP_SCRIPT, cold_cache=True),
+            "warm_up_cached_s": min(fresh_process_s(_WARM_UP_SCRIPT) for _ in range(repeats))}
+
+
 # ----------------------------------------------------------------------------- the run
 def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] = print
             ) -> dict[str, Any]:
     """All figures and verdicts, as written by ``--json``."""
     start = time.perf_counter()
+    log("timing the import and the compiled step's warm-up ...")
+    startup = start_up(budget.repeats)
     log(f"timing {CARTPOLE_ID} ...")
     cartpole = cartpole_steps_per_s(budget)
     cp_rate = cartpole["steps_per_s"]
@@ -348,7 +385,9 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
                            "max_ratio": {e: r[1] for e, r in MAX_RATIOS.items()}},
                     "T3": {"text": TARGETS[2], "min_fraction": MIN_FRACTION_BARE},
                     "T4": {"text": TARGETS[3], "max_ms": MAX_RESET_MS},
-                    "T5": {"text": TARGETS[4], "max_mb": MAX_VECTOR_MEMORY_MB}},
+                    "T5": {"text": TARGETS[4], "max_mb": MAX_VECTOR_MEMORY_MB},
+                    "T6": {"text": TARGETS[5], "max_s": MAX_IMPORT_S}},
+        "start_up": {**startup, "pass": {"T6": startup["import_s"] <= MAX_IMPORT_S}},
         "cartpole": cartpole,
         "envs": envs,
         "elapsed_s": time.perf_counter() - start,
@@ -416,9 +455,14 @@ def format_report(results: dict[str, Any]) -> str:
     lines.append("Rows/s = N / time of one batched update; a vector env-step advances one row "
                  "by `substeps` physics updates. Vector figures exclude the reset (T4) and "
                  "autoreset. BLAS pinned to one thread (threadpoolctl).")
+    up = results["start_up"]
+    lines.append(f"`import suspension_env`: {up['import_s']:.2f} s beyond NumPy's "
+                 f"{_verdict(up['pass']['T6'])}; a fresh process making, resetting and stepping "
+                 f"an env: {up['warm_up_cold_s']:.1f} s with numba's cache empty (the kernel "
+                 f"compiles), {up['warm_up_cached_s']:.1f} s with it filled.")
     lines.append("")
     lines.append("Verdict:")
-    for key, text in zip(("T1", "T2", "T3", "T4", "T5"), TARGETS, strict=True):
+    for key, text in zip(("T1", "T2", "T3", "T4", "T5"), TARGETS[:5], strict=True):
         met = [e for e, r in results["envs"].items() if r["pass"][key]]
         missed = [e for e, r in results["envs"].items() if not r["pass"][key]]
         if not missed:
@@ -428,6 +472,8 @@ def format_report(results: dict[str, Any]) -> str:
         else:
             state = f"met by {', '.join(met)}; missed by {', '.join(missed)}"
         lines.append(f"- {text}: {state}")
+    lines.append(f"- {TARGETS[5]}: {'MET' if up['pass']['T6'] else 'NOT MET'} "
+                 f"({up['import_s']:.2f} s)")
     lines.append("")
     lines.append(f"Measured in {results['elapsed_s']:.1f} s on {results['machine']['platform']} "
                  f"({results['machine']['cpu_count']} CPUs), Python "

@@ -45,15 +45,14 @@ bounds.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike
 
-from suspension_env._batching import batched_rows_product
 from suspension_env._validation import check_choice, check_nonnegative, check_positive
 
 Array = np.ndarray
@@ -230,12 +229,36 @@ def iso_weighting_response(f_hz: ArrayLike, weighting: Weighting = "Wk") -> Arra
     return h
 
 
+@njit(cache=True)
+def sos_sample(sos: Array, z: Array, channel: int, x: float) -> float:
+    """One sample of ``channel`` through the second-order sections ``sos`` (direct form II
+    transposed, as ``scipy.signal.sosfilt``), the state ``z`` (sections, 2, channels) advanced
+    in place: the one recursion of :class:`ISOWeightingFilter` and of the envs' kernel."""
+    y = x
+    for s in range(sos.shape[0]):
+        x_in = y
+        y = sos[s, 0] * x_in + z[s, 0, channel]
+        z[s, 0, channel] = sos[s, 1] * x_in - sos[s, 4] * y + z[s, 1, channel]
+        z[s, 1, channel] = sos[s, 2] * x_in - sos[s, 5] * y
+    return y
+
+
+@njit(cache=True)
+def _sos_block(sos: Array, z: Array, x: Array) -> Array:
+    out = np.empty_like(x)
+    for c in range(x.shape[0]):
+        for j in range(x.shape[1]):
+            out[c, j] = sos_sample(sos, z, c, x[c, j])
+    return out
+
+
 class ISOWeightingFilter:
     """ISO 2631-1 frequency weighting applied sample by sample to ``N`` channels.
 
-    Direct-form-II-transposed second-order sections, the same recursion and coefficients as
-    ``scipy.signal.sosfilt`` with the SOS from :func:`iso_weighting_sos`, so feeding a record
-    through :meth:`step` reproduces :func:`frequency_weighted` to round-off (tested to 1e-12).
+    Direct-form-II-transposed second-order sections (:func:`sos_sample`), the same recursion
+    and coefficients as ``scipy.signal.sosfilt`` with the SOS from :func:`iso_weighting_sos`, so
+    feeding a record through :meth:`step` reproduces :func:`frequency_weighted` to round-off
+    (tested to 1e-12).
 
     Parameters
     ----------
@@ -254,7 +277,7 @@ class ISOWeightingFilter:
     def __init__(
         self, weighting: Weighting = "Wk", fs_hz: float = 100.0, n_channels: int = 1
     ) -> None:
-        self.sos = iso_weighting_sos(weighting, fs_hz)
+        self.sos = np.ascontiguousarray(iso_weighting_sos(weighting, fs_hz))
         self.sos.flags.writeable = False
         if isinstance(n_channels, bool) or not isinstance(n_channels, int | np.integer) or (
             n_channels < 1
@@ -264,21 +287,19 @@ class ISOWeightingFilter:
         self.fs_hz = float(fs_hz)
         self.n_channels = int(n_channels)
         self.lowpass_included = bool(self.fs_hz >= LOWPASS_MIN_FS_RATIO * _params(weighting).f2_hz)
-        self._b = [tuple(float(c) for c in row[:3]) for row in self.sos]
-        self._a = [tuple(float(c) for c in row[4:]) for row in self.sos]
-        self._z = np.zeros((len(self.sos), 2, self.n_channels))
-        self._block_maps: dict[int, Array] = {}
+        #: The filter state (sections, 2, channels), advanced in place.
+        self.z = np.zeros((len(self.sos), 2, self.n_channels))
 
     def reset(self, mask: ArrayLike | None = None) -> None:
         """Zero the filter state (rest initial condition, as ``sosfilt`` without ``zi``) of the
         channels selected by the boolean ``mask`` (all by default)."""
         if mask is None:
-            self._z[...] = 0.0
+            self.z[...] = 0.0
             return
         m = np.asarray(mask, dtype=bool)
         if m.shape != (self.n_channels,):
             raise ValueError(f"mask must have shape ({self.n_channels},), got {m.shape}")
-        self._z[:, :, m] = 0.0
+        self.z[:, :, m] = 0.0
 
     def step(self, x: ArrayLike) -> Array:
         """Weight one sample per channel.
@@ -296,12 +317,7 @@ class ISOWeightingFilter:
         y = np.asarray(x, dtype=float)
         if y.shape != (self.n_channels,):
             raise ValueError(f"x must have shape ({self.n_channels},), got {y.shape}")
-        for (b0, b1, b2), (a1, a2), z in zip(self._b, self._a, self._z, strict=True):
-            x_in = y
-            y = b0 * x_in + z[0]
-            z[0] = b1 * x_in - a1 * y + z[1]
-            z[1] = b2 * x_in - a2 * y
-        return y
+        return self.filter(y[:, None])[:, 0]
 
     def filter(self, x: ArrayLike) -> Array:
         """Weight a block of consecutive samples per channel, continuing from the state.
@@ -314,52 +330,57 @@ class ISOWeightingFilter:
         Returns
         -------
         numpy.ndarray, shape (n_channels, n_samples)
-            Frequency-weighted acceleration (m/s²): what :meth:`step` returns sample by sample,
-            to round-off. The recursion is linear in (state, block), so a block is one product
-            with the map :meth:`_block_map` builds from :meth:`step` itself.
+            Frequency-weighted acceleration (m/s²): what :meth:`step` returns sample by sample.
         """
-        y = np.asarray(x, dtype=float)
+        y = np.ascontiguousarray(x, dtype=float)
         if y.ndim != 2 or y.shape[0] != self.n_channels:
             raise ValueError(f"x must have shape ({self.n_channels}, n_samples), got {y.shape}")
-        n = y.shape[1]
-        state = self._z.reshape(-1, self.n_channels).T
-        out = batched_rows_product(np.hstack([state, y]), self._block_map(n))
-        self._z[...] = out[:, n:].T.reshape(self._z.shape)
-        return out[:, :n]
-
-    def _block_map(self, n: int) -> Array:
-        """``M`` with ``[y, z_after] = [z_before, x] @ M.T`` for a block of ``n`` samples."""
-        if n not in self._block_maps:
-            n_state = self._z.shape[0] * 2
-            probe = ISOWeightingFilter(self.weighting, self.fs_hz, n_state + n)
-            basis = np.eye(n_state + n)  # one column per state and per input sample
-            probe._z[...] = basis[:n_state].reshape(probe._z.shape)
-            y = np.array([probe.step(basis[n_state + j]) for j in range(n)])
-            self._block_maps[n] = np.vstack([y, probe._z.reshape(n_state, -1)])
-        return self._block_maps[n]
+        return _sos_block(self.sos, self.z, y)
 
 
-@functools.cache
-def _summing_matrix(n: int, blocks: int) -> Array:
-    """(blocks, blocks·n): row ``b`` sums the ``b``-th run of ``n`` columns."""
-    return np.kron(np.eye(blocks), np.ones(n))
+@njit(cache=True)
+def ride_sample(channel: int, a: float, sos: Array, z: Array, ring: Array, count: Array,
+                sums: Array, maxes: Array, window_sum: Array) -> float:
+    """Add one unweighted acceleration sample ``a`` (m/s²) of ``channel`` to the running ride
+    metrics (the state arrays of :class:`RunningRideMetrics`, advanced in place); returns it
+    Wk-weighted. The one update of the class and of the envs' kernel."""
+    aw = sos_sample(sos, z, channel, a)
+    a_sq = a * a
+    aw_sq = aw * aw
+    sums[channel, 0] += a_sq
+    sums[channel, 1] += aw_sq
+    sums[channel, 2] += aw_sq * aw_sq
+    # Running window: the new square enters, the one a window older leaves.
+    slot = count[channel] % ring.shape[1]
+    window_sum[channel] += aw_sq - ring[channel, slot]
+    ring[channel, slot] = aw_sq
+    count[channel] += 1
+    maxes[channel, 0] = max(maxes[channel, 0], a_sq)
+    maxes[channel, 1] = max(maxes[channel, 1], aw_sq)
+    if count[channel] >= ring.shape[1]:  # complete windows only
+        maxes[channel, 2] = max(maxes[channel, 2], window_sum[channel])
+    return aw
 
 
-@functools.cache
-def _cumulating_matrix(n: int) -> Array:
-    """(n, n) lower-triangular ones: ``z @ M.T`` is the running sum of ``z``'s columns."""
-    return np.tril(np.ones((n, n)))
+@njit(cache=True)
+def _ride_block(acc: Array, sos: Array, z: Array, ring: Array, count: Array, sums: Array,
+                maxes: Array, window_sum: Array) -> Array:
+    out = np.empty_like(acc)
+    for c in range(acc.shape[0]):
+        for j in range(acc.shape[1]):
+            out[c, j] = ride_sample(c, acc[c, j], sos, z, ring, count, sums, maxes, window_sum)
+    return out
 
 
 class RunningRideMetrics:
-    """ISO 2631-1 ride metrics of ``N`` acceleration channels fed block by block.
+    """ISO 2631-1 ride metrics of ``N`` acceleration channels fed sample by sample.
 
     The same figures as the whole-record functions (:func:`rms`, :func:`peak`,
     :func:`weighted_rms`, :func:`vdv`, :func:`mtvv`, :func:`crest_factor` of the weighted
     signal) without keeping the record: running sums, maxima, the weighting filter's state and
-    the last ``integration_time_s`` of weighted samples for the running r.m.s. A vector env of
-    1024 rows then holds 8 MB instead of one (N, T) array per episode (tested against the
-    whole-record functions to 1e-9).
+    the last ``integration_time_s`` of weighted squares for the running r.m.s.
+    (:func:`ride_sample`). A vector env of 1024 rows then holds 8 MB instead of one (N, T)
+    array per episode (tested against the whole-record functions to 1e-9).
 
     Parameters
     ----------
@@ -379,88 +400,46 @@ class RunningRideMetrics:
         self.fs_hz = float(fs_hz)
         self.window = max(1, round(integration_time_s * fs_hz))
         n = self.filter.n_channels
-        self._ring = np.zeros((n, self.window))  # the last `window` weighted squares
-        self._count = np.zeros(n, dtype=int)
-        self._sums = np.zeros((n, 3))  # Σa², Σa_w², Σa_w⁴
-        self._maxes = np.zeros((n, 3))  # max a², max a_w², max window sum of a_w²
-        self._max_block: Array | None = None  # (3, n, block) the same, per block column
-        self._window_sum = np.zeros(n)  # Σ a_w² over the last `window` samples
-        self._rows = np.arange(n)[:, None]
+        #: The state (:func:`ride_sample`): the last ``window`` weighted squares, the sample
+        #: count, Σa², Σa_w², Σa_w⁴, max a², max a_w², the largest complete window's Σa_w²,
+        #: and the current window's Σa_w².
+        self.ring = np.zeros((n, self.window))
+        self.count = np.zeros(n, dtype=np.int64)
+        self.sums = np.zeros((n, 3))
+        self.maxes = np.zeros((n, 3))
+        self.window_sum = np.zeros(n)
+
+    @property
+    def state(self) -> tuple[Array, ...]:
+        """The arrays :func:`ride_sample` advances, after the sample and channel."""
+        return (self.filter.sos, self.filter.z, self.ring, self.count, self.sums, self.maxes,
+                self.window_sum)
 
     def reset(self, mask: ArrayLike | None = None) -> None:
         """Start the channels in the boolean ``mask`` (all by default) afresh."""
         rows = slice(None) if mask is None else np.asarray(mask, dtype=bool)
         self.filter.reset(mask)
-        self._ring[rows] = 0.0
-        self._count[rows] = 0
-        self._sums[rows] = 0.0
-        self._maxes[rows] = 0.0
-        if self._max_block is not None:
-            self._max_block[:, rows] = 0.0
-        self._window_sum[rows] = 0.0
+        for array in (self.ring, self.count, self.sums, self.maxes, self.window_sum):
+            array[rows] = 0
 
     def update(self, acc: ArrayLike) -> Array:
         """Add consecutive samples (n_channels, n_samples) of unweighted acceleration (m/s²);
         returns them weighted."""
-        a = np.asarray(acc, dtype=float)
-        aw = self.filter.filter(a)
-        for start in range(0, a.shape[1], self.window):  # a block never laps the window
-            self._add(a[:, start: start + self.window], aw[:, start: start + self.window])
-        return aw
-
-    def _add(self, a: Array, aw: Array) -> None:
-        n, count = a.shape[1], self._count
-        powers = np.empty((a.shape[0], 3 * n))  # a², a_w², a_w⁴ side by side
-        a_sq, aw_sq, aw_4 = powers[:, :n], powers[:, n: 2 * n], powers[:, 2 * n:]
-        np.multiply(a, a, out=a_sq)
-        np.multiply(aw, aw, out=aw_sq)
-        np.multiply(aw_sq, aw_sq, out=aw_4)
-        # Row sums as one product with block-summing columns: short-row reductions cost per
-        # row, a product does not (and rounds every row alike, see batched_rows_product).
-        self._sums += batched_rows_product(powers, _summing_matrix(n, 3))
-        # Running window: each new square enters, the one a window older leaves.
-        first = int(count[0])
-        in_step = first % self.window + n <= self.window and bool(np.all(count == first))
-        if in_step:  # the usual case: every channel at the same sample, no wrap-around
-            slots = slice(first % self.window, first % self.window + n)
-            leaving = self._ring[:, slots].copy()
-            self._ring[:, slots] = aw_sq
-        else:
-            seen = count[:, None] + np.arange(1, n + 1)
-            slots_rc = (seen - 1) % self.window
-            leaving = self._ring[self._rows, slots_rc]
-            self._ring[self._rows, slots_rc] = aw_sq
-        sums = self._window_sum[:, None] + batched_rows_product(aw_sq - leaving,
-                                                                _cumulating_matrix(n))
-        full = sums  # the window sums of complete windows only
-        if not (in_step and first + 1 >= self.window):
-            full = np.where(count[:, None] + np.arange(1, n + 1) >= self.window, sums, 0.0)
-        # Maxima elementwise per block column, reduced over the columns only when read.
-        if self._max_block is None or self._max_block.shape[2] != n:
-            self._fold_max_block()
-            self._max_block = np.zeros((3, a.shape[0], n))
-        for block, values in zip(self._max_block, (a_sq, aw_sq, full), strict=True):
-            np.maximum(block, values, out=block)
-        self._window_sum = sums[:, -1]
-        count += n
-
-    def _fold_max_block(self) -> None:
-        if self._max_block is not None:
-            self._maxes = np.maximum(self._maxes, self._max_block.max(axis=2).T)
-            self._max_block = None
+        a = np.ascontiguousarray(acc, dtype=float)
+        if a.ndim != 2 or a.shape[0] != self.filter.n_channels:
+            raise ValueError(f"acc must have shape ({self.filter.n_channels}, n_samples), got "
+                             f"{a.shape}")
+        return _ride_block(a, *self.state)
 
     def values(self, channel: int) -> dict[str, float]:
         """``rms_acc``, ``peak_acc``, ``a_w``, ``vdv``, ``mtvv`` (a record shorter than the
         window: its whole r.m.s.) and ``crest_factor`` (peak / r.m.s. of the weighted signal;
         0 for a silent record) of ``channel``'s samples so far."""
-        n = int(self._count[channel])
+        n = int(self.count[channel])
         if n == 0:
             raise ValueError(f"channel {channel} has no samples yet")
-        sum_sq, sum_w_sq, sum_w_4 = (float(v) for v in self._sums[channel])
-        maxes = self._maxes[channel]
-        if self._max_block is not None:
-            maxes = np.maximum(maxes, self._max_block[:, channel].max(axis=1))
-        peak_a_sq, peak_w_sq, max_window_sum = (float(v) for v in maxes)
+        sum_sq, sum_w_sq, sum_w_4 = (float(v) for v in self.sums[channel])
+        peak_a_sq, peak_w_sq, max_window_sum = (float(v) for v in self.maxes[channel])
         a_w = math.sqrt(sum_w_sq / n)
         peak_a, peak_w = math.sqrt(peak_a_sq), math.sqrt(peak_w_sq)
         window_mean = max_window_sum / self.window if n >= self.window else sum_w_sq / n

@@ -40,7 +40,7 @@ DATA = Path(__file__).resolve().parent / "data"
 #: Relative tolerance of the comparison: 0, every float bit for bit. A change that only
 #: reorders floating-point operations (a compiled kernel) may set 1e-9 here, in its commit:
 #: nine digits above double rounding (1e-16) and six below the three digits the README prints.
-REL = 0.0
+REL = 1e-9
 
 
 def json_copy(data: Any) -> Any:

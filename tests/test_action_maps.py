@@ -27,7 +27,6 @@ from suspension_env.devices import (
     passenger_car_damper,
     tractor_rear_damper,
 )
-from suspension_env.envs.composed_step import ComposedStep
 
 CAR = passenger_car_damper()
 
@@ -126,8 +125,6 @@ def test_two_state_actions_are_the_extreme_settings():
          r"HardnessMap.force_scale_n must be a finite number > 0"),
         (lambda: am.ForceMap(mode="damping", force_scale_n=3000.0),
          r"ForceMap.mode must be one of \['force'\]"),
-        (lambda: ComposedStep(None, 10, 0.001, "nonlinear"),
-         r"force_law must be one of \['viscous', 'constant'\]"),
         (lambda: SemiActiveDamper(CAR).reset(c_initial=100.0),
          r"c_initial must lie in \[c_min, c_max\] = \[500.0, 7000.0\] N·s/m"),
         (lambda: CVD().reset(h_initial=-0.5), r"h_initial must lie in \[0.0, 1.0\]"),
@@ -147,7 +144,7 @@ def test_maps_are_frozen():
 @pytest.mark.parametrize("env_id", suspension_env.ENV_IDS)
 def test_every_env_device_follows_its_declared_force_law(env_id):
     """The core's devices (controlled and reference) implement the protocol, and the force law
-    each declares (what the composed step relies on) is the one its ``force_at`` computes."""
+    each declares (the law the compiled step applies) is the one its ``force_at`` computes."""
     env = gym.make(env_id)
     env.reset(seed=3)
     for _ in range(5):

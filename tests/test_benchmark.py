@@ -69,13 +69,18 @@ def test_json_has_positive_finite_figures(quick_run):
     assert r["fraction_of_bare_update"] == (r["vector"]["physics_rows_per_s"]
                                             / r["bare_update"]["rows_per_s"])
     assert r["pass"] == {
-        "T1": r["ratio_step_time_default_vs_cartpole"] <= 2.5,
+        "T1": r["ratio_step_time_default_vs_cartpole"] <= 3.0,
         "T2": r["ratio_step_time_one_substep_vs_cartpole"] <= 2.0,
-        "T3": r["fraction_of_bare_update"] >= 0.15,
-        "T4": max(r["reset_ms_single"], r["reset_ms_per_vector_row"]) <= 2.0,
-        "T5": r["vector_memory_mb"] <= 200.0}
-    assert set(data["targets"]) == {"T1", "T2", "T3", "T4", "T5"}
-    assert r["max_ratios"] == {"T1": 2.5, "T2": 2.0}  # a one-actuator env
+        "T3": r["fraction_of_bare_update"] >= 0.30,
+        "T4": max(r["reset_ms_single"], r["reset_ms_per_vector_row"]) <= 1.0,
+        "T5": r["vector_memory_mb"] <= 100.0}
+    assert set(data["targets"]) == {"T1", "T2", "T3", "T4", "T5", "T6"}
+    assert r["max_ratios"] == {"T1": 3.0, "T2": 2.0}  # a one-actuator env
+    up = data["start_up"]
+    assert 0 < up["import_s"] and 0 < up["warm_up_cached_s"]
+    assert up["pass"] == {"T6": up["import_s"] <= 1.0}
+    # A cold cache compiles the kernel: seconds, against a cached start-up's fraction of that.
+    assert up["warm_up_cold_s"] > up["warm_up_cached_s"]
     assert data["blas_threads"] == 1
     # The vector env holds at least its road input, (N, T·S) floats: a lower bound (MB).
     assert r["vector_memory_mb"] > benchmark.NUM_ENVS * 1000 * 10 * 8 / 2**20
@@ -89,11 +94,11 @@ def test_table_mentions_every_target(quick_run):
     assert "CartPole-v1" in out
     for target in benchmark.TARGETS:
         assert target in out
-    assert "(≤ 2.5)" in out and "(≤ 2)" in out and "(≥ 15%)" in out
+    assert "(≤ 3)" in out and "(≤ 2)" in out and "(≥ 30%)" in out
     row = next(line for line in out.splitlines() if line.startswith(f"| {ENV_ID} "))
     assert row.count("PASS") + row.count("MISS") == 5
     assert "Verdict:" in out
-    for key in ("T1", "T2", "T3", "T4", "T5"):
+    for key in ("T1", "T2", "T3", "T4", "T5", "T6"):
         assert any(line.startswith(f"- {key}:") for line in out.split("Verdict:")[1].splitlines())
 
 

@@ -118,25 +118,16 @@ def _single_env_references(env_id, suite, **env_kwargs):
     return out
 
 
-#: Envs whose rows in a batch of more than four round differently from a single env: OpenBLAS
-#: multiplies the full car's large composed-step map (288 × 66) by another kernel once the
-#: batch grows, so they agree to round-off only (the vector-env tests use four rows).
-BATCH_ROUNDING = ("suspension/FullCar-v0", "suspension/FullCarSemiActive-v0")
-
-
 @pytest.mark.parametrize("env_id", suspension_env.ENV_IDS)
 def test_batched_reference_equals_the_single_env_reference(env_id):
     # The reference hardware of a suite runs as the rows of one vector env per duration; each
-    # row must give what a single env on that scenario gives (contacts included), exactly
-    # where a batch rounds as one row does.
+    # row must give what a single env on that scenario gives (contacts included), bit for bit
+    # (the compiled step computes every row on its own).
     suite = _short_suite(env_id)
     evaluation._HARDWARE_CACHE.clear()  # computed here, not found
     batched = evaluation.reference_metrics(env_id, suite)
     single = _single_env_references(env_id, suite)
-    if env_id in BATCH_ROUNDING:
-        assert batched == [pytest.approx(m, rel=1e-12, abs=0) for m in single]
-    else:
-        assert batched == single
+    assert batched == single
     assert evaluation.reference_metrics(env_id, suite) == batched  # now from the cache
     if env_id == "suspension/QuarterCar-v0":
         assert sum(m["endstop_contacts"] for m in batched) > 0  # the end-stop rows too
@@ -155,8 +146,8 @@ def test_batched_reference_of_randomised_vehicles_equals_the_single_envs():
                                     "suspension/FullCar-v0"])
 def test_the_reference_of_a_randomised_vehicle_is_that_vehicles(env_id):
     # The reference hardware on the episode's drawn vehicle equals the reference of an env
-    # whose nominal parameters are that draw (the substep loop against the composed step,
-    # equal to round-off), not the nominal vehicle's.
+    # whose nominal parameters are that draw (per-row plant matrices against the
+    # nominal ones, equal to round-off), not the nominal vehicle's.
     road = {"road": "C", "speed_kmh": 80.0, "duration_s": 1.0}
     env = make_env(env_id, randomize={"mass": 0.2, "stiffness": 0.2}, **road)
     env.reset(seed=5)

@@ -2,7 +2,7 @@
 
 ``tests/pinned_figures.py`` says what each file holds and how to write it again
 (``python -m tests.pinned_figures``). The comparison itself (:mod:`baselines.frozen_figures`)
-is tested first: one ulp anywhere in a pinned file is reported at its key.
+is tested first: a move beyond the tolerance anywhere in a pinned file is reported at its key.
 """
 
 from __future__ import annotations
@@ -63,27 +63,33 @@ def _floats(data, path="$"):
 
 
 def _nudge(data, target):
-    """A copy of ``data`` with the float at path ``target`` one ulp higher."""
+    """A copy of ``data`` with the float at path ``target`` moved just beyond the comparison's
+    tolerance: ten times ``pinned_figures.REL`` relative (one ulp at ``REL = 0``)."""
     def walk(node, path):
         if isinstance(node, dict):
             return {k: walk(v, f"{path}.{k}") for k, v in node.items()}
         if isinstance(node, list):
             return [walk(v, f"{path}[{i}]") for i, v in enumerate(node)]
-        return math.nextafter(node, math.inf) if path == target else node
+        if path != target:
+            return node
+        if pinned_figures.REL == 0.0:
+            return math.nextafter(node, math.inf)
+        return node + 10.0 * pinned_figures.REL * max(abs(node), 1e-300)
     return walk(data, "$")
 
 
 @pytest.mark.parametrize("name", sorted(pinned_figures.PRODUCERS))
-def test_one_ulp_anywhere_in_a_pinned_file_fails_the_comparison_at_its_key(name) -> None:
+def test_a_move_anywhere_in_a_pinned_file_fails_the_comparison_at_its_key(name) -> None:
     """The pinned comparison (``pinned_figures.moved``) fed the pinned file itself, once as is
-    and once each with its first, middle and last float moved by one ulp."""
+    and once each with its first, middle and last float moved just beyond the tolerance."""
     pinned = json.loads(pinned_figures.path(name).read_text(encoding="utf-8"))
     floats = list(_floats(pinned))
     assert len(floats) > 20, "a pinned file holds the figures, not a placeholder"
     assert pinned_figures.moved(name, pinned) == []
     for key, value in (floats[0], floats[len(floats) // 2], floats[-1]):
-        found = pinned_figures.moved(name, _nudge(pinned, key))
-        assert found == [f"{key}: {value!r} != {math.nextafter(value, math.inf)!r}"]
+        nudged = _nudge(pinned, key)
+        found = pinned_figures.moved(name, nudged)
+        assert found == [f"{key}: {value!r} != {dict(_floats(nudged))[key]!r}"]
         assert key in pinned_figures.report(name, found)
 
 

@@ -34,10 +34,10 @@ from suspension_env._validation import check_nonnegative, check_positive
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
-#: How a held setting makes the force at a stroke rate (what the composed control step of
-#: ``envs/composed_step.py`` needs to know): ``"viscous"`` ``f = −setting · v_rel`` (a damping
-#: coefficient), ``"constant"`` ``f = setting`` (an active force), ``"nonlinear"`` anything else
-#: (the CVD's Table 3 curves), which the core advances substep by substep.
+#: How a held setting makes the force at a stroke rate (the law the compiled step of
+#: ``envs/kernel.py`` applies at every substep): ``"viscous"`` ``f = −setting · v_rel`` (a
+#: damping coefficient), ``"constant"`` ``f = setting`` (an active force), ``"nonlinear"`` the
+#: CVD's Table 3 curves (hardness ``setting``).
 ForceLaw = Literal["viscous", "constant", "nonlinear"]
 FORCE_LAWS: tuple[ForceLaw, ...] = ("viscous", "constant", "nonlinear")
 
@@ -74,8 +74,9 @@ class Device(Protocol):
 
     The core resets rows, asks the device's action map
     (:mod:`suspension_env.action_maps`) to turn an action into a command (or, for the reference
-    hardware, holds :meth:`step_passive`), reads the held :attr:`setting` for the composed step
-    when :attr:`force_law` allows it, and evaluates :meth:`force_at` at every physics substep.
+    hardware, holds :meth:`step_passive`), and hands the held :attr:`setting` and
+    :attr:`force_law` to the compiled step, which applies the law at every physics substep
+    (:meth:`force_at` is the same law in NumPy).
     """
 
     #: Batch shape ``(num_envs, n_actuators)``.

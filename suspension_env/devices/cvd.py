@@ -33,8 +33,8 @@ __all__ = ["CVD", "CVD_SPAN_EPS", "CVD_V_FIT_HIGH", "CVD_V_FIT_LOW", "CVDParams"
 #: for "relative velocity ... within ±1.4 m/s"; beyond it the curves are extended linearly.
 CVD_V_FIT_LOW = -1.4
 CVD_V_FIT_HIGH = 1.4
-_V_B_EXT = 0.25  # m/s, Table 3 piece boundary in extension
-_V_B_COMP = -0.1  # m/s, Table 3 piece boundary in compression
+V_PIECE_EXT = 0.25  # m/s, Table 3 piece boundary in extension
+V_PIECE_COMP = -0.1  # m/s, Table 3 piece boundary in compression
 
 
 @dataclass(frozen=True)
@@ -54,8 +54,8 @@ class CVDParams:
 
     def __post_init__(self) -> None:
         # The ranges must contain Table 3's inner piece boundaries (−0.1 and 0.25 m/s).
-        check_range("CVDParams.v_fit_low", self.v_fit_low, -10.0, _V_B_COMP)
-        check_range("CVDParams.v_fit_high", self.v_fit_high, _V_B_EXT, 10.0)
+        check_range("CVDParams.v_fit_low", self.v_fit_low, -10.0, V_PIECE_COMP)
+        check_range("CVDParams.v_fit_high", self.v_fit_high, V_PIECE_EXT, 10.0)
 
     def curves(self, v_rel: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Hard and soft curve at stroke rate ``v_rel`` (m/s) as forces on the sprung side, N
@@ -67,7 +67,7 @@ class CVDParams:
 # piece of x = Δl̇ (m/s), the coefficients of x⁰, x¹, x², x³ of the hard (0 A) and soft (1.6 A)
 # curves. ``x = 0`` belongs to the compression piece (force 0); the table's strict inequalities
 # leave it open.
-_TABLE3 = np.array([
+TABLE3 = np.array([
     # x < -0.1 (compression, outer)
     [[-190.0, 410.0, 0.0, 0.0], [-16.0, 370.0, 0.0, 0.0]],
     # -0.1 <= x <= 0 (compression, inner)
@@ -78,7 +78,7 @@ _TABLE3 = np.array([
     [[440.0, 1650.0, 420.0, 0.0], [95.0, 405.0, 402.0, 0.0]],
 ])
 # Their derivatives: coefficients of x⁰, x¹, x² (exact in floats).
-_TABLE3_SLOPE = _TABLE3[..., 1:] * np.array([1.0, 2.0, 3.0])
+TABLE3_SLOPE = TABLE3[..., 1:] * np.array([1.0, 2.0, 3.0])
 
 
 def _horner(coef: FloatArray, x: FloatArray) -> FloatArray:
@@ -93,9 +93,9 @@ def _table3(x: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Table 3 at ``x = Δl̇`` (m/s), paper sign: the hard and soft forces (N) and their slopes,
     each of shape ``x.shape + (2,)`` (``[..., 0]`` hard, ``[..., 1]`` soft). Only the piece that
     contains each ``x`` is evaluated."""
-    piece = (x >= _V_B_COMP).astype(np.intp) + (x > 0) + (x > _V_B_EXT)
+    piece = (x >= V_PIECE_COMP).astype(np.intp) + (x > 0) + (x > V_PIECE_EXT)
     xe = x[..., None]
-    return _horner(_TABLE3[piece], xe), _horner(_TABLE3_SLOPE[piece], xe)
+    return _horner(TABLE3[piece], xe), _horner(TABLE3_SLOPE[piece], xe)
 
 
 def cvd_paper_curves(
@@ -292,7 +292,8 @@ class CVD(SettingDevice):
         """Least and greatest ``−∂f/∂v_rel`` (N·s/m) of any hardness at any stroke rate: the
         slopes of the Table 3 curves (``f`` interpolates them, so its slope lies between
         theirs) over the fit range, beyond which they continue along their end tangents."""
-        edges = (_V_B_COMP, 0.0, np.nextafter(0.0, 1.0), _V_B_EXT, np.nextafter(_V_B_EXT, 1.0))
+        edges = (V_PIECE_COMP, 0.0, np.nextafter(0.0, 1.0), V_PIECE_EXT,
+                 np.nextafter(V_PIECE_EXT, 1.0))
         v = np.r_[np.linspace(self.params.v_fit_low, self.params.v_fit_high, 4001), edges]
         slopes = _table3(v)[1]  # paper sign: ∂F/∂Δl̇ = −∂f/∂v_rel
         return float(slopes.min()), float(slopes.max())

@@ -13,10 +13,12 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from suspension_env._batching import batched_rows_product
+from suspension_env.envs import kernel
 from suspension_env.plants import macpherson
 from suspension_env.plants.discretize import rk4_step, zoh
 
@@ -45,26 +47,16 @@ class BatchedPlant(ABC):
     def signals(self, x: Array, force: Array, road: Array) -> dict[str, Array]:
         """Named outputs at state ``x`` with inputs ``force`` and ``road``."""
 
-    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
-        """:meth:`signals` at ``S`` instants of each row at once, from the ``record`` of
-        :meth:`step_and_kinematics` at each: arrays (N, S, …) in and out."""
-        x = record
-        parts = [self.signals(x[:, j], force[:, j], road[:, j]) for j in range(x.shape[1])]
-        return {name: np.stack([p[name] for p in parts], axis=1) for name in parts[0]}
-
     @abstractmethod
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         """``(stroke, stroke_rate)`` at the actuators, each (N, n_actuators)."""
 
-    def step_and_kinematics(self, x: Array, force: Array, road: Array, next_road: Array
-                            ) -> tuple[Array, Array, Array, Array]:
-        """:meth:`step`, then :meth:`kinematics` of the new state with ``next_road``.
-
-        Returns ``(x, stroke, stroke_rate, record)``: ``record`` is what :meth:`signals_over`
-        needs of the new state (here the state itself).
-        """
-        x = self.step(x, force, road)
-        return (x, *self.kinematics(x, next_road), x)
+    @abstractmethod
+    def kernel_arrays(self) -> dict[str, Any]:
+        """What the compiled step (:func:`~suspension_env.envs.kernel.advance`) reads of this
+        plant (unrandomised: one set of matrices or constants): ``kind``, ``step_m``,
+        ``kin_m``, ``out_m``, ``strut_c`` (the unused ones empty), ``acc_row``, ``tire_row``
+        and ``slices``, each signal's rows of the output vector."""
 
     @abstractmethod
     def initial_state(self, road: Array) -> Array:
@@ -123,16 +115,6 @@ class LinearBatchedPlant(BatchedPlant):
         self._kinematics_matrix = np.hstack([matrices["C"], matrices["D_r"]])[kin]
         if np.any(np.asarray(matrices["D_u"])[kin]):
             raise ValueError("stroke and stroke_rate outputs must not feed through the force")
-        # One product for the next state and its kinematics: [M; K_x M] (road term added apart).
-        n = A.shape[0]
-        K_x, self._K_r = self._kinematics_matrix[:, :n], self._kinematics_matrix[:, n:]
-        self._road_kinematics = bool(np.any(self._K_r))
-        # ... and the state part of the signal outputs, C_x M: signals_over adds the force
-        # and road feedthrough D_u u + D_r r of each instant.
-        self._output_u = self._output_matrix[:, n : n + self.n_actuators]
-        self._output_r = self._output_matrix[:, n + self.n_actuators :]
-        self._fused_matrix = np.vstack([self._step_matrix, K_x @ self._step_matrix,
-                                        self._output_matrix[:, :n] @ self._step_matrix])
         # Static equilibrium x = −A⁻¹ L r for a constant road displacement (velocity roads: 0).
         self._equilibrium = (
             -np.linalg.solve(A, L) if road_input == "displacement" else np.zeros_like(L)
@@ -146,37 +128,22 @@ class LinearBatchedPlant(BatchedPlant):
         return {name: (y[:, s.start] if name in self._scalar else y[:, s])
                 for name, s in self._slices.items()}
 
-    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
-        # record = C_x x at each instant (from the fused step); add D_u u + D_r r.
-        if self._output_u.ndim == 3:  # one matrix per row (domain randomisation)
-            y = (record + np.einsum("nsc,nrc->nsr", force, self._output_u)
-                 + np.einsum("nsc,nrc->nsr", road, self._output_r))
-        else:  # products over all N·S rows: each row rounds as in a many-row product
-            N, S = record.shape[:2]
-            feed = np.concatenate([force, road], axis=2).reshape(N * S, -1)
-            y = record + batched_rows_product(feed, np.hstack([self._output_u, self._output_r])
-                                              ).reshape(N, S, -1)
-        return {name: (y[..., s.start] if name in self._scalar else y[..., s])
-                for name, s in self._slices.items()}
-
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         y = batched_rows_product(np.hstack([x, road]), self._kinematics_matrix)
         return y[:, : self.n_actuators], y[:, self.n_actuators :]
 
-    def step_and_kinematics(self, x: Array, force: Array, road: Array, next_road: Array
-                            ) -> tuple[Array, Array, Array, Array]:
-        n, k = x.shape[1], self.n_actuators
-        y = batched_rows_product(np.hstack([x, force, road]), self._fused_matrix)
-        kin = y[:, n : n + 2 * k]
-        if self._road_kinematics:
-            kin = kin + batched_rows_product(next_road, self._K_r)
-        return y[:, :n], kin[:, :k], kin[:, k:], y[:, n + 2 * k :]
+    def kernel_arrays(self) -> dict[str, Any]:
+        n_out = self._output_matrix.shape[0]
+        return {"kind": kernel.LINEAR, "step_m": self._step_matrix[None],
+                "kin_m": self._kinematics_matrix[None], "out_m": self._output_matrix[None],
+                "strut_c": np.zeros((1, 1)), "acc_row": self._slices["acc"].start,
+                "tire_row": self._slices["tire_defl"].start, "slices": dict(self._slices),
+                "n_outputs": n_out}
 
     def initial_state(self, road: Array) -> Array:
         return batched_rows_product(road, self._equilibrium)
 
-    _MATRICES = ("_step_matrix", "_output_matrix", "_kinematics_matrix", "_equilibrium",
-                 "_fused_matrix", "_K_r", "_output_u", "_output_r")
+    _MATRICES = ("_step_matrix", "_output_matrix", "_kinematics_matrix", "_equilibrium")
 
     def set_row(self, row: int, plant: BatchedPlant, num_envs: int) -> None:
         for name in self._MATRICES:
@@ -227,14 +194,11 @@ class MacphersonBatchedPlant(BatchedPlant):
         return {"acc": y["acc"], "stroke": y["stroke"][:, None],
                 "stroke_rate": y["strut_vel"][:, None], "tire_defl": y["tire_defl"][:, None]}
 
-    def signals_over(self, record: Array, force: Array, road: Array) -> dict[str, Array]:
-        if self._rows is not None:
-            return super().signals_over(record, force, road)
-        x = record
-        N, S = x.shape[:2]
-        sig = self.signals(x.reshape(N * S, -1), force.reshape(N * S, -1),
-                           road.reshape(N * S, -1))
-        return {name: v.reshape(N, S, *v.shape[1:]) for name, v in sig.items()}
+    def kernel_arrays(self) -> dict[str, Any]:
+        empty = np.zeros((1, 1, 1))
+        return {"kind": kernel.STRUT, "step_m": empty, "kin_m": empty, "out_m": empty,
+                "strut_c": macpherson.kernel_constants(self.params)[None], "acc_row": 0,
+                "tire_row": 3, "slices": dict(kernel.STRUT_OUTPUTS), "n_outputs": 4}
 
     def kinematics(self, x: Array, road: Array) -> tuple[Array, Array]:
         if self._rows is not None:

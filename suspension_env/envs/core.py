@@ -18,7 +18,6 @@ random stream it would have alone.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Mapping, Sequence
@@ -28,7 +27,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from suspension_env import metrics
-from suspension_env._batching import batched_rows_product
 from suspension_env._validation import (
     check_choice,
     check_nonnegative,
@@ -36,8 +34,8 @@ from suspension_env._validation import (
     check_range,
 )
 from suspension_env.devices import ActuatorOutput, Device
-from suspension_env.envs.batched_plant import BatchedPlant, LinearBatchedPlant
-from suspension_env.envs.composed_step import ComposedStep
+from suspension_env.envs import kernel
+from suspension_env.envs.batched_plant import BatchedPlant
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
     ROAD_CLASSES,
@@ -517,21 +515,28 @@ class SuspensionCore:
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
         self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
-        # Sums a step's squared comfort acceleration, strokes, tyre load ratios and forces: a
-        # block-diagonal row of ones per group.
-        self._step_sums = np.repeat(np.eye(4), [S * m for m in (1, k, w, k)], axis=1)
-        #: Use the composed control step where it applies (``False``: always the substep loop,
-        #: the reference the tests compare it with).
-        self.compose = True
-        self._composed = (ComposedStep(self.plant, S, c.physics_dt, self.device.force_law)
-                          if isinstance(self.plant, LinearBatchedPlant)
-                          and self.device.force_law in ComposedStep.FORCE_LAWS
-                          else None)
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
-        self._comfort_filter = (metrics.ISOWeightingFilter("Wd", 1.0 / c.physics_dt, num_envs)
-                                if c.comfort_weighting == "Wd" else None)
+        self._comfort_filter = metrics.ISOWeightingFilter(
+            "Wd" if c.comfort_weighting == "Wd" else "Wk", 1.0 / c.physics_dt, num_envs)
+        self._comfort_mode = {None: kernel.COMFORT_RAW, "Wk": kernel.COMFORT_WK,
+                              "Wd": kernel.COMFORT_WD}[c.comfort_weighting]
+        # The compiled step's plant (one set of matrices, or of strut constants; a randomised
+        # row gets its own set, ``set_vehicle``) and its outputs, preallocated.
+        self._plant_arrays = self.plant.kernel_arrays()
+        self._which = np.zeros(num_envs, dtype=np.int64)  # each row's set
+        self._per_row = False
+        self._law = kernel.FORCE_LAW_CODES[self.device.force_law]
+        cvd = getattr(self.device, "params", None)
+        self._cvd_fit = np.array([getattr(cvd, "v_fit_low", 0.0), getattr(cvd, "v_fit_high", 0.0)])
+        self._stroke = np.zeros((num_envs, k))  # at the control instant (m)
+        self._rate = np.zeros((num_envs, k))  # its rate (m/s)
+        self._y = np.zeros((num_envs, self._plant_arrays["n_outputs"]))
+        self._acc = np.zeros((num_envs, S))
+        self._contact = np.zeros(num_envs, dtype=bool)
+        self._sums = np.zeros((num_envs, 4))
+        self._force = np.zeros((num_envs, k))
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
@@ -563,12 +568,19 @@ class SuspensionCore:
 
     def set_vehicle(self, row: int, params: Any) -> None:
         """Give ``row`` its own vehicle ``params`` (domain randomisation): its own plant
-        matrices, advanced by the substep loop from now on (the composed step holds the
-        shared matrices, not per-row ones)."""
+        matrices (or strut constants) from now on."""
         self.ep.params[row] = params
-        self.plant.set_row(row, self.definition.make_plant(self.hardware, params),
-                           self.num_envs)
-        self._composed = None
+        plant = self.definition.make_plant(self.hardware, params)
+        self.plant.set_row(row, plant, self.num_envs)
+        arrays = self._plant_arrays
+        if not self._per_row:  # the first randomised row: one set per row (set 0 nominal)
+            for name in ("step_m", "kin_m", "out_m", "strut_c"):
+                arrays[name] = np.repeat(arrays[name], self.num_envs + 1, axis=0)
+            self._which = np.arange(1, self.num_envs + 1)
+            self._per_row = True
+        own = plant.kernel_arrays()
+        for name in ("step_m", "kin_m", "out_m", "strut_c"):
+            arrays[name][row + 1] = own[name][0]
 
     def start_rows(self, rows: Array) -> Array:
         """Put ``rows`` at the start of the episode data they hold: equilibrium, fresh device,
@@ -576,15 +588,16 @@ class SuspensionCore:
         d, ep = self.definition, self.ep
         road = self._road_at(0 * ep.t)
         self.x[rows] = self.plant.initial_state(ep.road_disp_at_steps[rows, 0])
-        self._v_prev[rows] = self.plant.kinematics(self.x, road)[1][rows]
+        stroke, rate = self.plant.kinematics(self.x, road)
+        self._stroke[rows], self._rate[rows] = stroke[rows], rate[rows]
+        self._v_prev[rows] = rate[rows]
         self.prev_action[rows] = d.neutral_action()
         ep.clear_sums(rows)
         self.device.reset(mask=rows)
         for sensor in self.sensors.values():
             sensor.reset(mask=rows)
         self.ride.reset(mask=rows)
-        if self._comfort_filter is not None:
-            self._comfort_filter.reset(mask=rows)
+        self._comfort_filter.reset(mask=rows)
         # The first observation: the equilibrium, read by the sensors at t = 0.
         sig = self._signals_at(self.x, road)
         return self._observe(sig, ep.noise[np.arange(self.num_envs), 0], mask=rows)
@@ -595,82 +608,35 @@ class SuspensionCore:
 
         Returns ``(obs, reward, truncated, info)``; ``info`` holds arrays over the rows.
         """
-        d, c, ep, plant = self.definition, self.config, self.ep, self.plant
+        d, c, ep = self.definition, self.config, self.ep
         rows = np.arange(self.num_envs)
         S = c.substeps
-        # The episode's road under each wheel for this step's substeps and the next instant.
-        t0 = int(ep.t[0])
-        if (t0 + 1) * S < ep.road_input.shape[1] and np.all(ep.t == t0):
-            road = ep.road_input[:, t0 * S : (t0 + 1) * S + 1]  # rows in step: a view
-        else:
-            last = ep.road_input.shape[1] - 1
-            road = ep.road_input[rows[:, None],
-                                 np.minimum(ep.t[:, None] * S + np.arange(S + 1), last)]
-        stroke, v_rel = plant.kinematics(self.x, road[:, 0])
         if self.hardware == "controlled":
-            out, force_cmd = d.command(self.device, action, v_rel)
+            out, force_cmd = d.command(self.device, action, self._rate)
         else:
-            out, force_cmd = d.reference_command(self.device, v_rel)
-        limit = d.travel_limit_m
-        if self.compose and self._composed is not None:
-            step = self._composed.advance(self.x, self._v_prev, road, self.device.setting, limit)
-            beyond = step.pop("beyond")
-            if beyond.any():  # the end-stop acted in these rows: substep by substep there
-                again = self._substep_loop(self.x[beyond], self._v_prev[beyond], road[beyond],
-                                           stroke[beyond], v_rel[beyond], rows=beyond)
-                for name, value in again.items():
-                    step[name][beyond] = value
-        else:  # a nonlinear plant (or randomised rows): substep by substep
-            step = self._substep_loop(self.x, self._v_prev, road, stroke, v_rel)
-        self.x, self._v_prev = step["x"], step["v_prev"]
-        contact = np.any(step["peak"] > limit, axis=1)
-        if not np.abs(self.x).max() <= STATE_LIMIT:  # one reduction; NaN fails it too
+            out, force_cmd = d.reference_command(self.device, self._rate)
+        contact, sums = self._contact, self._sums
+        if not self._advance(out.setting):
             self._diverged()
-        ep.t = ep.t + 1
-        # Signals at the end of every substep (N, S, …); the last is the control instant.
-        sub = self._signals_over(step["record"], step["stroke"], step["stroke_rate"],
-                                 road[:, 1:])
-        sig = {name: value[:, -1] for name, value in sub.items()}
+        sig = self.signals_now()
         obs_noise = ep.noise[rows, ep.t]
         # The constraint's cost: the end-stop contacts this step started (a contact lasting
         # several steps costs once), so an episode's Σ cost is its ``endstop_contacts``.
         started = contact & ~ep.in_contact
         cost = started.astype(float)
         ep.contacts += started
-        ep.in_contact = contact
+        ep.in_contact = contact.copy()
         ep.infeasible += np.any(out.passivity_violation, axis=1)
-        acc = np.ascontiguousarray(sub["acc"])  # (N, S): the step's physics-rate record
-        acc_wk = self.ride.update(acc)
-        ep.max_stroke = np.maximum(ep.max_stroke,
-                                   np.abs(sub["stroke"]).reshape(self.num_envs, -1).max(axis=1))
-        ep.passivity_violations += np.any(
-            metrics.power(sub["device_force"], sub["stroke_rate"]) < -metrics.PASSIVITY_TOL_W,
-            axis=2).sum(axis=1)
-        if c.comfort_weighting is None:
-            comfort_acc = acc
-        elif c.comfort_weighting == "Wk":
-            comfort_acc = acc_wk
-        else:
-            comfort_acc = self._comfort_filter.filter(acc)
-        # Each row's sums over the step's substeps (and actuators, wheels) as one product.
-        n = self.num_envs
-        squares = np.concatenate([
-            np.minimum((comfort_acc / self._comfort_scale[:, None]) ** 2, COMFORT_CAP),
-            (sub["stroke"] ** 2).reshape(n, -1),
-            ((sub["tire_defl"] * self._tire_ratio) ** 2).reshape(n, -1),
-            (sub["device_force"] ** 2).reshape(n, -1)], axis=1)
-        comfort_sq, stroke_sq, tire_sq, force_sq = batched_rows_product(
-            squares, self._step_sums).T
-        ep.sum_stroke_sq += stroke_sq
-        ep.sum_tire_ratio_sq += tire_sq
-        ep.sum_force_sq += force_sq
+        ep.sum_stroke_sq += sums[:, 1]
+        ep.sum_tire_ratio_sq += sums[:, 2]
+        ep.sum_force_sq += sums[:, 3]
         k, w = self.n_actuators, self.plant.n_wheels
         rewards = {
             # Mean over the step's substeps of the squared (capped) comfort acceleration.
-            "comfort": -comfort_sq / S,
-            "stroke": -stroke_sq / (S * k * d.travel_limit_m ** 2),
-            "tire": -tire_sq / (S * w),
-            "effort": -force_sq / (S * k * d.force_ref_n ** 2),
+            "comfort": -sums[:, 0] / S,
+            "stroke": -sums[:, 1] / (S * k * d.travel_limit_m ** 2),
+            "tire": -sums[:, 2] / (S * w),
+            "effort": -sums[:, 3] / (S * k * d.force_ref_n ** 2),
             "endstop": -contact.astype(float),
         }
         reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
@@ -678,16 +644,45 @@ class SuspensionCore:
         obs = self._observe(sig, obs_noise, None)
         truncated = ep.t >= self.horizon
         info = {
-            "acc": sig["acc"], "acc_substeps": acc, "stroke": sig["stroke"],
+            "acc": sig["acc"], "acc_substeps": self._acc.copy(), "stroke": sig["stroke"],
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
             "road": ep.road_disp_at_steps[rows, ep.t], "infeasible_command":
-            np.any(out.passivity_violation, axis=1), "endstop": contact,
+            np.any(out.passivity_violation, axis=1), "endstop": contact.copy(),
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
             "cost": cost, "costs": {"endstop": cost},
         }
         return obs, reward, truncated, info
+
+    def _advance(self, setting: Array) -> bool:
+        """The step's physics substeps, every row, with the device ``setting`` held
+        (:func:`~suspension_env.envs.kernel.advance`): the state, the outputs at the control
+        instant, the physics-rate acceleration, the contacts, the step's sums and the episode
+        counters, in place; ``False`` if the simulation diverged."""
+        c, d, ep, p = self.config, self.definition, self.ep, self._plant_arrays
+        ride, comfort = self.ride, self._comfort_filter
+        return kernel.advance(
+            self.x, self._v_prev, self._stroke, self._rate, ep.t,
+            np.ascontiguousarray(setting, dtype=float), ep.road_input,
+            p["kind"], self._which, p["step_m"], p["kin_m"], p["out_m"], p["strut_c"],
+            p["acc_row"], p["tire_row"],
+            self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, d.endstop_stiffness_n_m,
+            c.substeps,
+            ride.filter.sos, ride.filter.z, ride.ring, ride.count, ride.sums, ride.maxes,
+            ride.window_sum,
+            self._comfort_mode, comfort.sos, comfort.z, self._comfort_scale, COMFORT_CAP,
+            self._tire_ratio, metrics.PASSIVITY_TOL_W,
+            self._y, self._acc, self._contact, self._sums, self._force,
+            ep.max_stroke, ep.passivity_violations)
+
+    def signals_now(self) -> dict[str, Array]:
+        """The signals at the control instant the last step ended on (copies)."""
+        sig = {name: (self._y[:, s.start] if name == "acc" else self._y[:, s])
+               for name, s in self._plant_arrays["slices"].items()}
+        sig = {name: value.copy() for name, value in sig.items()}
+        sig["device_force"] = self._force.copy()
+        return sig
 
     def _diverged(self) -> None:
         """Raise ``FloatingPointError`` naming the row, step and state that left
@@ -696,7 +691,7 @@ class SuspensionCore:
         row, state = (int(i) for i in np.argwhere(bad)[0])
         c = self.config
         raise FloatingPointError(
-            f"{self.definition.env_id}: the simulation diverged in step {int(self.ep.t[row]) + 1}"
+            f"{self.definition.env_id}: the simulation diverged in step {int(self.ep.t[row])}"
             f" (row {row}, {self.hardware} hardware): state {self.plant.state_names[state]!r} = "
             f"{float(self.x[row, state]):.6g}, beyond any vehicle's ±{STATE_LIMIT:g} (m, m/s, "
             f"rad). The substep integration was checked stable at make for the nominal parameters "
@@ -704,39 +699,6 @@ class SuspensionCore:
             f"(randomize={dict(c.randomize)}), the nonlinear strut far from its equilibrium, "
             f"or non-finite inputs; a smaller physics_dt (now {c.physics_dt:g} s) or milder "
             f"parameters avoid it.")
-
-    def _substep_loop(self, x: Array, v_prev: Array, road: Array, stroke: Array, v_rel: Array,
-                      rows: Array | None = None) -> dict[str, Array]:
-        """The control step substep by substep (the reference of :mod:`composed_step`) from
-        ``x``, ``v_prev``, the step's road and the stroke and rate at its start, for every row
-        or the device rows ``rows`` (a boolean mask; the plant's matrices are then shared): the
-        next state and ``v_prev``, the peak midpoint stroke (·, k), and the stroke, rate and
-        plant record at the end of every substep (·, S, …)."""
-        d, plant = self.definition, self.plant
-        half_dt = 0.5 * self.config.physics_dt
-        limit, k_stop = d.travel_limit_m, d.endstop_stiffness_n_m
-        force_at = (self.device.force_at if rows is None
-                    else functools.partial(self.device.force_at, rows=rows))
-        peak = np.zeros_like(stroke)
-        records, strokes, rates = [], [], []
-        for j in range(self.config.substeps):
-            # The plant holds the force over the substep; evaluating it at the substep's
-            # midpoint (stroke advanced by v·dt/2, rate extrapolated from the last substep)
-            # makes that hold second-order accurate, as the exact ZOH of the plant itself.
-            mid = stroke + half_dt * v_rel
-            abs_mid = np.abs(mid)
-            peak = np.maximum(peak, abs_mid)
-            force = force_at(1.5 * v_rel - 0.5 * v_prev)
-            if (abs_mid > limit).any():  # inside the travel the end-stop force is exactly 0
-                force = force + endstop_force(mid, limit, k_stop)
-            v_prev = v_rel
-            x, stroke, v_rel, record = plant.step_and_kinematics(x, force, road[:, j],
-                                                                 road[:, j + 1])
-            records.append(record)
-            strokes.append(stroke)
-            rates.append(v_rel)
-        return {"x": x, "v_prev": v_prev, "peak": peak, "record": np.stack(records, axis=1),
-                "stroke": np.stack(strokes, axis=1), "stroke_rate": np.stack(rates, axis=1)}
 
     # --------------------------------------------------------------------------- helpers
     def _road_input_at(self, index: Array) -> Array:
@@ -754,24 +716,6 @@ class SuspensionCore:
         f_end = endstop_force(stroke, self.definition.travel_limit_m,
                               self.definition.endstop_stiffness_n_m)
         sig = self.plant.signals(x, device_force + f_end, road_input)
-        sig["device_force"] = device_force
-        return sig
-
-    def _signals_over(self, record: Array, stroke: Array, stroke_rate: Array, road: Array
-                      ) -> dict[str, Array]:
-        """Signals at the end of each substep of a step, from the plant's ``record`` of each
-        new state (N, S, …; see ``BatchedPlant.step_and_kinematics``), the strokes and rates at
-        the actuators (N, S, k) and the road (N, S, W), with the device force at each instant's
-        rate (the setting held over the step) and the end-stop force: what :meth:`_signals_at`
-        gives at each of those instants."""
-        # The devices broadcast their per-row setting over a leading substep axis.
-        d = self.definition
-        device_force = self.device.force_at(stroke_rate.swapaxes(0, 1)).swapaxes(0, 1)
-        force = device_force
-        if (np.abs(stroke) > d.travel_limit_m).any():  # else the end-stop force is exactly 0
-            force = device_force + endstop_force(stroke, d.travel_limit_m,
-                                                 d.endstop_stiffness_n_m)
-        sig = self.plant.signals_over(record, force, road)
         sig["device_force"] = device_force
         return sig
 

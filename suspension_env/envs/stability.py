@@ -2,8 +2,7 @@
 
 The plant itself is advanced exactly (the linear plants' zero-order hold) or by RK4 (the
 Macpherson strut), but the device and end-stop forces are explicit: over substep ``j`` the
-core (:meth:`~suspension_env.envs.core.SuspensionCore._substep_loop`, and the composed step
-that equals it) holds the force
+compiled step (:func:`~suspension_env.envs.kernel.advance`) holds the force
 
     f_j = F(1.5 v_j − 0.5 v_{j−1}) − k_stop (s_j + dt/2 · v_j − limit)   (in contact),
 

@@ -59,6 +59,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
 
 from suspension_env._validation import check_dataclass_fields, check_finite, resolve_params
 
@@ -208,6 +209,75 @@ class _Strut:
 
 def _strut(params: MacphersonParams | None) -> _Strut:
     return _Strut(resolve_params(params, MacphersonParams))
+
+
+# ------------------------------------------------------------- the same physics, compiled
+#: The derived constants of :class:`_Strut` the compiled functions read, in this order.
+KERNEL_CONSTANTS = ("a_l", "b_l", "l_ab", "alpha_prime", "length_0", "sin_neg_theta0",
+                    "m_u_l_C", "m11", "m22", "m11_m22", "theta0", "k_t", "k_s", "l_C", "l_B")
+
+
+def kernel_constants(params: MacphersonParams) -> Array:
+    """:data:`KERNEL_CONSTANTS` of ``params`` (what :func:`derivative_row` and friends read)."""
+    s = _strut(params)
+    values = {**{name: getattr(s, name, None) for name in KERNEL_CONSTANTS},
+              "length_0": float(s.length_0), "theta0": s.p.theta0, "k_t": s.p.k_t,
+              "k_s": s.p.k_s, "l_C": s.p.l_C, "l_B": s.p.l_B}
+    return np.array([values[name] for name in KERNEL_CONSTANTS], dtype=float)
+
+
+@njit(cache=True)
+def derivative_row(c: Array, x: Array, f_s: float, road: float, out: Array) -> None:
+    """:meth:`_Strut.derivative` for one state ``x`` (4,) into ``out``; ``c`` from
+    :func:`kernel_constants` (the envs' compiled step; equal to the NumPy form to round-off)."""
+    theta, theta_dot = x[2], x[3]
+    phi = theta - c[10]
+    cos_phi, sin_phi = math.cos(phi), math.sin(phi)
+    tyre_force = c[11] * (x[0] + c[13] * (sin_phi - c[5]) - road)
+    psi = c[3] - theta
+    length = math.sqrt(c[0] - c[1] * math.cos(psi))
+    spring_torque = -(c[12] * (length - c[4])) * (c[2] * math.sin(psi) / length)
+    q_z = c[6] * sin_phi * theta_dot * theta_dot - tyre_force
+    q_theta = -c[13] * cos_phi * tyre_force - spring_torque - c[14] * f_s
+    m12 = c[6] * cos_phi
+    det = c[9] - m12 * m12
+    out[0] = x[1]
+    out[1] = (c[8] * q_z - m12 * q_theta) / det
+    out[2] = theta_dot
+    out[3] = (c[7] * q_theta - m12 * q_z) / det
+
+
+@njit(cache=True)
+def kinematics_row(c: Array, x: Array) -> tuple[float, float]:
+    """:meth:`_Strut.kinematics` for one state: strut extension (m) and its rate (m/s)."""
+    psi = c[3] - x[2]
+    length = math.sqrt(c[0] - c[1] * math.cos(psi))
+    return length - c[4], -((c[2] * math.sin(psi) / length) * x[3])
+
+
+@njit(cache=True)
+def tire_deflection_row(c: Array, x: Array, road: float) -> float:
+    """:meth:`_Strut.tire_deflection` for one state (m)."""
+    return x[0] + c[13] * (math.sin(x[2] - c[10]) - c[5]) - road
+
+
+@njit(cache=True)
+def rk4_row(c: Array, x: Array, f_s: float, road: float, dt: float, work: Array) -> None:
+    """One RK4 step of one state in place (:func:`~suspension_env.plants.discretize.rk4_step`),
+    ``f_s`` and ``road`` held; ``work`` is (5, 4) scratch."""
+    k1, k2, k3, k4, probe = work[0], work[1], work[2], work[3], work[4]
+    derivative_row(c, x, f_s, road, k1)
+    for m in range(4):
+        probe[m] = x[m] + 0.5 * dt * k1[m]
+    derivative_row(c, probe, f_s, road, k2)
+    for m in range(4):
+        probe[m] = x[m] + 0.5 * dt * k2[m]
+    derivative_row(c, probe, f_s, road, k3)
+    for m in range(4):
+        probe[m] = x[m] + dt * k3[m]
+    derivative_row(c, probe, f_s, road, k4)
+    for m in range(4):
+        x[m] = x[m] + (dt / 6.0) * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
 
 
 # ----------------------------------------------------------------------------- strut geometry

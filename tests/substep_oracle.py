@@ -1,0 +1,69 @@
+"""The test oracle of the compiled step: the control step's physics substep by substep in NumPy.
+
+:func:`oracle_advance` does what :func:`suspension_env.envs.kernel.advance` does for a
+:class:`~suspension_env.envs.core.SuspensionCore` (the substep loop the kernel replaced), from
+the plant's own NumPy methods (``BatchedPlant.step``, ``kinematics``, ``signals``) and the
+device's ``force_at``: ``core._advance = functools.partial(oracle_advance, core)`` runs an env
+on it. The ride metrics and the comfort filters are fed through their classes
+(``RunningRideMetrics.update``, ``ISOWeightingFilter.filter``; tests/test_metrics.py checks
+those against the whole-record functions).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from suspension_env import metrics
+from suspension_env.envs.core import COMFORT_CAP, SuspensionCore, endstop_force
+
+
+def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:
+    """One control step's substeps for every row of ``core``, the device's held setting
+    (``setting``) already applied to ``core.device``; results written where the kernel writes
+    them. ``False`` if a state left ±1e6."""
+    c, d, ep, plant = core.config, core.definition, core.ep, core.plant
+    n_rows, S = core.num_envs, c.substeps
+    last = ep.road_input.shape[1] - 1
+    road = ep.road_input[np.arange(n_rows)[:, None],
+                         np.minimum(ep.t[:, None] * S + np.arange(S + 1), last)]
+    limit, k_stop, half_dt = d.travel_limit_m, d.endstop_stiffness_n_m, 0.5 * c.physics_dt
+    x, v_prev, stroke, rate = core.x, core._v_prev, core._stroke, core._rate
+    peak = np.zeros_like(stroke)
+    acc, tire, strokes, forces, rates = [], [], [], [], []
+    for j in range(S):
+        mid = stroke + half_dt * rate
+        peak = np.maximum(peak, np.abs(mid))
+        force = core.device.force_at(1.5 * rate - 0.5 * v_prev) + endstop_force(mid, limit,
+                                                                                  k_stop)
+        v_prev = rate
+        x = plant.step(x, force, road[:, j])
+        stroke, rate = plant.kinematics(x, road[:, j + 1])
+        f_dev = core.device.force_at(rate)
+        sig = plant.signals(x, f_dev + endstop_force(stroke, limit, k_stop), road[:, j + 1])
+        acc.append(sig["acc"])
+        tire.append(sig["tire_defl"])
+        strokes.append(stroke)
+        rates.append(rate)
+        forces.append(f_dev)
+    core.x[...], core._v_prev[...], core._stroke[...], core._rate[...] = x, v_prev, stroke, rate
+    for name, rows in core._plant_arrays["slices"].items():
+        core._y[:, rows] = sig[name].reshape(n_rows, -1)
+    core._force[...] = forces[-1]
+    acc = np.stack(acc, axis=1)
+    strokes, rates, forces = (np.stack(a, axis=1) for a in (strokes, rates, forces))
+    core._acc[...] = acc
+    acc_wk = core.ride.update(acc)
+    comfort = {None: acc, "Wk": acc_wk}.get(c.comfort_weighting)
+    if comfort is None:
+        comfort = core._comfort_filter.filter(acc)
+    core._sums[:, 0] = np.minimum((comfort / core._comfort_scale[:, None]) ** 2,
+                                  COMFORT_CAP).sum(axis=1)
+    core._sums[:, 1] = (strokes ** 2).sum(axis=(1, 2))
+    core._sums[:, 2] = ((np.stack(tire, axis=1) * core._tire_ratio) ** 2).sum(axis=(1, 2))
+    core._sums[:, 3] = (forces ** 2).sum(axis=(1, 2))
+    core._contact[...] = np.any(peak > limit, axis=1)
+    ep.max_stroke[...] = np.maximum(ep.max_stroke, np.abs(strokes).max(axis=(1, 2)))
+    ep.passivity_violations += np.any(
+        metrics.power(forces, rates) < -metrics.PASSIVITY_TOL_W, axis=2).sum(axis=1)
+    ep.t += 1
+    return bool(np.abs(x).max() <= 1e6)
