@@ -39,10 +39,12 @@ def _reproduce(args: argparse.Namespace, parser: argparse.ArgumentParser) -> Non
 
 def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
     from agents import training
+    from agents.constrained import parse_gains
 
     try:  # usage errors before any training: the env, the overrides, a finished run
+        gains = parse_gains(args.lagrangian or ()) or None
         training.plan_run(args.algo, args.env_id, args.seed, args.out, args.params or (),
-                          args.force)
+                          args.force, args.cost_limit, gains)
     except (ValueError, FileExistsError) as error:
         parser.error(str(error))
     try:  # the run's name is claimed before training: another run of it is refused
@@ -52,7 +54,8 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
                                  evaluations=args.evaluations, suite=args.selection_suite,
                                  torch_threads=args.torch_threads, params=args.params or (),
                                  tensorboard_log=args.tensorboard_log, verbose=args.verbose,
-                                 force=args.force)
+                                 force=args.force, cost_limit=args.cost_limit,
+                                 lagrangian=gains)
     except (OutputError, FileExistsError) as error:
         parser.error(str(error))
     print(f"wrote {run_dir}")
@@ -237,6 +240,14 @@ def main(argv: list[str] | None = None) -> None:
                     help="override the YAML's hyperparameters, values in YAML "
                     "(rl-zoo3's -params), e.g. learning_rate:0.001 'policy_kwargs:{net_arch: "
                     "[32, 32]}'; the run folder's name then carries their digest")
+    tr.add_argument("--cost-limit", type=float, metavar="X",
+                    help="constrain the expected episode sum of info['cost'] (end-stop "
+                    "contacts) to X >= 0: PID-Lagrangian PPO/SAC (Stooke et al., ICML 2020); "
+                    "default: the YAML's cost_limit, else unconstrained")
+    tr.add_argument("--lagrangian", nargs="+", metavar="KEY:VALUE",
+                    help="the multiplier's settings, merged into the YAML's lagrangian: kp, "
+                    "ki, kd (PID gains, >= 0; default 1, 1, 0), lambda_init (>= 0, default 0), "
+                    "lambda_max (> 0, default 1000); needs a cost limit")
     tr.add_argument("--tensorboard-log", type=Path,
                     help="SB3's TensorBoard log folder (needs the tensorboard package)")
     tr.add_argument("--verbose", type=int, default=1, choices=(0, 1, 2),

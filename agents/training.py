@@ -8,6 +8,8 @@ the YAML says; it scores the policy during training on the env's frozen validati
 benchmark's own metrics, by an SB3 callback) and keeps the best, and writes a run folder:
 ``model.zip``, ``normalization.npz`` (the observation statistics, as data), ``config.yml``
 (every setting, the package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
+With a ``cost_limit`` (the YAML key, ``--cost-limit``) the run is a PID-Lagrangian constrained
+PPO/SAC (:mod:`agents.constrained`) and also writes ``constraint.npz``, the multiplier's history.
 :meth:`TrainedAgent.load` loads such a folder as a policy with SB3's ``predict`` on the env's own
 (unstacked, unnormalised) observations, single or batched, so it enters the evaluation and the
 leaderboard like any baseline.
@@ -32,6 +34,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 
 import suspension_env
+from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
 from agents.leaderboard import is_admissible
 from agents.vec_env import make_sb3_vec_env
 from suspension_env._validation import check_choice
@@ -46,9 +49,15 @@ from suspension_env.results_io import (
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.
-_RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs")
+_RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs",
+             COST_LIMIT, LAGRANGIAN)
 #: The one env wrapper a trained agent can rebuild around the env's own observations.
 HISTORY_WRAPPER = "suspension_env.wrappers.ObservationHistory"
+#: How a constrained run uses its multiplier, written into its config.
+CONSTRAINT_METHOD = ("PID-Lagrangian (Stooke, Achiam & Abbeel, ICML 2020): reward "
+                     "(r - lambda*cost) / (1 + lambda) on the env's raw reward, before "
+                     "VecNormalize; lambda updated from the mean episode sum of info['cost'] "
+                     "of the episodes finished since its last update")
 
 
 def load_hyperparams(algo: str, env_id: str) -> dict[str, Any]:
@@ -63,10 +72,15 @@ def _algorithm(algo: str) -> type:
     return {"ppo": PPO, "sac": SAC}[algo]
 
 
-def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any]) -> VecEnv:
-    """The training env: ``n_envs`` rows of the batched env (row ``i`` seeded ``seed + i``)
-    wrapped as the YAML says."""
-    return wrap_for_training(make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs")), hp)
+def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any],
+             lagrangian: Lagrangian | None = None) -> VecEnv:
+    """The training env: ``n_envs`` rows of the batched env (row ``i`` seeded ``seed + i``),
+    with its episode costs measured by ``lagrangian`` (innermost, so the penalty enters
+    before ``VecNormalize``: :mod:`agents.constrained`), wrapped as the YAML says."""
+    venv: VecEnv = make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs"))
+    if lagrangian is not None:
+        venv = lagrangian.wrap(venv)
+    return wrap_for_training(venv, hp)
 
 
 def history_length(hp: dict[str, Any]) -> int:
@@ -134,19 +148,31 @@ def run_name(seed: int, overrides: dict[str, Any]) -> str:
 
 
 def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str] = (),
-             force: bool = False) -> tuple[dict[str, Any], dict[str, Any], Path]:
+             force: bool = False, cost_limit: float | None = None,
+             lagrangian: Mapping[str, float] | None = None,
+             ) -> tuple[dict[str, Any], dict[str, Any], Path]:
     """What :func:`train` will run, checked before any work: the YAML entry with the
     ``params`` overrides applied, the overrides, and the run folder ``out/<algo>/<env>/<run
-    name>``. ``ValueError`` for a bad algorithm, env or override; ``FileExistsError`` when the
-    folder holds a finished run and ``force`` is not set."""
+    name>``. ``cost_limit`` and ``lagrangian`` (PID gains, merged into the YAML's) are the
+    overrides ``cost_limit`` and ``lagrangian`` (:class:`agents.constrained.LagrangianSettings`).
+    ``ValueError`` for a bad algorithm, env, override or constraint; ``FileExistsError`` when
+    the folder holds a finished run and ``force`` is not set."""
     hp = load_hyperparams(algo, env_id)
     overrides = parse_overrides(params, algo, hp)
+    for key, value in ((COST_LIMIT, cost_limit), (LAGRANGIAN, lagrangian)):
+        if value is not None and key in overrides:
+            raise ValueError(f"{key} is given twice: as an argument and in params")
+    if cost_limit is not None:
+        overrides[COST_LIMIT] = cost_limit
+    if lagrangian:
+        overrides[LAGRANGIAN] = {**(hp.get(LAGRANGIAN) or {}), **lagrangian}
     final = Path(out) / algo / env_id.split("/")[1] / run_name(seed, overrides)
     if final.exists() and not force:
         raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
                               "replace it")
     hp = {**hp, **overrides}
     history_length(hp)  # the pipeline is one this project can score
+    LagrangianSettings.from_hyperparams(hp)  # the constraint, if any, is a valid one
     return hp, overrides, final
 
 
@@ -162,7 +188,9 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
           evaluations: int = 10, suite: str = "validation", torch_threads: int = 1,
           params: Sequence[str] = (), tensorboard_log: Path | None = None, verbose: int = 1,
           callbacks: Sequence[BaseCallback] = (), force: bool = False,
-          report: Callable[[int, Mapping[str, float]], None] | None = None) -> Path:
+          report: Callable[[int, Mapping[str, float]], None] | None = None,
+          cost_limit: float | None = None,
+          lagrangian: Mapping[str, float] | None = None) -> Path:
     """Train ``algo`` on ``env_id``; return the run folder ``out/<algo>/<env>/<run_name>``.
 
     ``evaluations`` times during training the current policy runs the env's frozen ``suite``
@@ -188,8 +216,19 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     them to its tuner, :mod:`agents.sweep`). ``torch_threads`` bounds
     PyTorch's intra-op threads (default 1: the 64-unit MLPs run no faster on more, and seeds
     trained side by side then do not compete for the cores).
+
+    ``cost_limit`` (or the YAML's ``cost_limit``) constrains the expected episode sum of
+    ``info["cost"]`` with a PID-Lagrangian multiplier (Stooke et al., ICML 2020;
+    :mod:`agents.constrained`), its gains ``lagrangian`` (``kp``, ``ki``, ``kd``,
+    ``lambda_init``, ``lambda_max``, :class:`~agents.constrained.LagrangianSettings`). The
+    resolved settings go into ``config.yml`` (``constraint``), λ and the training episode cost
+    into ``evaluations.npz`` (at each scoring), ``constraint.npz`` (at each update of λ) and
+    TensorBoard (``constraint/lambda``, ``constraint/episode_cost``). Without a limit the run
+    is the unconstrained one, unchanged.
     """
-    hp, overrides, final = plan_run(algo, env_id, seed, out, params, force)
+    hp, overrides, final = plan_run(algo, env_id, seed, out, params, force, cost_limit,
+                                    lagrangian)
+    constraint = LagrangianSettings.from_hyperparams(hp)
     timesteps = int(hp["n_timesteps"] if timesteps is None else timesteps)
     n_envs = int(hp["n_envs"] if n_envs is None else n_envs)
     check_counts({"timesteps": timesteps, "n_envs": n_envs, "evaluations": evaluations,
@@ -201,17 +240,24 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
         def fill(run_dir: Path) -> list[Path]:
             best = _train_into(run_dir, algo, env_id, hp, timesteps, seed, n_envs,
                                progress_bar, evaluations, suite, torch_threads,
-                               tensorboard_log, verbose, callbacks, report)
+                               tensorboard_log, verbose, callbacks, report, constraint)
             command = ["suspension-bench", "train", algo, env_id, f"--timesteps {timesteps}",
                        f"--seed {seed}", f"--n-envs {n_envs}", f"--evaluations {evaluations}",
                        f"--selection-suite {suite}", f"--torch-threads {torch_threads}"]
             if params:
                 command.append("--params " + " ".join(shlex.quote(p) for p in params))
+            if cost_limit is not None:
+                command.append(f"--cost-limit {cost_limit!r}")
+            if lagrangian:
+                command.append("--lagrangian " + " ".join(f"{k}:{v!r}"
+                                                          for k, v in lagrangian.items()))
             config = {"algo": algo, "env_id": env_id, "seed": seed, "timesteps": timesteps,
                       "n_envs": n_envs, "hyperparams": hp, "overrides": overrides,
                       "selection_suite": suite, "selected_at_timestep": best,
                       "package_version": suspension_env.__version__,
                       "command": " ".join(command), "python": sys.version.split()[0]}
+            if constraint is not None:  # unconstrained runs keep their config as it was
+                config["constraint"] = {**constraint.as_dict(), "method": CONSTRAINT_METHOD}
             write_text_atomic(run_dir / "config.yml", yaml.safe_dump(config, sort_keys=False))
             _plot_evaluations(run_dir)
             return sorted(run_dir.iterdir())
@@ -224,21 +270,32 @@ def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], times
                 seed: int, n_envs: int, progress_bar: bool, evaluations: int, suite: str,
                 torch_threads: int, tensorboard_log: Path | None, verbose: int,
                 callbacks: Sequence[BaseCallback],
-                report: Callable[[int, Mapping[str, float]], None] | None) -> int:
+                report: Callable[[int, Mapping[str, float]], None] | None,
+                constraint: LagrangianSettings | None = None) -> int:
     """The training itself, writing into ``run_dir``; returns the kept policy's timestep."""
     torch.set_num_threads(torch_threads)
-    venv = _vec_env(env_id, n_envs, seed, hp)
+    lagrangian = None if constraint is None else Lagrangian(constraint)
+    venv = _vec_env(env_id, n_envs, seed, hp, lagrangian)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
     model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=max(verbose - 1, 0),
                              device="cpu", tensorboard_log=tensorboard_log and str(
                                  tensorboard_log), **kwargs)
+    own = [] if lagrangian is None else [lagrangian.attach(model)]
     scoring = _SuiteEvaluation(env_id, suite, hp, run_dir,
                                every=max(timesteps // (evaluations * n_envs), 1),
-                               verbose=verbose, report=report)
-    model.learn(total_timesteps=timesteps, callback=CallbackList([scoring, *callbacks]),
+                               verbose=verbose, report=report, lagrangian=lagrangian)
+    model.learn(total_timesteps=timesteps, callback=CallbackList([*own, scoring, *callbacks]),
                 progress_bar=progress_bar, tb_log_name=f"{algo}_{run_dir.parent.name}")
     scoring.evaluate_now()  # the final policy competes too
+    if lagrangian is not None:
+        history = {k: np.array(v) for k, v in lagrangian.history.items()}
+        write_file_atomic(run_dir / "constraint.npz", lambda tmp: _savez(tmp, history), ".npz")
     return scoring.best_timestep
+
+
+def _savez(path: str, arrays: Mapping[str, np.ndarray]) -> None:
+    with open(path, "wb") as f:
+        np.savez(f, **arrays)
 
 
 class _SuiteEvaluation(BaseCallback):
@@ -247,13 +304,18 @@ class _SuiteEvaluation(BaseCallback):
 
     def __init__(self, env_id: str, suite: str, hp: dict[str, Any], run_dir: Path,
                  every: int, verbose: int = 0,
-                 report: Callable[[int, Mapping[str, float]], None] | None = None) -> None:
+                 report: Callable[[int, Mapping[str, float]], None] | None = None,
+                 lagrangian: Lagrangian | None = None) -> None:
         super().__init__(verbose)
         self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
-        self.every, self.report = every, report
+        self.every, self.report, self.lagrangian = every, report, lagrangian
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
                                               "endstop_contacts": [], "rms_acc": [],
                                               "endstop_reference_contacts": []}
+        # Suite metrics are keys 1..4 of the curve; the constraint's columns come after them.
+        self._scored = list(self.curve)[1:]
+        if lagrangian is not None:
+            self.curve.update({k: [] for k in lagrangian.curve_point()})
         self.best_key: tuple[float, float] | None = None
         self.best_timestep = 0
 
@@ -271,20 +333,21 @@ class _SuiteEvaluation(BaseCallback):
         score = evaluate(agent, self.env_id, self.suite,
                          env_kwargs=self.hp.get("env_kwargs")).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
-        for key in list(self.curve)[1:]:
+        for key in self._scored:
             self.curve[key].append(score[key])
+        if self.lagrangian is not None:
+            for key, value in self.lagrangian.curve_point().items():
+                self.curve[key].append(value)
         curve = {k: np.array(v) for k, v in self.curve.items()}
-
-        def save_curve(tmp: str) -> None:
-            with open(tmp, "wb") as f:
-                np.savez(f, **curve)
-
-        write_file_atomic(self.run_dir / "evaluations.npz", save_curve, ".npz")
+        write_file_atomic(self.run_dir / "evaluations.npz", lambda tmp: _savez(tmp, curve),
+                          ".npz")
         key = (not is_admissible(score), score["a_w"])
         if self.verbose:
             print(f"{self.num_timesteps} steps: {self.suite} a_w {score['a_w']:.4f} m/s², "
                   f"{score['endstop_contacts']:.0f} end-stop contacts (end-stop reference "
                   f"{score['endstop_reference_contacts']:.0f})"
+                  + ("" if self.lagrangian is None else
+                     f"; λ {self.lagrangian.multiplier.value:.3g}")
                   + ("; kept" if self.best_key is None or key < self.best_key else ""),
                   flush=True)
         if self.best_key is None or key < self.best_key:
@@ -312,6 +375,10 @@ def _plot_evaluations(run_dir: Path) -> None:
     ax.set(xlabel="timesteps", ylabel="validation ISO 2631 a_w (m/s²)",
            title=f"{run_dir.parent.parent.name.upper()} on {run_dir.parent.name} "
                  "(labels: end-stop contacts)")
+    if "lagrange_multiplier" in log.files:
+        lam = ax.twinx()
+        lam.plot(log["timesteps"], log["lagrange_multiplier"], color="tab:red", ls="--")
+        lam.set_ylabel("Lagrange multiplier λ (dashed)", color="tab:red")
     fig.tight_layout()
     save_figure_atomic(fig, run_dir / "evaluations.png", dpi=80)  # small: 36 runs ship
 
