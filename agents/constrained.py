@@ -318,6 +318,8 @@ class Lagrangian:
             if type(model.replay_buffer) is not ReplayBuffer:
                 raise ValueError("a constrained off-policy run needs SB3's plain ReplayBuffer "
                                  f"(got {type(model.replay_buffer).__name__})")
+            # Replaced, not passed as replay_buffer_class: the buffer is never saved, so the
+            # model's zip stays an ordinary SAC's (its class and kwargs would be pickled).
             old = model.replay_buffer
             model.replay_buffer = CostReplayBuffer(
                 model.buffer_size, model.observation_space, model.action_space,
@@ -325,7 +327,6 @@ class Lagrangian:
                 optimize_memory_usage=old.optimize_memory_usage,
                 handle_timeout_termination=old.handle_timeout_termination,
                 multiplier=self.multiplier)
-            del old
         else:
             raise TypeError(f"cannot constrain {type(model).__name__}: neither on- nor "
                             "off-policy")
