@@ -100,9 +100,9 @@ ONE_SUBSTEP_KWARGS = {"control_dt": 0.001, "physics_dt": 0.001, "duration_s": 1.
 CARTPOLE_ID = "CartPole-v1"
 
 TARGETS = (
-    "T1: single-env step time (default config) <= 2.5x / 6x / 15x CartPole-v1's "
+    "T1: single-env step time (default config) <= 3x / 5x / 10x CartPole-v1's "
     "(one-actuator envs / full cars / Macpherson)",
-    "T2: single-env step time (control_dt = physics_dt) <= 2x / 5x / 5x CartPole-v1's",
+    "T2: single-env step time (control_dt = physics_dt) <= 2x / 4x / 4x CartPole-v1's",
     f"T3: vector physics throughput (env-steps/s x substeps, N = {NUM_ENVS}) >= "
     f"{MIN_FRACTION_BARE:.0%} of the bare batched update's",
     f"T4: reset <= {MAX_RESET_MS:g} ms (single env, and per row of the vector env at "

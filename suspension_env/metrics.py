@@ -229,7 +229,7 @@ def iso_weighting_response(f_hz: ArrayLike, weighting: Weighting = "Wk") -> Arra
     return h
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sos_sample(sos: Array, z: Array, channel: int, x: float) -> float:
     """One sample of ``channel`` through the second-order sections ``sos`` (direct form II
     transposed, as ``scipy.signal.sosfilt``), the state ``z`` (sections, 2, channels) advanced
@@ -338,7 +338,7 @@ class ISOWeightingFilter:
         return _sos_block(self.sos, self.z, y)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ride_sample(channel: int, a: float, sos: Array, z: Array, ring: Array, count: Array,
                 sums: Array, maxes: Array, window_sum: Array) -> float:
     """Add one unweighted acceleration sample ``a`` (m/s²) of ``channel`` to the running ride

@@ -52,7 +52,7 @@ STRUT_OUTPUTS = {"acc": slice(0, 1), "stroke": slice(1, 2), "stroke_rate": slice
 
 
 # ------------------------------------------------------------------------------- the device
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _horner(coef: Array, x: float) -> float:
     value = coef[-1]
     for k in range(coef.shape[0] - 2, -1, -1):
@@ -60,7 +60,7 @@ def _horner(coef: Array, x: float) -> float:
     return value
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def cvd_curves(v: float, fit_low: float, fit_high: float) -> tuple[float, float]:
     """Hard and soft CVD force (N, sprung side) at stroke rate ``v``: seed 001 Table 3,
     extended along the end tangents beyond ``[fit_low, fit_high]``
@@ -72,7 +72,7 @@ def cvd_curves(v: float, fit_low: float, fit_high: float) -> tuple[float, float]
     return -hard, -soft
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def device_force(law: int, setting: float, v: float, cvd_fit: Array) -> float:
     """Force (N) of a held ``setting`` at stroke rate ``v`` (m/s) under the force ``law``."""
     if law == VISCOUS:
@@ -84,7 +84,7 @@ def device_force(law: int, setting: float, v: float, cvd_fit: Array) -> float:
     return min(max(force, min(hard, soft)), max(hard, soft))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def endstop_force(stroke: float, limit_m: float, stiffness_n_m: float) -> float:
     """The end-stop spring ``−k (s − clip(s, −limit, limit))`` (N), 0 inside the travel."""
     return -stiffness_n_m * (max(stroke - limit_m, 0.0) + min(stroke + limit_m, 0.0))
@@ -192,16 +192,16 @@ def advance(
                 if j == substeps - 1:
                     rows_needed = out_m.shape[1]
                     for p in range(rows_needed):
-                        y_last[i, p] = _output(out_m[m, p], x[i], force, road[i, r1], n, k, w)
+                        y_last[i, p] = _output(out_m, m, p, x, i, force, road, r1)
                     acc = y_last[i, acc_row]
                     for b in range(w):
                         d_tire = y_last[i, tire_row + b] * tire_ratio[b]
                         tire_sq += d_tire * d_tire
                 else:
-                    acc = _output(out_m[m, acc_row], x[i], force, road[i, r1], n, k, w)
+                    acc = _output(out_m, m, acc_row, x, i, force, road, r1)
                     for b in range(w):
-                        d_tire = _output(out_m[m, tire_row + b], x[i], force, road[i, r1],
-                                         n, k, w) * tire_ratio[b]
+                        d_tire = _output(out_m, m, tire_row + b, x, i, force, road,
+                                         r1) * tire_ratio[b]
                         tire_sq += d_tire * d_tire
             else:
                 derivative_row(strut_c[m], x[i], force[0], road[i, r1, 0], strut_y)
@@ -238,14 +238,17 @@ def advance(
     return finite
 
 
-@njit(cache=True)
-def _output(row: Array, x: Array, force: Array, road: Array, n: int, k: int, w: int) -> float:
-    """One output ``[C D_u D_r] · [x; f; r]``."""
+@njit(cache=True, inline="always")
+def _output(out_m: Array, m: int, p: int, x: Array, i: int, force: Array, road: Array,
+            r: int) -> float:
+    """Output ``p`` of row ``i``, ``[C D_u D_r] · [x; f; r]`` with matrix set ``m`` and the
+    road sample ``r`` (indices, not views: no array is created per output)."""
+    n, k, w = x.shape[1], force.shape[0], road.shape[2]
     total = 0.0
     for q in range(n):
-        total += row[q] * x[q]
+        total += out_m[m, p, q] * x[i, q]
     for a in range(k):
-        total += row[n + a] * force[a]
+        total += out_m[m, p, n + a] * force[a]
     for b in range(w):
-        total += row[n + k + b] * road[b]
+        total += out_m[m, p, n + k + b] * road[i, r, b]
     return total

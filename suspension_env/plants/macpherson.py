@@ -226,7 +226,7 @@ def kernel_constants(params: MacphersonParams) -> Array:
     return np.array([values[name] for name in KERNEL_CONSTANTS], dtype=float)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def derivative_row(c: Array, x: Array, f_s: float, road: float, out: Array) -> None:
     """:meth:`_Strut.derivative` for one state ``x`` (4,) into ``out``; ``c`` from
     :func:`kernel_constants` (the envs' compiled step; equal to the NumPy form to round-off)."""
@@ -247,7 +247,7 @@ def derivative_row(c: Array, x: Array, f_s: float, road: float, out: Array) -> N
     out[3] = (c[7] * q_theta - m12 * q_z) / det
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def kinematics_row(c: Array, x: Array) -> tuple[float, float]:
     """:meth:`_Strut.kinematics` for one state: strut extension (m) and its rate (m/s)."""
     psi = c[3] - x[2]
@@ -255,13 +255,13 @@ def kinematics_row(c: Array, x: Array) -> tuple[float, float]:
     return length - c[4], -((c[2] * math.sin(psi) / length) * x[3])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def tire_deflection_row(c: Array, x: Array, road: float) -> float:
     """:meth:`_Strut.tire_deflection` for one state (m)."""
     return x[0] + c[13] * (math.sin(x[2] - c[10]) - c[5]) - road
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def rk4_row(c: Array, x: Array, f_s: float, road: float, dt: float, work: Array) -> None:
     """One RK4 step of one state in place (:func:`~suspension_env.plants.discretize.rk4_step`),
     ``f_s`` and ``road`` held; ``work`` is (5, 4) scratch."""
