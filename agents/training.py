@@ -433,6 +433,7 @@ class TrainedAgent:
         self.model, self.n_stack, self.config = model, n_stack, config or {}
         self.normalization = normalization
         self._stack: np.ndarray | None = None
+        model.policy.set_training_mode(False)  # once: nothing of the policy trains here
 
     @classmethod
     def load(cls, run_dir: Path | str) -> TrainedAgent:
@@ -474,5 +475,19 @@ class TrainedAgent:
         self._stack = np.roll(self._stack, -d, axis=1)
         self._stack[:, -d:] = batch
         x = self._stack if self.normalization is None else self.normalization(self._stack)
-        action, _ = self.model.predict(x, deterministic=deterministic)
+        action = self._act(x, deterministic)
         return (action[0] if single else action), state
+
+    def _act(self, x: np.ndarray, deterministic: bool) -> np.ndarray:
+        """``model.predict(x)`` for a batch of (float32) observations, the same arithmetic
+        without its per-call set-up (switching every module to eval mode, the observation
+        checks): about 1 ms a call, most of an agent's time in a leaderboard run. SB3's own
+        ``predict`` calls ``_predict`` and post-processes its Box actions so."""
+        policy = self.model.policy
+        with torch.no_grad():
+            action = policy._predict(torch.as_tensor(x, device=policy.device),
+                                     deterministic=deterministic)
+        action = action.cpu().numpy().reshape((-1, *policy.action_space.shape))
+        if policy.squash_output:
+            return policy.unscale_action(action)
+        return np.clip(action, policy.action_space.low, policy.action_space.high)

@@ -184,3 +184,20 @@ def test_a_failed_run_leaves_nothing(tmp_path):
         training.train("ppo", "suspension/QuarterCar-v0", out=tmp_path, timesteps=64, n_envs=1,
                        progress_bar=False, evaluations=1, suite="smoke", callbacks=[Fail()])
     assert not list((tmp_path / "ppo" / "QuarterCar-v0").iterdir())
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_the_agents_fast_inference_equals_sb3s_predict(algo):
+    """TrainedAgent acts by the policy's ``_predict`` without SB3's per-call set-up: the same
+    actions as ``model.predict``, bit for bit, single and batched (a shipped run of each
+    algorithm; SAC's squashed actions unscaled, PPO's clipped)."""
+    from tests import pinned_figures
+
+    run = next(r for r in pinned_figures.shipped_runs() if r.parts[-3] == algo)
+    agent = training.TrainedAgent.load(run)
+    dim = agent.model.observation_space.shape[0]
+    x = np.random.default_rng(0).normal(0.0, 2.0, (9, dim)).astype(np.float32)
+    expected, _ = agent.model.predict(x, deterministic=True)
+    np.testing.assert_array_equal(agent._act(x, deterministic=True), expected)
+    one, _ = agent.model.predict(x[:1], deterministic=True)  # torch rounds one row its own way
+    np.testing.assert_array_equal(agent._act(x[:1], deterministic=True), one)
