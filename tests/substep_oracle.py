@@ -1,20 +1,48 @@
-"""The test oracle of the compiled step: the control step's physics substep by substep in NumPy.
+"""The test oracle of the compiled step: the control step in NumPy, substep by substep.
 
 :func:`oracle_advance` does what :func:`suspension_env.envs.kernel.advance` does for a
 :class:`~suspension_env.envs.core.SuspensionCore` (the substep loop the kernel replaced), from
 the plant's own NumPy methods (``BatchedPlant.step``, ``kinematics``, ``signals``) and the
-device's ``force_at``: ``core._advance = functools.partial(oracle_advance, core)`` runs an env
-on it. The ride metrics and the comfort filters are fed through their classes
-(``RunningRideMetrics.update``, ``ISOWeightingFilter.filter``; tests/test_metrics.py checks
-those against the whole-record functions).
+device's ``force_at``; :func:`oracle_command` and :func:`oracle_read_sensors` do what
+``kernel.device_step`` and ``kernel.read_sensors`` do, by the device objects and the action
+maps (``PlantDefinition.command``) and the sensor objects (``sensor_observation``).
+:func:`use_oracle` runs a core on all three. The ride metrics and the comfort filters are fed
+through their classes (``RunningRideMetrics.update``, ``ISOWeightingFilter.filter``;
+tests/test_metrics.py checks those against the whole-record functions).
 """
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 
 from suspension_env import metrics
 from suspension_env.envs.core import COMFORT_CAP, SuspensionCore, endstop_force
+
+
+def use_oracle(core: SuspensionCore) -> None:
+    """Run ``core``'s steps on the NumPy oracle instead of the compiled step."""
+    core._command = functools.partial(oracle_command, core)
+    core._advance = functools.partial(oracle_advance, core)
+    core._read_sensors = functools.partial(oracle_read_sensors, core)
+
+
+def oracle_command(core: SuspensionCore, action: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The device's step by the action map and the device object (NumPy)."""
+    d = core.definition
+    if core.hardware == "controlled":
+        out, force_cmd = d.command(core.device, action, core._rate)
+    else:
+        out, force_cmd = d.reference_command(core.device, core._rate)
+    return out.setting, np.asarray(force_cmd, dtype=float), out.passivity_violation
+
+
+def oracle_read_sensors(core: SuspensionCore, sig: dict, mask: np.ndarray) -> np.ndarray:
+    """The readings by the definition's ``sensor_observation`` on its sensor objects."""
+    noise = core.ep.noise[np.arange(core.num_envs), core.ep.t]
+    return core.definition.sensor_observation(core.sensors, sig, noise, mask)
 
 
 def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:

@@ -220,7 +220,7 @@ class ActuatorDynamics:
         self.delay_steps = 0 if delay_s == 0 else math.floor(delay_s / dt_s + 0.5)
         self.alpha = 0.0 if lag_s == 0 else math.exp(-dt_s / lag_s)
         self._buffer = np.zeros((self.delay_steps, *self.shape))
-        self._head = 0
+        self._head = np.zeros(1, dtype=np.int64)  # an array: the compiled step advances it
         self._y = np.zeros(self.shape)
         self.reset(initial)
 
@@ -246,9 +246,10 @@ class ActuatorDynamics:
         """Advance one control step with command ``u`` and return the lagged, delayed value."""
         u = batch("u", u, self.shape)
         if self.delay_steps:
-            delayed = self._buffer[self._head].copy()
-            self._buffer[self._head] = u
-            self._head = (self._head + 1) % self.delay_steps
+            head = int(self._head[0])
+            delayed = self._buffer[head].copy()
+            self._buffer[head] = u
+            self._head[0] = (head + 1) % self.delay_steps
         else:
             delayed = u
         # u + a (y − u): exactly u when y == u, so a held command stays bit-exact.

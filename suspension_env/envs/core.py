@@ -276,6 +276,11 @@ class PlantDefinition(ABC):
         measured on class C at ``acc_ref_speed_kmh``.
     force_scale_n : N per unit action in the ``"force"`` action mode.
     n_noise, sensor_names : standard normals drawn per observation; names of the sensor readings.
+    sensor_recipe : each reading, in observation order: ``(sensor, output, signal, index,
+        noise column)`` with ``sensor`` a key of :meth:`make_sensors`, ``output`` ``"value"``
+        (accelerometer, gyroscope), ``"position"`` or ``"rate"`` (an LVDT channel ``index``),
+        read from ``signal[index]`` at the control instant (the compiled step's recipe; it reads
+        what :meth:`sensor_observation` reads).
     """
 
     env_id: str
@@ -293,6 +298,7 @@ class PlantDefinition(ABC):
     force_scale_n: float
     n_noise: int
     sensor_names: tuple[str, ...]
+    sensor_recipe: tuple[tuple[str, str, str, int, int], ...]
     #: The reference hardware, in words (``reference_metrics()``; comfort reductions are
     #: against it).
     reference_name: str = "the reference hardware"
@@ -537,6 +543,65 @@ class SuspensionCore:
         self._contact = np.zeros(num_envs, dtype=bool)
         self._sums = np.zeros((num_envs, 4))
         self._force = np.zeros((num_envs, k))
+        self._force_cmd = np.zeros((num_envs, k))
+        self._violation = np.zeros((num_envs, k), dtype=bool)
+        self._device_kernel = self._device_constants()
+        self._sensor_kernel = self._sensor_constants()
+        self._readings = np.zeros((num_envs, len(self._sensor_kernel[0])))
+        self._all_rows = np.ones(num_envs, dtype=bool)
+
+    def _device_constants(self) -> tuple[Any, ...]:
+        """What :func:`~suspension_env.envs.kernel.device_step` reads of the device (its
+        kind, rule, range, scale and dynamics), its state arrays aside."""
+        from suspension_env.action_maps import CVD_SPAN_EPS
+        from suspension_env.devices import CVD, ActiveActuator, SemiActiveDamper
+
+        dev, c = self.device, self.config
+        mode = kernel.FORCE_MODE if c.action_mode == "force" else kernel.DAMPING_MODE
+        passive = self.hardware != "controlled"
+        scale = float(self.definition.action_map.force_scale_n) if not passive else 1.0
+        if isinstance(dev, SemiActiveDamper):
+            p = dev.params
+            kind, hold, low, high = kernel.DAMPER, p.rule == "hold", p.c_min, p.c_max
+            v_eps = p.v_eps
+        elif isinstance(dev, CVD):
+            kind, hold, low, high, v_eps = kernel.CVD_DEVICE, False, 0.0, 1.0, 0.0
+        elif isinstance(dev, ActiveActuator):
+            kind, hold, low, high, v_eps = kernel.ACTIVE, False, 0.0, 0.0, 0.0
+        else:
+            raise TypeError(f"no compiled step for the device {type(dev).__name__}")
+        f_max = math.inf if getattr(dev, "f_max", None) is None else float(dev.f_max)
+        return (kind, mode, hold, passive, float(low), float(high), float(v_eps), scale, f_max,
+                CVD_SPAN_EPS, self._cvd_fit, dev.dynamics.alpha, dev.dynamics.delay_steps)
+
+    def _sensor_constants(self) -> tuple[Array, ...]:
+        """The definition's ``sensor_recipe`` as the arrays
+        :func:`~suspension_env.envs.kernel.read_sensors` reads: each reading's kind, index and
+        noise column, its noise scale; each LVDT channel's output row and noise column, its
+        noise scale; the LVDT's derivative gain and pole."""
+        d, slices = self.definition, self._plant_arrays["slices"]
+        kinds = {"value": kernel.WHITE, "position": kernel.LVDT_POSITION,
+                 "rate": kernel.LVDT_RATE}
+        columns, coefs, channels = [], [], {}
+        for sensor, output, signal, index, noise in d.sensor_recipe:
+            row = slices[signal].start + index
+            unit = self.sensors[sensor]
+            if output == "value":
+                columns.append((kinds[output], row, noise))
+                coefs.append(unit.noise_scale * unit.noise_std)
+            else:
+                channels.setdefault(index, (row, noise, unit.noise_scale * unit.noise_std_m))
+                columns.append((kinds[output], index, noise))
+                coefs.append(0.0)
+        lvdt = self.sensors.get("lvdt")
+        order = sorted(channels)
+        if order != list(range(len(order))):
+            raise ValueError(f"{d.env_id}: sensor_recipe's LVDT channels must be 0 … n − 1, got "
+                             f"{order}")
+        rows = np.array([channels[c][:2] for c in order], dtype=np.int64).reshape(-1, 2)
+        return (np.array(columns, dtype=np.int64), np.array(coefs),
+                rows, np.array([channels[c][2] for c in order]),
+                float(lvdt.gain_per_s) if lvdt else 0.0, float(lvdt.pole) if lvdt else 0.0)
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
@@ -611,22 +676,19 @@ class SuspensionCore:
         d, c, ep = self.definition, self.config, self.ep
         rows = np.arange(self.num_envs)
         S = c.substeps
-        if self.hardware == "controlled":
-            out, force_cmd = d.command(self.device, action, self._rate)
-        else:
-            out, force_cmd = d.reference_command(self.device, self._rate)
+        setting, force_cmd, violation = self._command(action)
         contact, sums = self._contact, self._sums
-        if not self._advance(out.setting):
+        if not self._advance(setting):
             self._diverged()
         sig = self.signals_now()
-        obs_noise = ep.noise[rows, ep.t]
         # The constraint's cost: the end-stop contacts this step started (a contact lasting
         # several steps costs once), so an episode's Σ cost is its ``endstop_contacts``.
         started = contact & ~ep.in_contact
         cost = started.astype(float)
         ep.contacts += started
         ep.in_contact = contact.copy()
-        ep.infeasible += np.any(out.passivity_violation, axis=1)
+        infeasible = np.any(violation, axis=1)
+        ep.infeasible += infeasible
         ep.sum_stroke_sq += sums[:, 1]
         ep.sum_tire_ratio_sq += sums[:, 2]
         ep.sum_force_sq += sums[:, 3]
@@ -641,19 +703,52 @@ class SuspensionCore:
         }
         reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
         self.prev_action = action.copy()
-        obs = self._observe(sig, obs_noise, None)
+        obs = self._observation(self._read_sensors(sig, self._all_rows))
         truncated = ep.t >= self.horizon
         info = {
             "acc": sig["acc"], "acc_substeps": self._acc.copy(), "stroke": sig["stroke"],
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
-            "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
-            "road": ep.road_disp_at_steps[rows, ep.t], "infeasible_command":
-            np.any(out.passivity_violation, axis=1), "endstop": contact.copy(),
+            "force": sig["device_force"], "force_cmd": force_cmd.copy(),
+            "setting": setting.copy(), "road": ep.road_disp_at_steps[rows, ep.t],
+            "infeasible_command": infeasible, "endstop": contact.copy(),
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
             "cost": cost, "costs": {"endstop": cost},
         }
         return obs, reward, truncated, info
+
+    def _command(self, action: Array) -> tuple[Array, Array, Array]:
+        """The device's step for ``action`` (N, k) in [-1, 1] (the reference hardware: its
+        passive setting), compiled (:func:`~suspension_env.envs.kernel.device_step`) on the
+        device object's own state arrays: the held setting, the commanded force and the
+        passivity-violation flags (N, k)."""
+        dev = self.device
+        setting = dev._force if self._device_kernel[0] == kernel.ACTIVE else dev._setting
+        target = getattr(dev, "_target", setting)
+        kernel.device_step(np.ascontiguousarray(action, dtype=float), self._rate,
+                           *self._device_kernel, target, setting, dev.dynamics._y,
+                           dev.dynamics._buffer, dev.dynamics._head, self._force_cmd,
+                           self._violation)
+        return setting, self._force_cmd, self._violation
+
+    def _read_sensors(self, sig: dict[str, Array], mask: Array) -> Array:
+        """The sensor readings (N, readings) at the control instant the last step ended on
+        (:func:`~suspension_env.envs.kernel.read_sensors`, the definition's
+        ``sensor_recipe``); only the rows in ``mask`` advance the LVDT filters."""
+        columns, coefs, lvdt_rows, lvdt_coefs, gain, pole = self._sensor_kernel
+        lvdt = self.sensors.get("lvdt")
+        n = self.num_envs
+        state = ((lvdt._y_prev.reshape(n, -1), lvdt._rate.reshape(n, -1), lvdt._primed)
+                 if lvdt is not None else (np.zeros((n, 1)), np.zeros((n, 1)),
+                                           np.zeros(n, dtype=bool)))
+        kernel.read_sensors(self._y, self.ep.noise, self.ep.t, columns, coefs, lvdt_rows,
+                            lvdt_coefs, gain, pole, *state, mask, self._readings)
+        return self._readings
+
+    def _observation(self, readings: Array) -> Array:
+        """The observation: the readings (or the true state) and the previous action."""
+        head = self.x if self.config.observation == "state" else readings
+        return np.hstack([head, self.prev_action])
 
     def _advance(self, setting: Array) -> bool:
         """The step's physics substeps, every row, with the device ``setting`` held

@@ -134,6 +134,7 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     force_ref_n = 2000.0  # N, ≈ c_max × 0.15 m/s, the largest useful mount force
     n_noise = 1
     sensor_names = ("rear_deflection_m", "rear_deflection_rate_m_s")
+    sensor_recipe = (("lvdt", "position", "stroke", 0, 0), ("lvdt", "rate", "stroke", 0, 0))
 
     @property
     def wheelbase_m(self) -> float:
@@ -200,6 +201,7 @@ class MacphersonDefinition(PlantDefinition):
     force_ref_n = 3000.0  # N, ≈ the hard Table 3 curve at 0.4 m/s
     n_noise = 1
     sensor_names = ("body_acc_m_s2",)
+    sensor_recipe = (("accelerometer", "value", "acc", 0, 0),)
     wheelbase_m = None
     #: Seed 001's run (paved → unpaved → paved): the paper gives neither its road classes nor a
     #: strut travel. With the ±0.09 m travel, paved D / unpaved E keeps the passive damper off
@@ -267,6 +269,8 @@ class _QuarterCarBase(PlantDefinition):
     travel_limit_m = 0.10
     n_noise = 2
     sensor_names = ("body_acc_m_s2", "stroke_m", "stroke_rate_m_s")
+    sensor_recipe = (("accelerometer", "value", "acc", 0, 0),
+                     ("lvdt", "position", "stroke", 0, 1), ("lvdt", "rate", "stroke", 0, 1))
     wheelbase_m = None
     force_ref_n = 3000.0
 
@@ -360,6 +364,10 @@ class _FullCarBase(PlantDefinition):
     sensor_names = ("body_acc_m_s2", *(f"stroke_{c}_m" for c in full_car.CORNERS),
                     *(f"stroke_rate_{c}_m_s" for c in full_car.CORNERS),
                     "roll_rate_rad_s", "pitch_rate_rad_s")
+    sensor_recipe = (("accelerometer", "value", "acc", 0, 0),
+                     *(("lvdt", "position", "stroke", c, 1 + c) for c in range(4)),
+                     *(("lvdt", "rate", "stroke", c, 1 + c) for c in range(4)),
+                     *(("gyroscope", "value", "rates", c, 5 + c) for c in range(2)))
     force_ref_n = 3000.0
 
     @property

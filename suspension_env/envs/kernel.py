@@ -252,3 +252,127 @@ def _output(out_m: Array, m: int, p: int, x: Array, i: int, force: Array, road: 
     for b in range(w):
         total += out_m[m, p, n + k + b] * road[i, r, b]
     return total
+
+
+# ------------------------------------------------------------------- the device, per step
+#: Device kinds of :func:`device_step`: a variable-coefficient damper (seed 000 eqs 29–31),
+#: the CVD (seed 001 Table 3, eq 55), an active force actuator.
+DAMPER, CVD_DEVICE, ACTIVE = 0, 1, 2
+#: Action modes: a device setting, a desired force.
+DAMPING_MODE, FORCE_MODE = 0, 1
+
+
+@njit(cache=True)
+def device_step(action: Array, v: Array, kind: int, mode: int, hold: bool, passive: bool,
+                low: float, high: float, v_eps: float, force_scale: float, f_max: float,
+                span_eps: float, cvd_fit: Array, alpha: float, delay_steps: int,
+                target: Array, setting: Array, lag_y: Array, delay_buffer: Array, head: Array,
+                force_cmd: Array, violation: Array) -> None:
+    """One control step of the device of every row, in place: the action (N, k) in [-1, 1]
+    (or the reference's passive setting) → command → target setting (the device's rule) →
+    transport delay and first-order lag → the setting held over the step; with the commanded
+    force and the passivity-violation flags. The arithmetic of :mod:`suspension_env.action_maps`
+    and :mod:`suspension_env.devices` (``CoefficientMap``/``HardnessMap``/``ForceMap.apply``,
+    ``SettingDevice.step_*``, ``ActiveActuator.step``, ``ActuatorDynamics.step``), which stay
+    the NumPy reference the tests compare with."""
+    n_rows, k = action.shape
+    h = head[0]
+    for i in range(n_rows):
+        for a in range(k):
+            vi = v[i, a]
+            flag = False
+            setting_force = False  # the commanded force is the held setting's force
+            f_cmd = 0.0
+            if kind == ACTIVE:
+                f_des = 0.0 if passive else action[i, a] * force_scale
+                cmd = min(max(f_des, -f_max), f_max)
+                f_cmd = f_des
+                setting_force = passive
+            elif passive:  # the softest setting (step_passive)
+                cmd = low
+                flag = kind == DAMPER and (-cmd * vi) * vi > 0
+                setting_force = True
+            elif kind == DAMPER and mode == DAMPING_MODE:  # the log map, then step_setting
+                c = low * (high / low) ** ((action[i, a] + 1.0) / 2.0)
+                flag = (-c * vi) * vi > 0
+                cmd = min(max(c, low), high)
+                f_cmd = -c * vi
+            elif kind == DAMPER:  # eq (31): semi_active_coefficient
+                f = action[i, a] * force_scale
+                flag = f * vi > 0
+                if flag or abs(vi) <= v_eps:
+                    cmd = target[i, a] if hold else low
+                else:
+                    cmd = min(max(-f / vi, low), high)
+                f_cmd = f
+            elif mode == DAMPING_MODE:  # CVD hardness (a + 1) / 2
+                cmd = min(max((action[i, a] + 1.0) / 2.0, 0.0), 1.0)
+                setting_force = True
+            else:  # CVD, eq (55): project onto the curves, then the hardness of that force
+                f = action[i, a] * force_scale
+                hard, soft = cvd_curves(vi, cvd_fit[0], cvd_fit[1])
+                flag = f * vi > 0
+                f_proj = min(max(f, min(hard, soft)), max(hard, soft))
+                span = hard - soft
+                hh = (f_proj - soft) / span if abs(span) > span_eps else target[i, a]
+                cmd = min(max(hh, 0.0), 1.0)
+                f_cmd = f
+            target[i, a] = cmd
+            if delay_steps > 0:
+                delayed = delay_buffer[h, i, a]
+                delay_buffer[h, i, a] = cmd
+            else:
+                delayed = cmd
+            y = delayed + alpha * (lag_y[i, a] - delayed)  # exactly cmd when y == cmd
+            lag_y[i, a] = y
+            held = min(max(y, -f_max), f_max) if kind == ACTIVE else min(max(y, low), high)
+            setting[i, a] = held
+            if setting_force:
+                law = CONSTANT if kind == ACTIVE else (VISCOUS if kind == DAMPER else CVD)
+                f_cmd = device_force(law, held, vi, cvd_fit)
+            force_cmd[i, a] = f_cmd
+            violation[i, a] = flag
+    if delay_steps > 0:
+        head[0] = (h + 1) % delay_steps
+
+
+# ------------------------------------------------------------------ the sensors, per step
+#: Sensor output kinds of :func:`read_sensors`: additive white noise (accelerometer, gyro),
+#: an LVDT's noisy stroke, its low-pass-filtered derivative.
+WHITE, LVDT_POSITION, LVDT_RATE = 0, 1, 2
+
+
+@njit(cache=True)
+def read_sensors(y: Array, noise: Array, t: Array, columns: Array, coefs: Array,
+                 lvdt_rows: Array, lvdt_coefs: Array, gain: float, pole: float,
+                 y_prev: Array, rate: Array, primed: Array, mask: Array, out: Array) -> None:
+    """The sensor readings of every row from its outputs ``y`` (N, outputs) at the control
+    instant and that instant's standard normals ``noise[i, t[i]]`` (:mod:`suspension_env.sensors`:
+    ``Accelerometer``/``Gyroscope.measure``, ``LVDT.measure``). ``columns`` (R, 3): each
+    reading's kind, index (an output row, or an LVDT channel) and noise column; ``lvdt_rows``
+    (C, 2): each LVDT channel's output row and noise column. Only the rows in ``mask`` advance
+    the LVDT filters (a reset's first observation)."""
+    n_rows = y.shape[0]
+    n_lvdt = lvdt_rows.shape[0]
+    measured = np.empty(max(n_lvdt, 1))
+    rates = np.empty(max(n_lvdt, 1))
+    for i in range(n_rows):
+        step = t[i]
+        for c in range(n_lvdt):
+            value = y[i, lvdt_rows[c, 0]] + lvdt_coefs[c] * noise[i, step, lvdt_rows[c, 1]]
+            before = value if not primed[i] else y_prev[i, c]
+            rates[c] = pole * rate[i, c] + gain * (value - before)
+            measured[c] = value
+            if mask[i]:
+                y_prev[i, c] = value
+                rate[i, c] = rates[c]
+        if mask[i] and n_lvdt > 0:
+            primed[i] = True
+        for r in range(columns.shape[0]):
+            kind, index = columns[r, 0], columns[r, 1]
+            if kind == WHITE:
+                out[i, r] = y[i, index] + coefs[r] * noise[i, step, columns[r, 2]]
+            elif kind == LVDT_POSITION:
+                out[i, r] = measured[index]
+            else:
+                out[i, r] = rates[index]
