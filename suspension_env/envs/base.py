@@ -219,6 +219,20 @@ class _Common:
                           self.observation_names, self.core.n_actuators)
 
 
+def first_row_info(info: Mapping[str, Any]) -> dict[str, Any]:
+    """``row_infos(info, 1)[0]`` for a one-row core, without the per-key list building: the
+    single env's step calls it every step."""
+    out: dict[str, Any] = {}
+    for key, value in info.items():
+        if type(value) is dict:  # the core's own info: plain dicts (no ABC check per key)
+            out[key] = {name: float(v[0]) for name, v in value.items()}
+        elif value.ndim == 1:
+            out[key] = value[0].item()
+        else:
+            out[key] = value[0].copy()
+    return out
+
+
 def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
     """Split the core's batched step info into each row's single-env info: Python scalars
     where a signal has one value per row, arrays (copies) otherwise, dicts of floats."""
@@ -303,7 +317,7 @@ class SuspensionEnv(_Common, gym.Env):
             raise RuntimeError("the episode has ended or not started: call reset() first")
         a = _check_action(action, self.action_space.shape)
         obs, reward, truncated, info = self.core.step(a[None])
-        out = row_infos(info, 1)[0]
+        out = first_row_info(info)
         # The episode so far, at every step: Gymnasium's TimeLimit (gym.make(...,
         # max_episode_steps=m)) truncates after this method returns, without telling the env,
         # so the metrics must already be here on whichever step ends the episode.

@@ -463,10 +463,10 @@ class _Episode:
     road_input: Array  # (N, T·S, W) plant road input per substep
     road_disp_at_steps: Array  # (N, T + 1, W) road displacement at the control instants (m)
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
-    sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
+    #: (N, 3) over substeps and actuators (wheels): Σ stroke² (m²), Σ (dynamic tyre load /
+    #: static load)², Σ device force² (N²)
+    sum_sq: Array
     max_stroke: Array  # (N,) max |stroke| (m)
-    sum_tire_ratio_sq: Array  # (N,) Σ (dynamic tyre load / static load)² over substeps, wheels
-    sum_force_sq: Array  # (N,) Σ device force² over substeps and actuators (N²)
     passivity_violations: Array  # (N,) substeps at which some device injected power
     t: Array  # (N,) control step index
     contacts: Array  # (N,) end-stop contact events
@@ -477,7 +477,7 @@ class _Episode:
 
     def clear_sums(self, rows: Array) -> None:
         """Zero the running sums and counters of ``rows`` (a new episode)."""
-        for name in ("sum_stroke_sq", "max_stroke", "sum_tire_ratio_sq", "sum_force_sq",
+        for name in ("sum_sq", "max_stroke",
                      "passivity_violations", "t", "contacts", "infeasible"):
             getattr(self, name)[rows] = 0
         self.in_contact[rows] = False
@@ -511,8 +511,7 @@ class SuspensionCore:
         self.ep = _Episode(
             road_input=zeros((num_envs, T * S, w)), road_disp_at_steps=zeros((num_envs, T + 1, w)),
             noise=zeros((num_envs, T + 1, d.n_noise)),
-            sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
-            sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
+            sum_sq=zeros((num_envs, 3)), max_stroke=zeros(num_envs),
             passivity_violations=zeros(num_envs, dtype=int), t=zeros(num_envs, dtype=int),
             contacts=zeros(num_envs, dtype=int), in_contact=zeros(num_envs, dtype=bool),
             infeasible=zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
@@ -544,6 +543,16 @@ class SuspensionCore:
         self._sums = np.zeros((num_envs, 4))
         self._force = np.zeros((num_envs, k))
         self._force_cmd = np.zeros((num_envs, k))
+        # The reward: weights and the divisors of the means of its components
+        # (score_step), and the step's outputs.
+        d_w = c.reward_weights
+        self._reward_weights = np.array([d_w[name] for name in REWARD_COMPONENTS])
+        self._reward_scales = np.array([S, S * k * d.travel_limit_m ** 2, S * w,
+                                        S * k * d.force_ref_n ** 2], dtype=float)
+        self._rewards = np.zeros((num_envs, len(REWARD_COMPONENTS)))
+        self._reward = np.zeros(num_envs)
+        self._cost = np.zeros(num_envs)
+        self._infeasible = np.zeros(num_envs, dtype=bool)
         self._violation = np.zeros((num_envs, k), dtype=bool)
         self._device_kernel = self._device_constants()
         self._sensor_kernel = self._sensor_constants()
@@ -673,35 +682,18 @@ class SuspensionCore:
 
         Returns ``(obs, reward, truncated, info)``; ``info`` holds arrays over the rows.
         """
-        d, c, ep = self.definition, self.config, self.ep
+        ep = self.ep
         rows = np.arange(self.num_envs)
-        S = c.substeps
         setting, force_cmd, violation = self._command(action)
-        contact, sums = self._contact, self._sums
         if not self._advance(setting):
             self._diverged()
         sig = self.signals_now()
-        # The constraint's cost: the end-stop contacts this step started (a contact lasting
-        # several steps costs once), so an episode's Σ cost is its ``endstop_contacts``.
-        started = contact & ~ep.in_contact
-        cost = started.astype(float)
-        ep.contacts += started
-        ep.in_contact = contact.copy()
-        infeasible = np.any(violation, axis=1)
-        ep.infeasible += infeasible
-        ep.sum_stroke_sq += sums[:, 1]
-        ep.sum_tire_ratio_sq += sums[:, 2]
-        ep.sum_force_sq += sums[:, 3]
-        k, w = self.n_actuators, self.plant.n_wheels
-        rewards = {
-            # Mean over the step's substeps of the squared (capped) comfort acceleration.
-            "comfort": -sums[:, 0] / S,
-            "stroke": -sums[:, 1] / (S * k * d.travel_limit_m ** 2),
-            "tire": -sums[:, 2] / (S * w),
-            "effort": -sums[:, 3] / (S * k * d.force_ref_n ** 2),
-            "endstop": -contact.astype(float),
-        }
-        reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
+        kernel.score_step(self._sums, self._contact, violation, self._reward_weights,
+                          self._reward_scales, ep.contacts, ep.in_contact, ep.infeasible,
+                          ep.sum_sq, self._rewards, self._reward, self._cost, self._infeasible)
+        components = self._rewards.T.copy()
+        rewards = dict(zip(REWARD_COMPONENTS, components, strict=True))
+        cost, infeasible, contact = self._cost.copy(), self._infeasible.copy(), self._contact.copy()
         self.prev_action = action.copy()
         obs = self._observation(self._read_sensors(sig, self._all_rows))
         truncated = ep.t >= self.horizon
@@ -710,12 +702,10 @@ class SuspensionCore:
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd.copy(),
             "setting": setting.copy(), "road": ep.road_disp_at_steps[rows, ep.t],
-            "infeasible_command": infeasible, "endstop": contact.copy(),
-            "rewards": {name: rewards[name] * c.reward_weights[name]
-                        for name in REWARD_COMPONENTS},
+            "infeasible_command": infeasible, "endstop": contact, "rewards": rewards,
             "cost": cost, "costs": {"endstop": cost},
         }
-        return obs, reward, truncated, info
+        return obs, self._reward.copy(), truncated, info
 
     def _command(self, action: Array) -> tuple[Array, Array, Array]:
         """The device's step for ``action`` (N, k) in [-1, 1] (the reference hardware: its
@@ -834,10 +824,10 @@ class SuspensionCore:
         k, w = self.n_actuators, self.plant.n_wheels
         return {
             **self.ride.values(row),
-            "rms_stroke": math.sqrt(ep.sum_stroke_sq[row] / (m * k)),
+            "rms_stroke": math.sqrt(ep.sum_sq[row, 0] / (m * k)),
             "max_stroke": float(ep.max_stroke[row]),
-            "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_tire_ratio_sq[row] / (m * w)),
-            "rms_force": math.sqrt(ep.sum_force_sq[row] / (m * k)),
+            "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_sq[row, 1] / (m * w)),
+            "rms_force": math.sqrt(ep.sum_sq[row, 2] / (m * k)),
             "endstop_contacts": int(ep.contacts[row]),
             # Some actuator's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps (a
             # substep once, however many actuators inject): never, for semi-active hardware;

@@ -1,8 +1,12 @@
-"""The compiled physics of one control step: every substep of every row in one numba kernel.
+"""The compiled control step (numba): the device, the physics substeps, the reward, the sensors.
+
+``SuspensionCore.step`` calls four functions, each looping over the ``N`` rows:
+:func:`device_step` (the action → the device setting held over the step), :func:`advance` (the
+substeps), :func:`score_step` (the reward's components, the cost, the episode counters) and
+:func:`read_sensors` (the next observation's readings).
 
 :func:`advance` takes the state of ``N`` rows at a control instant, the device setting each row
-holds over the step and the episode's road, and runs the ``S`` physics substeps of the step
-(``SuspensionCore.step`` hands it over once the device has turned the action into a setting):
+holds over the step and the episode's road, and runs the ``S`` physics substeps of the step:
 
 * the device force at the stroke rate extrapolated to the substep midpoint (``1.5 v_j −
   0.5 v_{j−1}``; the force law of the held setting: a damping coefficient ``f = −c v``
@@ -19,8 +23,9 @@ holds over the step and the episode's road, and runs the ``S`` physics substeps 
 
 Each row is computed on its own, in the same order of operations whatever ``N``, so one env
 equals the same env inside a vector env bit for bit by construction. The plain NumPy substep
-loop this kernel replaced is kept as the test oracle (``tests/substep_oracle.py``), and the
-kernel equals it to round-off on every env, in and out of end-stop contact.
+loop this kernel replaced, the NumPy devices and sensors, are kept as the test oracle
+(``tests/substep_oracle.py``), and the kernel equals it to round-off on every env, in and out of
+end-stop contact.
 """
 
 from __future__ import annotations
@@ -376,3 +381,35 @@ def read_sensors(y: Array, noise: Array, t: Array, columns: Array, coefs: Array,
                 out[i, r] = measured[index]
             else:
                 out[i, r] = rates[index]
+
+
+# ------------------------------------------------------------------ the reward, per step
+@njit(cache=True)
+def score_step(sums: Array, contact: Array, violation: Array, weights: Array,
+               scales: Array, contacts: Array, in_contact: Array, infeasible: Array,
+               episode_sums: Array, rewards: Array, reward: Array, cost: Array,
+               infeasible_now: Array) -> None:
+    """The step's reward components (weighted, (N, 5) in ``REWARD_COMPONENTS`` order:
+    comfort, stroke, tire, effort, endstop), their sum, the constraint's cost (the end-stop
+    contacts the step started) and the episode counters, from the kernel's step sums
+    ``[comfort, stroke², tyre ratio², force²]`` divided by ``scales`` (the means' divisors)."""
+    for i in range(sums.shape[0]):
+        parts = (-sums[i, 0] / scales[0], -sums[i, 1] / scales[1], -sums[i, 2] / scales[2],
+                 -sums[i, 3] / scales[3], -1.0 if contact[i] else 0.0)
+        total = 0.0
+        for j in range(5):
+            weighted = parts[j] * weights[j]
+            rewards[i, j] = weighted
+            total += weighted
+        reward[i] = total
+        started = contact[i] and not in_contact[i]
+        cost[i] = 1.0 if started else 0.0
+        contacts[i] += started
+        in_contact[i] = contact[i]
+        flag = False
+        for a in range(violation.shape[1]):
+            flag = flag or violation[i, a]
+        infeasible_now[i] = flag
+        infeasible[i] += flag
+        for j in range(3):
+            episode_sums[i, j] += sums[i, j + 1]
