@@ -3,7 +3,8 @@
 :func:`oracle_advance` does what :func:`suspension_env.envs.kernel.advance` does for a
 :class:`~suspension_env.envs.core.SuspensionCore` (the substep loop the kernel replaced), from
 the plant's own NumPy methods (``BatchedPlant.step``, ``kinematics``, ``signals``) and the
-device's ``force_at``: ``core._advance = functools.partial(oracle_advance, core)`` runs an env
+device's ``force_at``, the road read from the episode's profiles by NumPy
+(:func:`oracle_road`): ``core._advance = functools.partial(oracle_advance, core)`` runs an env
 on it. The ride metrics and the comfort filters are fed through their classes
 (``RunningRideMetrics.update``, ``ISOWeightingFilter.filter``; tests/test_metrics.py checks
 those against the whole-record functions).
@@ -15,6 +16,26 @@ import numpy as np
 
 from suspension_env import metrics
 from suspension_env.envs.core import COMFORT_CAP, SuspensionCore, endstop_force
+from suspension_env.roads import interpolate_profile
+
+
+def oracle_road(core: SuspensionCore) -> tuple[np.ndarray, np.ndarray]:
+    """The plant's road input over the step's substeps and the one after, (N, S + 1, W), and the
+    heights at the step's end, (N, W): each wheel's track interpolated by NumPy
+    (:func:`~suspension_env.roads.interpolate_profile`) at ``x = v·t_k − lag``, the velocity
+    input the forward difference of those heights over each substep."""
+    c, ep = core.config, core.ep
+    lay, S, dt = ep.layout, c.substeps, c.physics_dt
+    wheels = np.arange(lay.wheel_track.size)
+    road, now = [], []
+    for i in range(core.num_envs):
+        t = (ep.t[i] * S + np.arange(S + 2)) * dt  # t_k … t_{k+S+1}
+        x = ep.speed_mps[i] * t[None] - lay.wheel_lag_m[:, None]  # (W, S + 2)
+        z = interpolate_profile(ep.profile_x0_m[i], lay.dx_m, ep.profile[i], x)
+        z = z[lay.wheel_track, wheels].T  # each wheel on its own track: (S + 2, W)
+        road.append(np.diff(z, axis=0) / dt if lay.velocity_input else z[: S + 1])
+        now.append(z[S])
+    return np.stack(road), np.stack(now)
 
 
 def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:
@@ -23,9 +44,7 @@ def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:
     them. ``False`` if a state left ±1e6."""
     c, d, ep, plant = core.config, core.definition, core.ep, core.plant
     n_rows, S = core.num_envs, c.substeps
-    last = ep.road_input.shape[1] - 1
-    road = ep.road_input[np.arange(n_rows)[:, None],
-                         np.minimum(ep.t[:, None] * S + np.arange(S + 1), last)]
+    road, core._road_now[...] = oracle_road(core)
     limit, k_stop, half_dt = d.travel_limit_m, d.endstop_stiffness_n_m, 0.5 * c.physics_dt
     x, v_prev, stroke, rate = core.x, core._v_prev, core._stroke, core._rate
     peak = np.zeros_like(stroke)

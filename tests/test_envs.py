@@ -269,7 +269,7 @@ def _constant_damper_episode(env_id, c, road, speed_kmh):
         _, _, _, _, info = env.step(np.array([a], dtype=np.float32))
         acc.append(info["acc"])
         assert not info["endstop"]
-    return np.array(acc), env.core.ep.road_input[0, : env.config.n_steps * 10], env
+    return np.array(acc), env.core.ep.road_inputs(0, np.arange(env.config.n_steps * 10)), env
 
 
 @pytest.mark.parametrize(("env_id", "road", "speed"), [
@@ -302,7 +302,7 @@ def test_tractor_reference_is_the_rubber_mount_on_the_same_road():
     ref = env.reference_metrics()
     sys = tractor.linear_model(env.params, rear_mount="rubber")
     Ad, Bd = zoh(sys.A, sys.B, 1e-3)
-    road = env.core.ep.road_input[0, : env.config.n_steps * 10 + 1]
+    road = env.core.ep.road_inputs(0, np.arange(env.config.n_steps * 10 + 1))
     _, y, _ = scipy.signal.dlsim((Ad, Bd, sys.C, sys.D, 1e-3), road)
     acc = y[1:, tractor.OUTPUTS.index("acc")]  # every physics step after t = 0
     assert ref["rms_acc"] == pytest.approx(np.sqrt(np.mean(acc**2)), rel=1e-6)
@@ -392,7 +392,7 @@ def test_paved_unpaved_classes_set_the_roughness_of_seed_001s_run():
                        max_episode_steps=300, paved_unpaved_classes=classes)
         env.reset(seed=5)  # the same unit-roughness realisation, scaled one class apart
         # The Macpherson strut's road input is the displacement at every physics step.
-        rms[classes] = np.std(np.diff(env.unwrapped.core.ep.road_input[0, :3000, 0]))
+        rms[classes] = np.std(np.diff(env.unwrapped.core.ep.road_inputs(0, np.arange(3000))[:, 0]))
     # ISO 8608: one class is a factor 2 in profile amplitude.
     assert rms[("E", "F")] / rms[("D", "E")] == pytest.approx(2.0, rel=1e-6)
     with pytest.raises(ValueError, match="paved_unpaved_classes must be"):

@@ -34,13 +34,14 @@ def _episode(env_id: str, oracle: bool, kwargs: dict, num_envs: int = 3) -> dict
         core._advance = functools.partial(oracle_advance, core)
     obs, _ = env.reset(seed=11)
     rng = np.random.default_rng(5)
-    out = {"obs": [obs], "x": [], "reward": [], "contact": [], "acc": [], "cost": []}
+    out = {"obs": [obs], "x": [], "reward": [], "contact": [], "acc": [], "cost": [],
+           "road": []}
     for _ in range(300):
         action = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
         obs, r, _, truncated, info = env.step(action)
         for name, value in (("obs", obs), ("x", core.x.copy()), ("reward", r),
                             ("contact", info["endstop"]), ("acc", info["acc_substeps"]),
-                            ("cost", info["cost"])):
+                            ("cost", info["cost"]), ("road", info["road"])):
             out[name].append(value)
     assert truncated.all()
     out = {name: np.array(v) for name, v in out.items()}
@@ -57,6 +58,6 @@ def test_the_kernel_equals_the_substep_loop_in_and_out_of_contact(env_id, kwargs
     np.testing.assert_array_equal(kernel["cost"], loop["cost"])
     # Steps in end-stop contact and steps out of it (both branches of the kernel checked).
     assert kernel["contact"].any() and not kernel["contact"].all()
-    for name in ("obs", "x", "reward", "acc", "metrics"):
+    for name in ("obs", "x", "reward", "acc", "metrics", "road"):
         np.testing.assert_allclose(kernel[name], loop[name], rtol=1e-9, atol=1e-12,
                                    err_msg=name)

@@ -199,8 +199,9 @@ class _Common:
         if any(scenario is None for scenario in core.ep.scenarios):
             raise RuntimeError("call reset() before reference_metrics()")
         n = core.num_envs
-        for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(hardware.ep, name)[...] = getattr(core.ep, name)
+        for name in ("profile", "profile_x0_m", "speed_mps", "noise"):  # the same road, noise
+            setattr(hardware.ep, name, getattr(core.ep, name).copy())
+        hardware.ep._at_steps = None
         hardware.ep.scenarios = list(core.ep.scenarios)
         hardware.ep.params = list(core.ep.params)
         if self.config.randomize:  # the same (randomised) vehicle with this hardware

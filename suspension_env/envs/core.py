@@ -38,16 +38,18 @@ from suspension_env.envs import kernel
 from suspension_env.envs.batched_plant import BatchedPlant
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
+    PROFILE_SAMPLES_PER_WAVELENGTH,
     ROAD_CLASSES,
-    RoadTimeSeries,
+    RoadProfile,
+    correlated_pair,
+    iso8608,
     kmh_to_mps,
     max_speed_mps,
     one_minus_cos_bump,
     paved_unpaved_paved_profile,
-    profile_time_series,
-    road_time_series,
+    profile_dx_m,
     sine_sweep_bump,
-    tracks_time_series,
+    wheel_layout,
 )
 
 if TYPE_CHECKING:
@@ -177,8 +179,10 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
 
 def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
     """``ValueError`` unless ``speed_kmh`` is at most the fastest speed whose ISO 8608 road the
-    physics step resolves (:func:`~suspension_env.roads.max_speed_mps`): faster, the road's
-    shortest waves pass a wheel within one physics step."""
+    physics step resolves in time (:func:`~suspension_env.roads.max_speed_mps`,
+    ``v · physics_dt ≤ 1 / (2 n_high)``): faster, the band's shortest waves (0.353 m) pass a
+    wheel in less than two physics steps and the held road input aliases them. The road's own
+    grid is fixed in space (:func:`~suspension_env.roads.profile_dx_m`) and sets no limit."""
     limit = max_speed_mps(physics_dt) * 3.6
     if speed_kmh > limit:
         raise ValueError(f"{name} must lie in (0, {limit:.6g}] km/h at physics_dt={physics_dt:g}"
@@ -301,6 +305,8 @@ class PlantDefinition(ABC):
     #: this ``"damping"``-mode setting (``endstop_reference_metrics()``).
     endstop_reference_setting: float | None = None
     endstop_reference_name: str | None = None  # ``None``: ``reference_name``
+    #: Samples per shortest ISO 8608 wave on the road's grid (``road_dx_m``).
+    road_samples_per_wavelength: int = PROFILE_SAMPLES_PER_WAVELENGTH
 
     def __init__(self, config: EnvConfig) -> None:
         self.config = config
@@ -415,26 +421,57 @@ class PlantDefinition(ABC):
         return self.acc_ref_m_s2 * 2.0**octaves * math.sqrt(
             scenario.speed_kmh / self.acc_ref_speed_kmh)
 
-    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadTimeSeries:
-        """Road under each wheel at the physics step for the whole episode."""
+    @property
+    def road_dx_m(self) -> float:
+        """Step (m) of the road's spatial grid: ``road_samples_per_wavelength`` samples per
+        shortest wave of the ISO 8608 band (:func:`~suspension_env.roads.profile_dx_m`)."""
+        return profile_dx_m(samples_per_wavelength=self.road_samples_per_wavelength)
+
+    def road_length_m(self, speed_kmh: float) -> float:
+        """Road (m) an episode at ``speed_kmh`` covers: from the rear axle at ``t = 0`` to the
+        front axle two control steps after the end (the spare step a batch may take, and the
+        velocity input's look-ahead of one physics step), plus one sample."""
+        c = self.config
+        return ((self.wheelbase_m or 0.0) + kmh_to_mps(speed_kmh) * (c.n_steps + 2)
+                * c.control_dt + self.road_dx_m)
+
+    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadProfile:
+        """The episode's tracks (one, or the full car's left and right) on the fixed grid
+        ``−L_wb + n · dx``, ``dx = road_dx_m`` (set by the ISO 8608 band, never by the speed or
+        ``physics_dt``): the kernel interpolates them at each wheel and substep."""
         c = self.config
         speed = kmh_to_mps(scenario.speed_kmh)
         duration = c.n_steps * c.control_dt
-        if scenario.road in ROAD_CLASSES:
-            return road_time_series(scenario.road, speed, duration, c.physics_dt, rng,
-                                    wheelbase_m=self.wheelbase_m, n_tracks=self.n_tracks)
-        if scenario.road in ("bump", "sine_sweep"):
-            profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
-            return profile_time_series(profile, speed, duration, c.physics_dt,
-                                       wheelbase_m=self.wheelbase_m, n_tracks=self.n_tracks)
-        # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode.
         behind = self.wheelbase_m or 0.0
+        dx = self.road_dx_m
+        length = self.road_length_m(scenario.speed_kmh)
+        if scenario.road in ROAD_CLASSES:
+            # Seed 000 eq (32): independent left and right tracks (the left one drawn first).
+            z = iso8608(scenario.road, length, dx, rng, size=self.n_tracks)
+            if self.n_tracks == 2:
+                z = correlated_pair(z[0], z[1], 0.0)
+            return RoadProfile(-behind, dx, z, speed)
+        if scenario.road in ("bump", "sine_sweep"):
+            # The closed-form events sampled on the same grid (the same on every track, seed
+            # 002: "the bump is evenly applied to the left and right wheels").
+            profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
+            x = -behind + dx * np.arange(_profile_samples(length, dx))
+            return RoadProfile(-behind, dx, np.repeat(profile(x)[None], self.n_tracks, axis=0),
+                               speed)
+        # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode; the last
+        # paved part runs on over the whole grid (the front axle's lead and the spare steps).
         paved, unpaved = c.paved_unpaved_classes
-        x, z = paved_unpaved_paved_profile(rng, speed, (duration / 3,) * 3, start_m=-behind,
-                                           paved_class=paved, unpaved_class=unpaved)
-        tracks = np.repeat(z[None], self.n_tracks, axis=0)  # the same surface on both tracks
-        return tracks_time_series(x[0], x[1] - x[0], tracks, speed, duration, c.physics_dt,
-                                  wheelbase_m=self.wheelbase_m)
+        last = (length - dx) / speed - 2 * duration / 3
+        _, z = paved_unpaved_paved_profile(rng, speed, (duration / 3, duration / 3, last),
+                                           start_m=-behind, paved_class=paved,
+                                           unpaved_class=unpaved, dx_m=dx)
+        return RoadProfile(-behind, dx, np.repeat(z[None], self.n_tracks, axis=0), speed)
+
+
+def _profile_samples(length_m: float, dx_m: float) -> int:
+    """Samples of a road ``length_m`` long at ``dx_m`` (as :func:`~suspension_env.roads.iso8608`
+    counts them)."""
+    return math.floor(length_m / dx_m + 1e-9) + 1
 
 
 def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
@@ -442,10 +479,28 @@ def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
     return -stiffness_n_m * (np.maximum(stroke - limit_m, 0.0) + np.minimum(stroke + limit_m, 0.0))
 
 
+@dataclass(frozen=True)
+class RoadLayout:
+    """Where each wheel reads the road: its track and lag behind the front axle (m), the grid
+    step ``dx_m`` (m), the physics step (s), the substeps per control step, and whether the
+    plant's road input is the velocity (the tractor) or the height."""
+
+    wheel_track: Array
+    wheel_lag_m: Array
+    dx_m: float
+    physics_dt: float
+    substeps: int
+    velocity_input: bool
+
+
 @dataclass
 class _Episode:
     """Per-row episode data, preallocated for the batch.
 
+    The road is held as each row's tracks on a fixed spatial grid (small: the full car's two
+    tracks are 34 KB a row, the quarter car's one 57 KB at 90 km/h) and read by interpolation
+    at each wheel and substep, the same way by the kernel and by :meth:`wheel_heights`;
+    ``road_disp_at_steps`` is derived from them.
     Every metric is over the physics-rate record (the end of every substep), never one sample
     per control step (a held force's intersample motion would alias into Wk's 4–8 Hz band); the
     record itself is not kept: the comfort acceleration feeds the core's
@@ -453,9 +508,14 @@ class _Episode:
     maxima here.
     """
 
-    # T is the episode's control steps plus one spare, S the substeps per control step.
-    road_input: Array  # (N, T·S, W) plant road input per substep
-    road_disp_at_steps: Array  # (N, T + 1, W) road displacement at the control instants (m)
+    # The road: each row's tracks on the grid x0 + n·dx (float32: 7 significant digits, under
+    # 1 nm on a centimetre road; the kernel interpolates in float64), where the front axle is at
+    # ``x = v·t`` and each wheel ``lag`` behind it (RoadLayout).
+    profile: Array  # (N, n_tracks, L) road height (m)
+    profile_x0_m: Array  # (N,) position of the first sample (m)
+    speed_mps: Array  # (N,) the row's speed (m/s)
+    layout: RoadLayout
+    # T is the episode's control steps plus one spare.
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
     sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
     max_stroke: Array  # (N,) max |stroke| (m)
@@ -468,6 +528,50 @@ class _Episode:
     infeasible: Array  # (N,) steps whose command would have injected power (replaced)
     scenarios: list[EpisodeRoad | None] = field(default_factory=list)
     params: list[Any] = field(default_factory=list)  # each row's (randomised) parameters
+
+    _at_steps: Array | None = None  # road_disp_at_steps, once asked for
+
+    def wheel_heights(self, rows: Array, k: Array) -> Array:
+        """Road height (m) under each wheel of ``rows[r]`` at the physics instant ``k[r]·dt``
+        (``rows`` and ``k`` broadcast against each other, then flattened): (R, W), interpolated
+        as in the kernel (:func:`kernel.wheel_heights`)."""
+        lay = self.layout
+        rows, k = (np.ascontiguousarray(a, dtype=np.int64).ravel()
+                   for a in np.broadcast_arrays(rows, k))
+        out = np.empty((rows.size, lay.wheel_track.size))
+        kernel.wheel_heights(self.profile, self.profile_x0_m, lay.dx_m, self.speed_mps,
+                             lay.wheel_track, lay.wheel_lag_m, rows, k, lay.physics_dt, out)
+        return out
+
+    def road_inputs(self, rows: Array, k: Array) -> Array:
+        """The plant's road input over the substep ``[t_k, t_{k+1})`` of ``rows[r]`` (k[r]):
+        the height at ``t_k`` (m), or for a velocity-input plant the forward difference
+        ``(z(t_{k+1}) − z(t_k)) / dt`` (m/s), whose hold integrates to the height."""
+        z = self.wheel_heights(rows, k)
+        if not self.layout.velocity_input:
+            return z
+        return (self.wheel_heights(rows, np.asarray(k) + 1) - z) / self.layout.physics_dt
+
+    def road_at_steps(self, row: int, steps: Array) -> Array:
+        """Road height (m) under each wheel of ``row`` at the control instants ``steps``:
+        (len(steps), W)."""
+        steps = np.asarray(steps, dtype=np.int64)
+        return self.wheel_heights(np.full(steps.size, row), steps * self.layout.substeps)
+
+    @property
+    def road_disp_at_steps(self) -> Array:
+        """(N, T + 1, W) the road height (m) at every control instant of every row, computed
+        from the profiles on first use and kept until the next reset."""
+        if self._at_steps is None:
+            n, steps = self.profile.shape[0], self.noise.shape[1]
+            rows = np.repeat(np.arange(n), steps)
+            k = np.tile(np.arange(steps), n) * self.layout.substeps
+            self._at_steps = self.wheel_heights(rows, k).reshape(n, steps, -1)
+        return self._at_steps
+
+    def buffers_nbytes(self) -> int:
+        """Bytes held by the episode's arrays (the road's profiles, noise, counters)."""
+        return sum(v.nbytes for v in vars(self).values() if isinstance(v, np.ndarray))
 
     def clear_sums(self, rows: Array) -> None:
         """Zero the running sums and counters of ``rows`` (a new episode)."""
@@ -502,8 +606,16 @@ class SuspensionCore:
         # is discarded by the next-step autoreset), so every index stays in range.
         T += 1
         zeros = np.zeros
+        track, lag = wheel_layout(d.n_tracks, d.wheelbase_m)
+        if track.size != w:
+            raise RuntimeError(f"{d.env_id}: {w} wheels but {track.size} on the road layout")
+        layout = RoadLayout(track, lag, d.road_dx_m, c.physics_dt, S,
+                            self.plant.road_input == "velocity")
+        # Sized for the config's top speed (a faster reset option grows it).
+        n_x = _profile_samples(d.road_length_m(c.speed_kmh[1]), layout.dx_m)
         self.ep = _Episode(
-            road_input=zeros((num_envs, T * S, w)), road_disp_at_steps=zeros((num_envs, T + 1, w)),
+            profile=zeros((num_envs, d.n_tracks, n_x), dtype=np.float32),
+            profile_x0_m=zeros(num_envs), speed_mps=zeros(num_envs), layout=layout,
             noise=zeros((num_envs, T + 1, d.n_noise)),
             sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
             sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
@@ -537,6 +649,7 @@ class SuspensionCore:
         self._contact = np.zeros(num_envs, dtype=bool)
         self._sums = np.zeros((num_envs, 4))
         self._force = np.zeros((num_envs, k))
+        self._road_now = np.zeros((num_envs, w))  # road height at the control instant (m)
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
@@ -547,17 +660,20 @@ class SuspensionCore:
         Returns the first observations of all rows (N, obs_dim).
         """
         d, c, ep = self.definition, self.config, self.ep
+        ep._at_steps = None
         for i in np.flatnonzero(rows):
             scenario = d.draw_scenario(rngs[i], options[i])
             road = d.make_road(scenario, rngs[i])
-            n = road.n_steps  # physics steps of the episode; the spare step repeats the last
-            at_steps = road.displacement_m[:, :: c.substeps].T  # (episode steps + 1, W)
-            ep.road_disp_at_steps[i, : len(at_steps)] = at_steps
-            ep.road_disp_at_steps[i, len(at_steps) :] = at_steps[-1]
-            road_input = (road.velocity_mps if self.plant.road_input == "velocity"
-                          else road.displacement_m[:, :-1]).T
-            ep.road_input[i, :n] = road_input
-            ep.road_input[i, n:] = 0.0 if self.plant.road_input == "velocity" else road_input[-1]
+            n_x = road.tracks_m.shape[1]
+            if n_x > ep.profile.shape[2]:  # a reset option faster than the config's speeds
+                grown = np.zeros((*ep.profile.shape[:2], n_x), dtype=ep.profile.dtype)
+                grown[:, :, : ep.profile.shape[2]] = ep.profile
+                grown[:, :, ep.profile.shape[2] :] = ep.profile[:, :, -1:]
+                ep.profile = grown
+            ep.profile[i, :, :n_x] = road.tracks_m
+            ep.profile[i, :, n_x:] = ep.profile[i, :, n_x - 1 : n_x]  # held beyond the road
+            ep.profile_x0_m[i] = road.x0_m
+            ep.speed_mps[i] = road.speed_mps
             ep.noise[i, : c.n_steps + 1] = rngs[i].standard_normal((c.n_steps + 1, d.n_noise))
             ep.noise[i, c.n_steps + 1 :] = 0.0
             ep.scenarios[i] = scenario
@@ -587,7 +703,8 @@ class SuspensionCore:
         sensors and counters. Returns the first observations of all rows (N, obs_dim)."""
         d, ep = self.definition, self.ep
         road = self._road_at(0 * ep.t)
-        self.x[rows] = self.plant.initial_state(ep.road_disp_at_steps[rows, 0])
+        self._road_now[rows] = ep.wheel_heights(np.flatnonzero(rows), 0)
+        self.x[rows] = self.plant.initial_state(self._road_now[rows])
         stroke, rate = self.plant.kinematics(self.x, road)
         self._stroke[rows], self._rate[rows] = stroke[rows], rate[rows]
         self._v_prev[rows] = rate[rows]
@@ -647,7 +764,7 @@ class SuspensionCore:
             "acc": sig["acc"], "acc_substeps": self._acc.copy(), "stroke": sig["stroke"],
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
             "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
-            "road": ep.road_disp_at_steps[rows, ep.t], "infeasible_command":
+            "road": self._road_now.copy(), "infeasible_command":
             np.any(out.passivity_violation, axis=1), "endstop": contact.copy(),
             "rewards": {name: rewards[name] * c.reward_weights[name]
                         for name in REWARD_COMPONENTS},
@@ -664,7 +781,9 @@ class SuspensionCore:
         ride, comfort = self.ride, self._comfort_filter
         return kernel.advance(
             self.x, self._v_prev, self._stroke, self._rate, ep.t,
-            np.ascontiguousarray(setting, dtype=float), ep.road_input,
+            np.ascontiguousarray(setting, dtype=float), ep.profile, ep.profile_x0_m,
+            ep.layout.dx_m, ep.speed_mps, ep.layout.wheel_track, ep.layout.wheel_lag_m,
+            ep.layout.velocity_input, self._road_now,
             p["kind"], self._which, p["step_m"], p["kin_m"], p["out_m"], p["strut_c"],
             p["acc_row"], p["tire_row"],
             self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, d.endstop_stiffness_n_m,
@@ -701,13 +820,9 @@ class SuspensionCore:
             f"parameters avoid it.")
 
     # --------------------------------------------------------------------------- helpers
-    def _road_input_at(self, index: Array) -> Array:
-        return self.ep.road_input[np.arange(self.num_envs), index]
-
     def _road_at(self, step: Array) -> Array:
-        """Plant road input at the start of control step ``step`` (the last one at the end)."""
-        last = self.ep.road_input.shape[1] - 1
-        return self._road_input_at(np.minimum(step * self.config.substeps, last))
+        """Plant road input of every row over the first substep of control step ``step``."""
+        return self.ep.road_inputs(np.arange(self.num_envs), step * self.config.substeps)
 
     def _signals_at(self, x: Array, road_input: Array) -> dict[str, Array]:
         """Signals at an instant, including the device and end-stop force there."""

@@ -354,6 +354,9 @@ class _FullCarBase(PlantDefinition):
     random_road_classes = ("A", "B", "C", "D")
     default_speed_kmh = (30.0, 90.0)
     n_tracks = 2
+    # Two tracks at up to 90 km/h: the finer grid would take 117 MB at 1 024 rows; 6 samples per
+    # shortest wave keep the ride band (≤ 1 cycle/m) within 1.1 % (roads.profile_dx_m).
+    road_samples_per_wavelength = 6
     n_actuators_ = 4
     travel_limit_m = 0.10  # m, as for the quarter car (softest 0.15 m, mid 0.083 m on class D)
     n_noise = 1 + 4 + 2

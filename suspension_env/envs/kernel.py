@@ -4,6 +4,12 @@
 holds over the step and the episode's road, and runs the ``S`` physics substeps of the step
 (``SuspensionCore.step`` hands it over once the device has turned the action into a setting):
 
+* the road under each wheel at each substep instant ``t_k = k·dt``: the linear interpolation of
+  its track's profile (stored once per episode on the fixed grid of
+  :func:`~suspension_env.roads.profile_dx_m`) at the wheel's position ``x = v·t_k − lag``, the
+  rear wheels ``L_wb`` behind the front ones (seed 000, eq (33)); a velocity-input plant (the
+  tractor, seed 000 eq (37)) holds the forward difference ``(z(t_{k+1}) − z(t_k)) / dt`` over
+  ``[t_k, t_{k+1})``, so its zero-order hold integrates exactly to the interpolated height;
 * the device force at the stroke rate extrapolated to the substep midpoint (``1.5 v_j −
   0.5 v_{j−1}``; the force law of the held setting: a damping coefficient ``f = −c v``
   (seed 000 eq 30), an active force, or the CVD hardness between the Table 3 curves of
@@ -90,13 +96,43 @@ def endstop_force(stroke: float, limit_m: float, stiffness_n_m: float) -> float:
     return -stiffness_n_m * (max(stroke - limit_m, 0.0) + min(stroke + limit_m, 0.0))
 
 
+# --------------------------------------------------------------------------------- the road
+@njit(cache=True)
+def wheel_height(profile: Array, i: int, track: int, x0: float, dx: float, speed: float,
+                 lag: float, k: int, dt: float) -> float:
+    """Road height (m) under a wheel ``lag`` m behind the front axle at ``t = k·dt``: row
+    ``i``'s ``track`` (samples at ``x0 + n·dx``) linearly interpolated at ``x = v·t − lag``;
+    constant beyond the grid's ends."""
+    s = (speed * (k * dt) - lag - x0) / dx
+    last = profile.shape[2] - 1
+    s = min(max(s, 0.0), float(last))
+    n = min(int(s), last - 1)  # floor, as s >= 0
+    frac = s - n
+    return profile[i, track, n] * (1.0 - frac) + profile[i, track, n + 1] * frac
+
+
+@njit(cache=True)
+def wheel_heights(profile: Array, x0: Array, dx: float, speed: Array, wheel_track: Array,
+                  wheel_lag: Array, rows: Array, k: Array, dt: float, out: Array) -> None:
+    """``out[r, b]``: the height (m) under wheel ``b`` of row ``rows[r]`` at ``k[r]·dt``
+    (:func:`wheel_height`), the same numbers the kernel reads."""
+    for r in range(rows.shape[0]):
+        i = rows[r]
+        for b in range(wheel_track.shape[0]):
+            out[r, b] = wheel_height(profile, i, wheel_track[b], x0[i], dx, speed[i],
+                                     wheel_lag[b], k[r], dt)
+
+
 # ------------------------------------------------------------------------------- the kernel
 @njit(cache=True)
 def advance(
     # the rows' state, advanced in place
     x: Array, v_prev: Array, stroke: Array, rate: Array, t: Array,
-    # the step's inputs: held settings, the episode road (N, T·S, W)
-    setting: Array, road: Array,
+    # the step's inputs: held settings; the episode road: profiles (N, n_tracks, L) at
+    # x0 + n·dx, each row's x0 and speed, each wheel's track and lag, the road input's kind;
+    # the heights under the wheels at the control instant the step ends on (N, W), written
+    setting: Array, profile: Array, x0: Array, dx: float, speed: Array, wheel_track: Array,
+    wheel_lag: Array, velocity_input: bool, road_now: Array,
     # the plant: kind, per-row matrices or strut constants (index ``which[i]``)
     kind: int, which: Array, step_m: Array, kin_m: Array, out_m: Array, strut_c: Array,
     acc_row: int, tire_row: int,
@@ -118,24 +154,44 @@ def advance(
     ±1e6 or became NaN (the caller names the row)."""
     n_rows, n = x.shape
     k = v_prev.shape[1]
-    w = road.shape[2]
-    last = road.shape[1] - 1
+    w = wheel_track.shape[0]
     half_dt = 0.5 * dt
     finite = True
     force = np.empty(k)
     x_new = np.empty(n)
     work = np.empty((5, 4))
     strut_y = np.empty(4)
+    # Heights under the wheels at t_k, t_{k+1} and (velocity input) t_{k+2}; the road input
+    # over the substep [t_k, t_{k+1}) and over the next one (the outputs at t_{k+1} read it).
+    z_a = np.empty(w)
+    z_b = np.empty(w)
+    z_c = np.empty(w)
+    road0 = np.empty(w)
+    road1 = np.empty(w)
     for i in range(n_rows):
         m = which[i]
+        k0 = t[i] * substeps
+        for b in range(w):
+            z_a[b] = wheel_height(profile, i, wheel_track[b], x0[i], dx, speed[i],
+                                  wheel_lag[b], k0, dt)
+            z_b[b] = wheel_height(profile, i, wheel_track[b], x0[i], dx, speed[i],
+                                  wheel_lag[b], k0 + 1, dt)
+            if velocity_input:
+                z_c[b] = wheel_height(profile, i, wheel_track[b], x0[i], dx, speed[i],
+                                      wheel_lag[b], k0 + 2, dt)
         peak = 0.0
         acc_sq = 0.0
         stroke_sq = 0.0
         tire_sq = 0.0
         force_sq = 0.0
         for j in range(substeps):
-            r0 = min(t[i] * substeps + j, last)  # the road under the substep, then after it
-            r1 = min(t[i] * substeps + j + 1, last)
+            for b in range(w):
+                if velocity_input:
+                    road0[b] = (z_b[b] - z_a[b]) / dt
+                    road1[b] = (z_c[b] - z_b[b]) / dt
+                else:
+                    road0[b] = z_a[b]
+                    road1[b] = z_b[b]
             # The force held over the substep, at its midpoint (second order, as the ZOH).
             for a in range(k):
                 mid = stroke[i, a] + half_dt * rate[i, a]
@@ -153,7 +209,7 @@ def advance(
                     for a in range(k):
                         total += step_m[m, p, n + a] * force[a]
                     for b in range(w):
-                        total += step_m[m, p, n + k + b] * road[i, r0, b]
+                        total += step_m[m, p, n + k + b] * road0[b]
                     x_new[p] = total
                 for p in range(n):
                     x[i, p] = x_new[p]
@@ -162,13 +218,13 @@ def advance(
                     for q in range(n):
                         total += kin_m[m, a, q] * x[i, q]
                     for b in range(w):
-                        total += kin_m[m, a, n + b] * road[i, r1, b]
+                        total += kin_m[m, a, n + b] * road1[b]
                     if a < k:
                         stroke[i, a] = total
                     else:
                         rate[i, a - k] = total
             else:
-                rk4_row(strut_c[m], x[i], force[0], road[i, r0, 0], dt, work)
+                rk4_row(strut_c[m], x[i], force[0], road0[0], dt, work)
                 s, v = kinematics_row(strut_c[m], x[i])
                 stroke[i, 0] = s
                 rate[i, 0] = v
@@ -192,22 +248,22 @@ def advance(
                 if j == substeps - 1:
                     rows_needed = out_m.shape[1]
                     for p in range(rows_needed):
-                        y_last[i, p] = _output(out_m[m, p], x[i], force, road[i, r1], n, k, w)
+                        y_last[i, p] = _output(out_m[m, p], x[i], force, road1, n, k, w)
                     acc = y_last[i, acc_row]
                     for b in range(w):
                         d_tire = y_last[i, tire_row + b] * tire_ratio[b]
                         tire_sq += d_tire * d_tire
                 else:
-                    acc = _output(out_m[m, acc_row], x[i], force, road[i, r1], n, k, w)
+                    acc = _output(out_m[m, acc_row], x[i], force, road1, n, k, w)
                     for b in range(w):
-                        d_tire = _output(out_m[m, tire_row + b], x[i], force, road[i, r1],
+                        d_tire = _output(out_m[m, tire_row + b], x[i], force, road1,
                                          n, k, w) * tire_ratio[b]
                         tire_sq += d_tire * d_tire
             else:
-                derivative_row(strut_c[m], x[i], force[0], road[i, r1, 0], strut_y)
+                derivative_row(strut_c[m], x[i], force[0], road1[0], strut_y)
                 acc = strut_y[1]
                 c = strut_c[m]
-                tire = tire_deflection_row(c, x[i], road[i, r1, 0])
+                tire = tire_deflection_row(c, x[i], road1[0])
                 d_tire = tire * tire_ratio[0]
                 tire_sq += d_tire * d_tire
                 if j == substeps - 1:
@@ -226,6 +282,20 @@ def advance(
                 comfort = sos_sample(wd_sos, wd_z, i, acc)
             scaled = comfort / comfort_scale[i]
             acc_sq += min(scaled * scaled, comfort_cap)
+            # On to the next substep: t_{k+1} becomes t_k.
+            if j < substeps - 1:
+                kn = k0 + j + (3 if velocity_input else 2)
+                for b in range(w):
+                    z_a[b] = z_b[b]
+                    z_new = wheel_height(profile, i, wheel_track[b], x0[i], dx, speed[i],
+                                         wheel_lag[b], kn, dt)
+                    if velocity_input:
+                        z_b[b] = z_c[b]
+                        z_c[b] = z_new
+                    else:
+                        z_b[b] = z_new
+        for b in range(w):
+            road_now[i, b] = z_b[b]  # t_{k0+S}: the last substep's t_{k+1}
         contact[i] = peak > limit
         sums[i, 0] = acc_sq
         sums[i, 1] = stroke_sq

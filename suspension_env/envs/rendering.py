@@ -62,6 +62,8 @@ def corners_now(core, last_output: tuple[Array, Array, bool] | None
     window = round(ROAD_WINDOW_S / c.control_dt)
     steps = np.arange(max(t - window, 0), min(t + window, core.horizon) + 1)
     distance = kmh_to_mps(core.ep.scenarios[0].speed_kmh) * c.control_dt * (steps - t)
+    road = core.ep.road_at_steps(0, steps)  # (steps, W), as the kernel reads it
+    road_now = core.ep.road_at_steps(0, [t])[0]
     corners, k = [], 0
     for w, label in enumerate(wheel_names(d.n_tracks, d.wheelbase_m)):
         text = "passive mount"
@@ -69,9 +71,9 @@ def corners_now(core, last_output: tuple[Array, Array, bool] | None
             text = f"f {force[k]:+.0f} N" + ("" if np.isnan(setting[k])
                                              else f"\n{name} {setting[k]:.4g} {unit}")
             k += 1
-        road = core.ep.road_disp_at_steps[0, :, w]
-        body = float(road[t] + sig["tire_defl"][0, w])
-        corners.append(Corner(label, distance, road[steps], float(road[t]), body,
+        now = float(road_now[w])
+        body = now + float(sig["tire_defl"][0, w])
+        corners.append(Corner(label, distance, road[:, w], now, body,
                               body + float(mounts[0, w]), bool(actuated[w]), text))
     return corners, endstop
 

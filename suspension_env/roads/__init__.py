@@ -2,7 +2,8 @@
 
 * :mod:`~suspension_env.roads.iso8608` — classes A–H (seed 000, eq (32), Table 1), profiles.
 * :mod:`~suspension_env.roads.timing` — constant-speed resampling, wheelbase delay (seed 000,
-  eq (33)), left/right tracks, road velocity consistent with displacement.
+  eq (33)), left/right tracks, road velocity consistent with displacement, and the envs' fixed
+  spatial grid (:func:`~suspension_env.roads.timing.profile_dx_m`, set by the ISO 8608 band).
 * :mod:`~suspension_env.roads.events` — 1 − cos bump and sine-sweep bump (seed 002), the
   paved → unpaved → paved run (seed 001).
 * :mod:`~suspension_env.roads.shaping_filter` — road as filtered white noise (seed 001,
@@ -44,16 +45,20 @@ from suspension_env.roads.shaping_filter import (
     temporal_psd,
 )
 from suspension_env.roads.timing import (
+    PROFILE_SAMPLES_PER_WAVELENGTH,
+    RoadProfile,
     RoadTimeSeries,
     auto_dx_m,
     correlated_pair,
     interpolate_profile,
     kmh_to_mps,
     max_speed_mps,
+    profile_dx_m,
     profile_time_series,
     road_time_series,
     road_velocity,
     tracks_time_series,
+    wheel_layout,
     wheel_names,
     wheelbase_delay_s,
 )
@@ -61,11 +66,13 @@ from suspension_env.roads.timing import (
 __all__ = [
     "ISO8608_BAND_CPM",
     "N0_CPM",
+    "PROFILE_SAMPLES_PER_WAVELENGTH",
     "ROAD_CLASSES",
     "SEED001_SPEED_MPS",
     "SEED002_SPEED_MPS",
     "SHAPING_NOISE_INTENSITY",
     "RoadClass",
+    "RoadProfile",
     "RoadTimeSeries",
     "auto_dx_m",
     "correlated_pair",
@@ -81,6 +88,7 @@ __all__ = [
     "one_minus_cos_bump",
     "paved_unpaved_paved",
     "paved_unpaved_paved_profile",
+    "profile_dx_m",
     "profile_time_series",
     "road_class_gd_n0",
     "road_time_series",
@@ -93,6 +101,7 @@ __all__ = [
     "spatial_psd",
     "temporal_psd",
     "tracks_time_series",
+    "wheel_layout",
     "wheel_names",
     "wheelbase_delay_s",
 ]

@@ -34,6 +34,84 @@ from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM, iso8608
 _SAMPLES_PER_WAVELENGTH = 20
 
 
+#: Spatial samples per shortest wavelength of the band on an environment's road grid
+#: (:func:`profile_dx_m`): 20 by default, 6 for the full cars (memory, see there).
+PROFILE_SAMPLES_PER_WAVELENGTH = 20
+
+
+def profile_dx_m(band_cpm: tuple[float, float] = ISO8608_BAND_CPM,
+                 samples_per_wavelength: int = PROFILE_SAMPLES_PER_WAVELENGTH) -> float:
+    """Spatial step (m) of the environments' road profiles: ``1 / (m · n_high)``, ``m`` samples
+    per shortest wave of the ISO 8608 band.
+
+    The step is set by the band alone, never by the speed or the physics step, so a road is one
+    realisation in space whatever ``physics_dt`` reads it with (a step-size convergence study
+    sees the same road). For the default 0.011–2.83 cycle/m band:
+
+    * sampling: ``dx ≤ 1 / (2 n_high)`` = 0.177 m is required for the band to exist on the grid
+      (:func:`~suspension_env.roads.iso8608.iso8608`);
+    * linear interpolation between the samples is a triangle filter ``|H(n)| = sinc²(n·dx)``,
+      and the slope a velocity-input plant sees a segment mean (``|H| = sinc(n·dx)``);
+    * ``m = 20`` (dx = 17.7 mm, the step ``auto_dx_m`` gave below 64 km/h at 1 ms): the band
+      edge keeps 99.2 % of its amplitude and a ``w = 2`` road 99.7 % of its slope variance.
+      The tractor needs it: at 3–10 km/h its cabin's 2–8 Hz ride maps to 0.7–10 cycle/m, the
+      top of the band and the grid's kinks beyond it (6 samples lowered its a_w by 4 %);
+    * ``m = 6`` (dx = 58.9 mm), the full cars: the band edge (0.353 m waves, where the
+      0.1–0.3 m tyre contact patch already filters the road, ISO 8608's reason for the edge)
+      keeps 91 %, 1 cycle/m (the wheel hop's 12 Hz at 43 km/h) 98.9 %, the body modes'
+      ≤ 0.2 cycle/m 99.95 %; over the 42–45 scenarios of the test suite the passive car's a_w
+      moved by −0.3 % against the 17.7 mm grid's realisations. Two tracks over 10 s at 90 km/h
+      (2.66 m behind the front axle, two spare steps) are then 2 × 4 300 float32 samples, 34 KB
+      a row: 35 MB at 1 024 rows, where the four wheels' input at each of 10 010 substeps took
+      328 MB (at ``m = 20`` the road alone would be 117 MB).
+    """
+    if isinstance(samples_per_wavelength, bool) or not isinstance(samples_per_wavelength, int) \
+            or samples_per_wavelength < 2:
+        raise ValueError("samples_per_wavelength must be an integer >= 2 (the band's Nyquist "
+                         f"step), got {samples_per_wavelength!r}")
+    return 1.0 / (samples_per_wavelength * float(band_cpm[1]))
+
+
+def wheel_layout(n_tracks: int, wheelbase_m: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """Each wheel row's track index and its lag behind the front axle (m), in the order of
+    :func:`wheel_names`: the rear wheels run on the front wheels' tracks ``L_wb`` behind
+    (seed 000, eq (33))."""
+    n_tracks = _check_tracks(n_tracks)
+    _check_wheelbase(wheelbase_m)
+    n_axles = 1 if wheelbase_m is None else 2
+    tracks = np.tile(np.arange(n_tracks), n_axles)
+    lag = np.repeat([0.0, 0.0 if wheelbase_m is None else float(wheelbase_m)][:n_axles],
+                    n_tracks)
+    return tracks, lag
+
+
+@dataclass(frozen=True)
+class RoadProfile:
+    """One episode's road as spatial tracks on a uniform grid, driven at a constant speed.
+
+    Attributes
+    ----------
+    x0_m, dx_m : float
+        The tracks are sampled at ``x0_m + i·dx_m`` (m); ``x`` as in the module docstring (the
+        front wheel at ``x = 0`` at ``t = 0``, so ``x0_m = −L_wb`` with a rear axle).
+    tracks_m : ndarray, shape (n_tracks, n_x)
+        Road height (m) of each track (left first).
+    speed_mps : float
+        Vehicle speed (m/s).
+    """
+
+    x0_m: float
+    dx_m: float
+    tracks_m: np.ndarray
+    speed_mps: float
+
+    def time_series(self, duration_s: float, dt_s: float, *,
+                    wheelbase_m: float | None = None) -> RoadTimeSeries:
+        """What each wheel sees at the instants ``k·dt_s`` (:func:`tracks_time_series`)."""
+        return tracks_time_series(self.x0_m, self.dx_m, self.tracks_m, self.speed_mps,
+                                  duration_s, dt_s, wheelbase_m=wheelbase_m)
+
+
 def kmh_to_mps(speed_kmh: float) -> float:
     """Convert a speed in km/h to m/s (e.g. seed 001's 60 km/h, seed 000's 5 km/h)."""
     check_positive("speed_kmh", speed_kmh)
@@ -245,8 +323,11 @@ def auto_dx_m(speed_mps: float, dt_s: float, band_cpm: tuple[float, float]) -> f
 def max_speed_mps(dt_s: float, band_cpm: tuple[float, float] = ISO8608_BAND_CPM) -> float:
     """The fastest speed (m/s) whose road ``band_cpm`` the time samples ``dt_s`` apart resolve:
     the band's top temporal frequency ``v · n_high`` at most their Nyquist frequency
-    ``1 / (2 dt)``, i.e. the road travelled per sample at most half the shortest wavelength
-    (what :func:`~suspension_env.roads.iso8608.iso8608` requires of ``dx_m``)."""
+    ``1 / (2 dt)``, i.e. the road travelled per sample at most half the shortest wavelength.
+
+    The road's spatial grid does not depend on it (:func:`profile_dx_m`); this is the limit of
+    the time samples alone: a plant whose input is held over each step ``dt_s`` sees the band's
+    shortest wave with at least two samples per period."""
     check_positive("dt_s", dt_s)
     return 0.5 / (float(band_cpm[1]) * dt_s)
 
@@ -312,15 +393,19 @@ def road_time_series(
 
 
 __all__ = [
+    "PROFILE_SAMPLES_PER_WAVELENGTH",
+    "RoadProfile",
     "RoadTimeSeries",
     "auto_dx_m",
     "correlated_pair",
     "interpolate_profile",
     "kmh_to_mps",
     "max_speed_mps",
+    "profile_dx_m",
     "profile_time_series",
     "road_time_series",
     "road_velocity",
     "tracks_time_series",
+    "wheel_layout",
     "wheelbase_delay_s",
 ]
