@@ -18,7 +18,6 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import gymnasium as gym
-import numpy as np
 import pytest
 import yaml
 
@@ -289,12 +288,12 @@ def test_a_delay_is_applied_as_reported_and_refused_from_the_episode_length_on()
 def test_a_vector_env_the_machine_cannot_hold_is_refused_at_make(monkeypatch):
     env = gym.make_vec("suspension/FullCar-v0", num_envs=3)
     core = env.unwrapped.core if hasattr(env, "unwrapped") else env.core
-    c, w, n_noise = core.config, core.plant.n_wheels, core.definition.n_noise
-    # The buffers by their shapes (see core._Episode): the road at every substep, the road at
-    # the control instants, the noise of every observation, 8 bytes each; the rest is O(N).
-    t = c.n_steps + 1
-    floor = 3 * 8 * (t * c.substeps * w + (t + 1) * w + (t + 1) * n_noise)
-    need = sum(a.nbytes for a in vars(core.ep).values() if isinstance(a, np.ndarray))
+    c, d = core.config, core.definition
+    # The buffers by their shapes (see core._Episode): the two tracks over the road at the top
+    # speed (float32), the noise of every observation (float64); the rest is O(N).
+    length = d.road_length_m(c.speed_kmh[1])
+    floor = 3 * (4 * 2 * (int(length / d.road_dx_m) + 1) + 8 * (c.n_steps + 2) * d.n_noise)
+    need = core.ep.buffers_nbytes()
     assert floor <= need <= floor * 1.01
     env.close()
     monkeypatch.setattr(base, "available_memory_bytes", lambda: int(2.5 * need / 3))

@@ -54,10 +54,10 @@ def available_memory_bytes() -> int:
 
 
 def check_memory(core: SuspensionCore) -> None:
-    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road under each
-    wheel at every substep, the observation noise, …; their size is known when they are
-    allocated, before reset fills them) exceed :func:`available_memory_bytes`."""
-    need = sum(a.nbytes for a in vars(core.ep).values() if isinstance(a, np.ndarray))
+    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road's tracks,
+    the observation noise, …; their size is known when they are allocated, before reset fills
+    them) exceed :func:`available_memory_bytes`."""
+    need = core.ep.buffers_nbytes()
     available = available_memory_bytes()
     if need > available:
         per_env = need / core.num_envs
