@@ -54,10 +54,10 @@ def available_memory_bytes() -> int:
 
 
 def check_memory(core: SuspensionCore) -> None:
-    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road under each
-    wheel at every substep, the observation noise, …; their size is known when they are
-    allocated, before reset fills them) exceed :func:`available_memory_bytes`."""
-    need = sum(a.nbytes for a in vars(core.ep).values() if isinstance(a, np.ndarray))
+    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road's tracks,
+    the observation noise, …; their size is known when they are allocated, before reset fills
+    them) exceed :func:`available_memory_bytes`."""
+    need = core.ep.buffers_nbytes()
     available = available_memory_bytes()
     if need > available:
         per_env = need / core.num_envs
@@ -199,8 +199,9 @@ class _Common:
         if any(scenario is None for scenario in core.ep.scenarios):
             raise RuntimeError("call reset() before reference_metrics()")
         n = core.num_envs
-        for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(hardware.ep, name)[...] = getattr(core.ep, name)
+        for name in ("profile", "profile_x0_m", "speed_mps", "noise"):  # the same road, noise
+            setattr(hardware.ep, name, getattr(core.ep, name).copy())
+        hardware.ep._at_steps = None
         hardware.ep.scenarios = list(core.ep.scenarios)
         hardware.ep.params = list(core.ep.params)
         if self.config.randomize:  # the same (randomised) vehicle with this hardware
