@@ -206,7 +206,7 @@ class MacphersonDefinition(PlantDefinition):
     #: Seed 001's run (paved → unpaved → paved): the paper gives neither its road classes nor a
     #: strut travel. With the ±0.09 m travel, paved D / unpaved E keeps the passive damper off
     #: the end-stops but for a few contacts (2–10 per 30 s run, road seeds 0–4, 10 100, 20 000);
-    #: E/F, nearer the published passive RMS, puts it on them 36–56 times per run.
+    #: E/F, nearer the published passive RMS, puts it on them 37–56 times per run.
     default_paved_unpaved_classes = ("D", "E")
 
     @classmethod
