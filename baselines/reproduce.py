@@ -171,7 +171,7 @@ UNPAVED_PUBLISHED = {"passive": None, "skyhook": 6.63, "adaptive_lqg": 4.98}
 #: the published skyhook's paved/unpaved RMS ratio (3.8 / 6.6) suggests, the roughest such pair
 #: on which the passive damper stays within its ±0.09 m strut travel but for a few contacts
 #: (2–10 per run); ``"_EF"`` — E/F, the pair whose passive RMS (5.3 m/s²) is nearest the
-#: published 7.22, on which the passive damper hits the end-stops 36–56 times per run (F/G would
+#: published 7.22, on which the passive damper hits the end-stops 37–56 times per run (F/G would
 #: bury every controller in end-stop contacts).
 RUN_CLASSES = {"": MacphersonDefinition.default_paved_unpaved_classes, "_EF": ("E", "F")}
 

@@ -62,7 +62,7 @@ class MacphersonEnv(SuspensionEnv):
     classes nor a strut travel (its model has no end-stops). On D/E the passive damper stays
     within the ±0.09 m travel but for a few end-stop contacts (2–10 per 30 s run over the road
     seeds measured); ("E", "F"), whose passive RMS (5.3–7.9 m/s²) is nearer the published
-    7.22 m/s², puts it on the end-stops 36–56 times per run, so the comparison would be about
+    7.22 m/s², puts it on the end-stops 37–56 times per run, so the comparison would be about
     the end-stops rather than the controllers. :mod:`baselines.reproduce` reports both.
 
     The strut travel is ±0.09 m from static; beyond it an end-stop of 100 kN/m acts.
