@@ -76,6 +76,7 @@ nav:
   - Speed: speed.md
   - API reference:
       - suspension_env: api/suspension_env.md
+      - suspension_env.evaluation: api/evaluation.md
       - suspension_env.metrics: api/metrics.md
       - suspension_env.roads: api/roads.md
       - suspension_env.wrappers: api/wrappers.md
