@@ -11,14 +11,14 @@ that writes them again.
 
 The smoke leaderboard leaves the shipped agents out and ``shipped_agents_smoke.json`` pins
 them run by run instead: choosing which seed ships scores the reference hardware on the
-42–45-scenario validation suites, 250 s of CPU here (150 of them the Macpherson strut's), half of
-what the whole default run may spend. The test-suite leaderboard pins the choice.
+42–45-scenario validation suites, a cost the default run need not pay. The test-suite
+leaderboard pins the choice.
 
 Every figure is compared exactly (:func:`baselines.frozen_figures.differences`, ``REL``); a
 failing test lists each key that moved. A change that moves a figure writes the files again in
 the same commit and says why in its message. From the repository's root::
 
-    python -m tests.pinned_figures                   # every file (test suite: ~45 CPU-min)
+    python -m tests.pinned_figures                   # every file (about 3 minutes)
     python -m tests.pinned_figures reproduce_quick   # some of them
 """
 
@@ -39,8 +39,10 @@ DATA = Path(__file__).resolve().parent / "data"
 
 #: Relative tolerance of the comparison: 0, every float bit for bit. A change that only
 #: reorders floating-point operations (a compiled kernel) may set 1e-9 here, in its commit:
-#: nine digits above double rounding (1e-16) and six below the three digits the README prints.
-REL = 1e-9
+#: nine digits above double rounding (1e-16) and six below the three digits the README prints
+#: (the compiled step's commit did, against the NumPy step's figures; the files were written
+#: again at the compiled step and the tolerance is back to 0).
+REL = 0.0
 
 
 def json_copy(data: Any) -> Any:
