@@ -43,8 +43,10 @@ road shaping filter (eqs 5–11, ISO 8608 form of
 
 Status (measured over the physics-rate record, see the tests' module docstring): on seed 001's
 run with paved D / unpaved E roads (the env default; report seed 20 000) the adaptive LQG beats
-the passive damper (RMS 2.08 against 2.37 m/s²) and its own frozen class-C design (2.15), but
-not the conventional skyhook (1.98). Over road seeds 0–4 the picture is worse (mean RMS
+the passive damper (RMS 2.13 against 2.37 m/s² on today's fixed-grid roads) but not the
+conventional skyhook (1.97); on the roads of the previous release (sampled at v·dt, where the
+figures below were measured) 2.08, its own frozen class-C design 2.15, skyhook 1.98. Over road
+seeds 0–4 the picture is worse (mean RMS
 passive 2.51, skyhook 2.49, adaptive LQG 2.74): both controllers hit the compression end-stops
 16–32 times per run against passive's 2–10, because Table 3's CVD is weak in compression (at
 0.8 m/s at most 518 N, the passive 2000 N·s/m damper 1600 N) — no command avoids it, not even a

@@ -7,13 +7,15 @@ roads of known roughness, and the printed eq (21) (for its right-half-plane zero
 
 Closed-loop status on seed 001's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; RMS over
 the physics-rate record; asserted below on classes D/E, the env default): on D/E the passive
-damper gives RMS 2.37 m/s², skyhook 1.98, the adaptive LQG 2.08 (its frozen class-C design 2.15
+damper gives RMS 2.37 m/s², skyhook 1.97, the adaptive LQG 2.13 on today's fixed-grid roads
+(on the previous release's roads, where the figures that follow were measured: 1.98 and 2.08,
+its frozen class-C design 2.15
 on D/E, 1.89 against 1.82 on C/E: adaptation pays) — both controllers beat passive, but skyhook
 stays 4–5 % ahead of the adaptive LQG on RMS (on C/E the LQG is level on ISO 2631 a_w: 1.352
 against 1.358). On road seeds 0–4 the adaptive LQG does not beat passive on average (2.74
 against 2.51; skyhook 2.49) (compression end-stops: Table 3's CVD is weak in compression; see
 the module docstring of ``baselines.adaptive_lqg``). On E/F every controller reaches the
-±0.09 m end-stops and neither beats passive (5.29 / 8.22 / 11.2).
+±0.09 m end-stops and neither beats passive (5.29 / 8.48 / 12.0 today).
 """
 
 from __future__ import annotations
@@ -292,8 +294,8 @@ def test_skyhook_and_adaptive_lqg_beat_passive_on_the_run(run_de) -> None:
 
 
 @pytest.mark.xfail(strict=True, reason="the clipped linear law trails skyhook on the CVD by "
-                   "4–6 % even without end-stops and with the true state: adaptive 2.08 vs "
-                   "skyhook 1.98 m/s² on D/E (adaptive_lqg module docstring)")
+                   "4–6 % even without end-stops and with the true state: adaptive 2.13 vs "
+                   "skyhook 1.97 m/s² on D/E (adaptive_lqg module docstring)")
 def test_adaptive_lqg_beats_skyhook_on_the_run(run_de) -> None:
     assert run_de["skyhook"] > run_de["adaptive_lqg"]
 
