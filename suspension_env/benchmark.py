@@ -74,12 +74,7 @@ Array = np.ndarray
 
 #: Batch size of the vector-env and bare-update figures.
 NUM_ENVS = 1024
-#: Targets 1 and 2: single-env step time / CartPole-v1's, (default config, one substep).
-MAX_RATIOS = {
-    "suspension/TractorCabin-v0": (3.0, 2.0), "suspension/QuarterCar-v0": (3.0, 2.0),
-    "suspension/QuarterCarSemiActive-v0": (3.0, 2.0), "suspension/FullCar-v0": (5.0, 4.0),
-    "suspension/FullCarSemiActive-v0": (5.0, 4.0), "suspension/Macpherson-v0": (10.0, 4.0),
-}
+
 #: Target 3: vector physics throughput ≥ this fraction of the bare batched update's.
 MIN_FRACTION_BARE = 0.30
 #: Target 4: reset time (ms), single env and per row of the vector env.
@@ -307,6 +302,13 @@ def bare_update_rows_per_s(plant: Any, budget: Budget, num_envs: int = NUM_ENVS,
             **shape}
 
 
+def max_ratios(env_id: str) -> tuple[float, float]:
+    """Targets 1 and 2 of ``env_id``: its single-env step time / CartPole-v1's at the default
+    configuration and at one substep, declared by its plant definition
+    (``PlantDefinition.benchmark_max_ratios``)."""
+    return tuple(gym.make(env_id).unwrapped.definition.benchmark_max_ratios)
+
+
 def fresh_process_s(script: str, cold_cache: bool = False) -> float:
     """Seconds ``script`` (which prints them) measures in a fresh interpreter; with
     ``cold_cache`` numba's cache is an empty directory, so the kernel compiles."""
@@ -352,7 +354,7 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
         reset_single = single_reset_ms(env_id, budget)
         reset_row = 1e3 * vec["reset_s"] / vec["num_envs"]
         memory = vector_memory_mb(env_id)
-        max_default, max_one = MAX_RATIOS[env_id]
+        max_default, max_one = max_ratios(env_id)
         envs[env_id] = {
             "single_default": default,
             "single_one_substep": {**one, "kwargs": dict(ONE_SUBSTEP_KWARGS)},
@@ -380,9 +382,9 @@ def measure(env_ids: Sequence[str], budget: Budget, log: Callable[[str], None] =
         "num_envs": NUM_ENVS,
         "blas_threads": 1,
         "targets": {"T1": {"text": TARGETS[0],
-                           "max_ratio": {e: r[0] for e, r in MAX_RATIOS.items()}},
+                           "max_ratio": {e: max_ratios(e)[0] for e in env_ids}},
                     "T2": {"text": TARGETS[1],
-                           "max_ratio": {e: r[1] for e, r in MAX_RATIOS.items()}},
+                           "max_ratio": {e: max_ratios(e)[1] for e in env_ids}},
                     "T3": {"text": TARGETS[2], "min_fraction": MIN_FRACTION_BARE},
                     "T4": {"text": TARGETS[3], "max_ms": MAX_RESET_MS},
                     "T5": {"text": TARGETS[4], "max_mb": MAX_VECTOR_MEMORY_MB},

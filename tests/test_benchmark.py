@@ -106,3 +106,13 @@ def test_unknown_env_is_rejected(capsys):
     with pytest.raises(SystemExit):
         benchmark.main(["--quick", "--envs", "CartPole-v1"])
     assert "invalid choice" in capsys.readouterr().err
+
+
+def test_each_env_declares_the_issue_targets_in_its_definition():
+    """Targets 1 and 2 per env class (the compiled-kernel issue's figures), read from each
+    env's plant definition, so a new env brings its own (no id-keyed table to extend)."""
+    expected = {"suspension/TractorCabin-v0": (3.0, 2.0), "suspension/QuarterCar-v0": (3.0, 2.0),
+                "suspension/QuarterCarSemiActive-v0": (3.0, 2.0),
+                "suspension/FullCar-v0": (5.0, 4.0), "suspension/FullCarSemiActive-v0": (5.0, 4.0),
+                "suspension/Macpherson-v0": (10.0, 4.0)}
+    assert {e: benchmark.max_ratios(e) for e in expected} == expected

@@ -311,6 +311,9 @@ class PlantDefinition(ABC):
     #: this ``"damping"``-mode setting (``endstop_reference_metrics()``).
     endstop_reference_setting: float | None = None
     endstop_reference_name: str | None = None  # ``None``: ``reference_name``
+    #: The speed benchmark's targets for this env (``python -m suspension_env.benchmark``):
+    #: single-env step time / CartPole-v1's at the default configuration and at one substep.
+    benchmark_max_ratios: tuple[float, float] = (3.0, 2.0)
     #: Samples per shortest ISO 8608 wave on the road's grid (``road_dx_m``).
     road_samples_per_wavelength: int = PROFILE_SAMPLES_PER_WAVELENGTH
 

@@ -177,6 +177,7 @@ class MacphersonDefinition(PlantDefinition):
     """Seed 001 Macpherson strut with its CVD; reference: the passive damper c_p = 2000 N·s/m."""
 
     env_id = "suspension/Macpherson-v0"
+    benchmark_max_ratios = (10.0, 4.0)  # RK4 on the nonlinear strut
     reference_name = "the passive damper c_p = 2000 N·s/m (Sect. 6)"
     #: The CVD of Table 3 cannot match the passive damper in compression (386–600 N at −1 m/s
     #: against its 2000 N), so no controller of this device could be held to the passive car's
@@ -358,6 +359,7 @@ class _FullCarBase(PlantDefinition):
     random_road_classes = ("A", "B", "C", "D")
     default_speed_kmh = (30.0, 90.0)
     n_tracks = 2
+    benchmark_max_ratios = (5.0, 4.0)  # four corners, two tracks
     # Two tracks at up to 90 km/h: the finer grid would take 117 MB at 1 024 rows; 6 samples per
     # shortest wave keep the ride band (≤ 1 cycle/m) within 1.1 % (roads.profile_dx_m).
     road_samples_per_wavelength = 6
