@@ -74,6 +74,9 @@ class Entry:
     runs: tuple[Path, ...] = ()
     #: The one env a trained run applies to; ``None``: every env.
     env_id: str | None = None
+    #: How each of ``runs`` becomes a policy on an env, for the spread over seeds; ``None``:
+    #: the run's own policy (``TrainedAgent.load``).
+    run_policy: Callable[[Path, Any], Any] | None = None
 
 
 def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[Entry]:
@@ -94,15 +97,31 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
     return entries
 
 
+#: Env arguments of a training config that set the training *distribution* (the speeds drawn,
+#: the random road classes, the randomised vehicle), not the policy's interface: a run is
+#: scored without them, on the suite's own scenarios and the nominal vehicle, as every
+#: baseline is.
+TRAINING_DISTRIBUTION_KWARGS = ("speed_kmh", "road_classes", "randomize")
+
+
+def scoring_env_kwargs(env_kwargs: Mapping[str, Any] | None) -> dict[str, Any]:
+    """A trained run's env arguments as it is scored: ``env_kwargs`` without
+    :data:`TRAINING_DISTRIBUTION_KWARGS`."""
+    return {k: v for k, v in (env_kwargs or {}).items()
+            if k not in TRAINING_DISTRIBUTION_KWARGS}
+
+
 #: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
 #: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
 TRAINED_DIR = Path(__file__).resolve().parent / "trained"
 
 
-def agent_entries(env_id: str) -> list[Entry]:
+def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     """The shipped trained agents of ``env_id``: per algorithm, the run folder (with a
     ``model.zip``) whose policy is best on the validation suite (:func:`agents.seeds.
-    shipped_run`), with the env arguments it was trained with and all its seeds' runs."""
+    shipped_run`), with the env arguments it is scored with and all its seeds' runs; and,
+    with ``guarded``, that agent with its end-stop guard (``<ALGO>+guard``, :mod:`agents.
+    guarded`) where the shipped run holds a tuned one."""
     env_dir = env_id.split("/")[1]
     by_algo: dict[str, list[Path]] = {}
     for model in sorted(TRAINED_DIR.glob(f"*/{env_dir}/*/model.zip")):  # run folders only
@@ -112,22 +131,33 @@ def agent_entries(env_id: str) -> list[Entry]:
     for algo, runs in by_algo.items():
         import yaml  # the rl extra: needed only when agents are shipped
 
+        from agents.guarded import guarded_policy, read_setting
         from agents.seeds import shipped_run
         from agents.training import TrainedAgent
 
         configs = {run: yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
                    for run in runs}
-        kwargs = {run: dict(c["hyperparams"].get("env_kwargs") or {})
+        kwargs = {run: scoring_env_kwargs(c["hyperparams"].get("env_kwargs"))
                   for run, c in configs.items()}
         if len({repr(sorted(k.items())) for k in kwargs.values()}) > 1:
             raise ValueError(f"the {algo} runs of {env_id} under {TRAINED_DIR} were trained "
                              "with different env_kwargs: one agent's seeds must share them")
         best = shipped_run(env_id, runs, kwargs[runs[0]]) if len(runs) > 1 else runs[0]
         run_name = "/".join(best.relative_to(TRAINED_DIR).parts[2:])
-        label = algo.upper() + (f" ({run_name} of {len(runs)})" if len(runs) > 1
-                                else f" ({run_name})" if run_name else "")
+        suffix = (f" ({run_name} of {len(runs)})" if len(runs) > 1
+                  else f" ({run_name})" if run_name else "")
+        label = algo.upper() + suffix
+        seeds = (best, *(r for r in runs if r != best))
         entries.append(Entry(label, kwargs[best], lambda env, r=best: TrainedAgent.load(r),
-                             "agent", runs=(best, *(r for r in runs if r != best))))
+                             "agent", runs=seeds))
+        setting = read_setting(best) if guarded else None
+        if setting is not None:
+            def run_policy(run: Path, env: Any, s=setting) -> Any:
+                return guarded_policy(run, env, s)
+
+            entries.append(Entry(f"{algo.upper()}+guard{suffix}", kwargs[best],
+                                 lambda env, r=best, f=run_policy: f(r, env), "agent",
+                                 runs=seeds, run_policy=run_policy))
     return entries
 
 
@@ -167,7 +197,8 @@ def run_entry(path: Path | str) -> Entry:
 
     run = read_run(path)
     check_run(run)  # a damaged run is refused before any evaluation, naming its folder
-    return Entry(f"{run.config['algo'].upper()} ({run.path})", run.env_kwargs,
+    return Entry(f"{run.config['algo'].upper()} ({run.path})",
+                 scoring_env_kwargs(run.env_kwargs),
                  lambda env: TrainedAgent.load(run.path), "user", env_id=run.env_id)
 
 
@@ -231,8 +262,10 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
     if len(entry.runs) > 1:
         from agents.training import TrainedAgent
 
-        results += [evaluation.evaluate(TrainedAgent.load(run), env_id, suite,
-                                        env_kwargs=entry.env_kwargs) for run in entry.runs[1:]]
+        build = entry.run_policy or (lambda run, env: TrainedAgent.load(run))
+        results += [evaluation.evaluate(None, env_id, suite, env_kwargs=entry.env_kwargs,
+                                        make_policy=lambda env, r=run: build(r, env))
+                    for run in entry.runs[1:]]
     iqm, low, high = iqm_with_ci(np.stack([a_w_ratios(r) for r in results]))
     aggregates = [r.aggregate for r in results]
     return {"seeds": len(results), "seed_runs": [run.name for run in entry.runs],

@@ -35,7 +35,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 
 import suspension_env
 from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
-from agents.leaderboard import is_admissible
+from agents.leaderboard import is_admissible, scoring_env_kwargs
 from agents.vec_env import make_sb3_vec_env
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
@@ -330,8 +330,9 @@ class _SuiteEvaluation(BaseCallback):
         # Scored synchronously: the statistics cannot move while the suite runs.
         normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
         agent = TrainedAgent(self.model, history_length(self.hp), normalization)
+        # Scored as the leaderboard scores it: the suite's roads on the nominal vehicle.
         score = evaluate(agent, self.env_id, self.suite,
-                         env_kwargs=self.hp.get("env_kwargs")).aggregate
+                         env_kwargs=scoring_env_kwargs(self.hp.get("env_kwargs"))).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
         for key in self._scored:
             self.curve[key].append(score[key])

@@ -296,6 +296,11 @@ class GuardedPolicy:
         self.guard = EndStopGuard(env, horizon_s=horizon_s, margin=margin)
         self._batch: int | None = None
 
+    @property
+    def guard_steps(self) -> Array:
+        """The guard's :attr:`EndStopGuard.guard_steps`."""
+        return self.guard.guard_steps
+
     def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[Array, Any]:
         action, state = self.policy.predict(observation, state, episode_start, deterministic)

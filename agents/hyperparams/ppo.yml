@@ -34,7 +34,12 @@ suspension/TractorCabin-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [2.0, 18.0]
+    road_classes: [A, B, C, D, E, F]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/Macpherson-v0:
   n_timesteps: 600000
@@ -55,7 +60,12 @@ suspension/Macpherson-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [40.0, 100.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 2.0
 
 suspension/QuarterCar-v0:
   n_timesteps: 600000
@@ -76,7 +86,12 @@ suspension/QuarterCar-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/QuarterCarSemiActive-v0:
   n_timesteps: 600000
@@ -97,7 +112,12 @@ suspension/QuarterCarSemiActive-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCar-v0:
   n_timesteps: 600000
@@ -118,7 +138,12 @@ suspension/FullCar-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCarSemiActive-v0:
   n_timesteps: 600000
@@ -139,4 +164,9 @@ suspension/FullCarSemiActive-v0:
   policy_kwargs:
     net_arch: [64, 64]
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1

@@ -26,7 +26,12 @@ suspension/TractorCabin-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [2.0, 18.0]
+    road_classes: [A, B, C, D, E, F]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/Macpherson-v0:
   n_timesteps: 150000
@@ -46,7 +51,12 @@ suspension/Macpherson-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [40.0, 100.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 2.0
 
 suspension/QuarterCar-v0:
   n_timesteps: 150000
@@ -66,7 +76,12 @@ suspension/QuarterCar-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/QuarterCarSemiActive-v0:
   n_timesteps: 150000
@@ -86,7 +101,12 @@ suspension/QuarterCarSemiActive-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCar-v0:
   n_timesteps: 150000
@@ -106,7 +126,12 @@ suspension/FullCar-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCarSemiActive-v0:
   n_timesteps: 150000
@@ -126,4 +151,9 @@ suspension/FullCarSemiActive-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1

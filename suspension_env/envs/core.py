@@ -91,6 +91,8 @@ class EnvConfig:
     params: Any
     randomize: Mapping[str, float]
     paved_unpaved_classes: tuple[str, str]
+    #: The ISO 8608 classes ``road="random"`` draws from (the definition's by default).
+    road_classes: tuple[str, ...]
 
     @property
     def substeps(self) -> int:
@@ -165,6 +167,13 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
             and all(c in ROAD_CLASSES for c in classes)):
         raise ValueError("paved_unpaved_classes must be a (paved, unpaved) pair of ISO 8608 "
                          f"classes among {list(ROAD_CLASSES)}, got {classes!r}")
+    road_classes = v["road_classes"]
+    if road_classes is None:
+        road_classes = definition.random_road_classes
+    if not (isinstance(road_classes, tuple | list) and road_classes
+            and all(c in ROAD_CLASSES for c in road_classes)):
+        raise ValueError(f"road_classes must be a non-empty list of ISO 8608 classes among "
+                         f"{list(ROAD_CLASSES)} (or None: the env's own), got {road_classes!r}")
     return EnvConfig(
         road=road, speed_kmh=(low, high), duration_s=float(v["duration_s"]),
         control_dt=float(v["control_dt"]), physics_dt=float(v["physics_dt"]),
@@ -172,7 +181,8 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
         actuator_lag_s=float(v["actuator_lag_s"]), actuator_delay_s=float(v["actuator_delay_s"]),
         action_mode=v["action_mode"], reward_weights=weights,
         comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
-        paved_unpaved_classes=(str(classes[0]), str(classes[1])))
+        paved_unpaved_classes=(str(classes[0]), str(classes[1])),
+        road_classes=tuple(str(c) for c in road_classes))
 
 
 def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
@@ -268,7 +278,7 @@ class PlantDefinition(ABC):
     env_id : the registered id of the env built on this definition.
     params_type : the parameter dataclass accepted by ``params``.
     action_modes : accepted ``action_mode`` values (the first is the default).
-    random_road_classes : classes drawn when ``road="random"``.
+    random_road_classes : classes drawn when ``road="random"`` (the ``road_classes`` default).
     n_tracks, wheelbase : road tracks (1 or 2) and whether the rear axle sees the front track.
     travel_limit_m : suspension travel (± m) beyond which the end-stop acts.
     endstop_stiffness_n_m : end-stop spring rate (N/m).
@@ -316,7 +326,7 @@ class PlantDefinition(ABC):
             "observation": "sensors", "sensor_noise": 1.0, "actuator_lag_s": 0.0,
             "actuator_delay_s": 0.0, "action_mode": cls.action_modes[0],
             "reward_weights": {}, "comfort_weighting": None, "params": None,
-            "randomize": None, "paved_unpaved_classes": ("E", "F"),
+            "randomize": None, "paved_unpaved_classes": ("E", "F"), "road_classes": None,
         }
 
     @property
@@ -389,7 +399,8 @@ class PlantDefinition(ABC):
         road = options.get("road", self.config.road)
         check_choice("options['road']", road, ROADS)
         if road == "random":
-            road = self.random_road_classes[int(rng.integers(len(self.random_road_classes)))]
+            classes = self.config.road_classes
+            road = classes[int(rng.integers(len(classes)))]
         if "speed_kmh" in options:
             speed = options["speed_kmh"]
             check_positive("options['speed_kmh']", speed)

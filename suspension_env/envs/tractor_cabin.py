@@ -76,7 +76,8 @@ class TractorCabinEnv(SuspensionEnv):
     some actuator's command would have injected power and was replaced by the device's rule).
 
     ## Arguments
-    ``road`` ("random": class drawn from A–E each episode; a class "A"…"H"; or "bump",
+    ``road`` ("random": class drawn each episode from ``road_classes``, default A–E; a class
+    "A"…"H"; or "bump",
     "sine_sweep", "paved_unpaved" with ``paved_unpaved_classes`` (default ("E", "F"))),
     ``speed_kmh`` (default drawn from (3, 10)), ``duration_s``,
     ``control_dt`` (0.01 s), ``physics_dt`` (0.001 s), ``observation``, ``sensor_noise`` (1),

@@ -1,0 +1,144 @@
+"""The end-stop guard as an optional safety layer of a trained agent (leaderboard rows
+``<ALGO>+guard``).
+
+The guard is :class:`baselines.guard.GuardedPolicy`, the one the classical ``<name>+guard``
+rows run (:mod:`baselines.guard`): from the signals the agent itself observes it predicts the
+stroke one horizon ahead and, near the end-stop and moving outward, commands the device's
+strongest opposing force; elsewhere the agent's action passes unchanged. Its horizon and margin
+are tuned for the shipped run of each (algorithm, env) on the **validation** suite with the
+classical variants' grid and rule (:mod:`baselines.guard_tuning`: the lightest admissible
+setting at the leaderboard's precision), and written beside the run as :data:`GUARD_FILE`
+(``python -m agents.guarded --tune ENV_ID ...``). The leaderboard ranks the guarded agent as its
+own row, with the shipped run's setting applied to every seed for the spread over seeds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from baselines.guard import GuardedPolicy, GuardSetting, _signal_kind
+from baselines.guard_tuning import (
+    HORIZON_GRID_S,
+    MARGIN_GRID,
+    TuningRow,
+    choose,
+    endstop_reference_contacts,
+    suite_rollout,
+)
+from baselines.base import spec_of
+from suspension_env.results_io import write_text_atomic
+from suspension_env.rollout import make_env
+
+#: The tuned guard of a run folder, written beside its model.
+GUARD_FILE = "guard.yml"
+
+
+def guard_applies(env_id: str, env_kwargs: dict[str, Any]) -> bool:
+    """Whether the guard has a stroke signal on ``env_id`` as the agent observes it (its
+    sensors' strokes, or seed 001's frozen filter on Macpherson-v0's accelerometer)."""
+    with make_env(env_id, **env_kwargs) as env:
+        return _signal_kind(spec_of(env), None) is not None
+
+
+def guarded_policy(run_dir: Path, env: Any, setting: GuardSetting) -> GuardedPolicy:
+    """The run's policy with the guard ``setting`` on ``env``."""
+    from agents.training import TrainedAgent
+
+    return GuardedPolicy(TrainedAgent.load(run_dir), env, horizon_s=setting.horizon_s,
+                         margin=setting.margin)
+
+
+def read_setting(run_dir: Path) -> GuardSetting | None:
+    """The tuned guard of a run folder (:data:`GUARD_FILE`), or ``None`` if it has none."""
+    path = Path(run_dir) / GUARD_FILE
+    if not path.is_file():
+        return None
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    try:
+        return GuardSetting(float(data["horizon_s"]), float(data["margin"]))
+    except (TypeError, KeyError, ValueError) as error:
+        raise ValueError(f"{path}: a guard setting needs horizon_s and margin in the guard's "
+                         f"ranges ({error})") from None
+
+
+def tune(run_dir: Path, *, suite: str = "validation",
+         horizons_s: Sequence[float] = HORIZON_GRID_S,
+         margins: Sequence[float] = MARGIN_GRID) -> tuple[list[TuningRow], GuardSetting]:
+    """Every grid point of the guard on the run's policy over ``suite`` (never the test suite)
+    and the agent unguarded (first row), and the setting :func:`baselines.guard_tuning.choose`
+    picks; all grid points run as rows of one vector env per scenario duration."""
+    from agents.leaderboard import scoring_env_kwargs
+    from agents.training import TrainedAgent
+
+    if suite == "test":
+        raise ValueError("suite must not be 'test': the guard is tuned on validation")
+    run_dir = Path(run_dir)
+    config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
+    env_id, kwargs = config["env_id"], scoring_env_kwargs(config["hyperparams"].get(
+        "env_kwargs"))
+    grid = [(float(h), float(m)) for h in horizons_s for m in margins]
+
+    def grid_policy(env: Any, n: int) -> GuardedPolicy:
+        per = n // len(grid)
+        return GuardedPolicy(TrainedAgent.load(run_dir), env,
+                             horizon_s=np.repeat([h for h, _ in grid], per),
+                             margin=np.repeat([m for _, m in grid], per))
+
+    reference = endstop_reference_contacts(env_id, suite)
+    plain = suite_rollout(env_id, suite, kwargs, 1, lambda env, n: TrainedAgent.load(run_dir))
+    res = suite_rollout(env_id, suite, kwargs, len(grid), grid_policy)
+    name = f"{config['algo'].upper()}+guard"
+    points = [(None, None, plain, 0), *((h, m, res, i) for i, (h, m) in enumerate(grid))]
+    rows = [TuningRow(name, h, m, float(r["a_w"][i]), int(r["contacts"][i]),
+                      float(r["guard_share"][i]), bool(r["contacts"][i] <= reference))
+            for h, m, r, i in points]
+    return rows, choose(rows)
+
+
+def write_setting(run_dir: Path, rows: Sequence[TuningRow], setting: GuardSetting,
+                  suite: str = "validation") -> Path:
+    """:data:`GUARD_FILE` in ``run_dir``: the setting, the suite it was tuned on and every
+    grid point's figures (so the choice can be read back)."""
+    data = {"horizon_s": setting.horizon_s, "margin": setting.margin, "tuned_on": suite,
+            "rule": "baselines.guard_tuning.choose: the lightest admissible setting",
+            "grid": [{"horizon_s": r.horizon_s, "margin": r.margin,
+                      "mean_a_w": round(r.mean_a_w, 6), "endstop_contacts": r.endstop_contacts,
+                      "guard_share": round(r.guard_share, 6), "admissible": r.admissible}
+                     for r in rows]}
+    return write_text_atomic(Path(run_dir) / GUARD_FILE, yaml.safe_dump(data, sort_keys=False))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from agents import leaderboard
+
+    parser = argparse.ArgumentParser(prog="python -m agents.guarded", description=(
+        "Tune the end-stop guard of each shipped agent (the run each (algorithm, env) ships) "
+        "on the validation suite and write it beside the run."))
+    parser.add_argument("--tune", nargs="+", metavar="ENV_ID", required=True)
+    args = parser.parse_args(argv)
+    for env_id in args.tune:
+        for entry in leaderboard.agent_entries(env_id, guarded=False):
+            run = entry.runs[0]
+            if not guard_applies(env_id, entry.env_kwargs):
+                print(f"{env_id} {entry.name}: the guard has no stroke signal", flush=True)
+                continue
+            rows, setting = tune(run)
+            write_setting(run, rows, setting)
+            plain, chosen = rows[0], next(r for r in rows[1:] if (r.horizon_s, r.margin) == (
+                setting.horizon_s, setting.margin))
+            print(f"{env_id} {entry.name}: a_w {plain.mean_a_w:.4f}, {plain.endstop_contacts}"
+                  f" contacts -> {setting} a_w {chosen.mean_a_w:.4f}, "
+                  f"{chosen.endstop_contacts} contacts [reference "
+                  f"{endstop_reference_contacts(env_id)}]", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
