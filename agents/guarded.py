@@ -20,9 +20,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
+from baselines.base import spec_of
 from baselines.guard import GuardedPolicy, GuardSetting, _signal_kind
 from baselines.guard_tuning import (
     HORIZON_GRID_S,
@@ -30,9 +30,8 @@ from baselines.guard_tuning import (
     TuningRow,
     choose,
     endstop_reference_contacts,
-    suite_rollout,
+    grid_rows,
 )
-from baselines.base import spec_of
 from suspension_env.results_io import write_text_atomic
 from suspension_env.rollout import make_env
 
@@ -83,22 +82,11 @@ def tune(run_dir: Path, *, suite: str = "validation",
     config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
     env_id, kwargs = config["env_id"], scoring_env_kwargs(config["hyperparams"].get(
         "env_kwargs"))
-    grid = [(float(h), float(m)) for h in horizons_s for m in margins]
-
-    def grid_policy(env: Any, n: int) -> GuardedPolicy:
-        per = n // len(grid)
-        return GuardedPolicy(TrainedAgent.load(run_dir), env,
-                             horizon_s=np.repeat([h for h, _ in grid], per),
-                             margin=np.repeat([m for _, m in grid], per))
-
-    reference = endstop_reference_contacts(env_id, suite)
-    plain = suite_rollout(env_id, suite, kwargs, 1, lambda env, n: TrainedAgent.load(run_dir))
-    res = suite_rollout(env_id, suite, kwargs, len(grid), grid_policy)
-    name = f"{config['algo'].upper()}+guard"
-    points = [(None, None, plain, 0), *((h, m, res, i) for i, (h, m) in enumerate(grid))]
-    rows = [TuningRow(name, h, m, float(r["a_w"][i]), int(r["contacts"][i]),
-                      float(r["guard_share"][i]), bool(r["contacts"][i] <= reference))
-            for h, m, r, i in points]
+    rows = grid_rows(env_id, suite, kwargs, f"{config['algo'].upper()}+guard",
+                     endstop_reference_contacts(env_id, suite), horizons_s, margins,
+                     lambda env: TrainedAgent.load(run_dir),
+                     lambda env, h, m: GuardedPolicy(TrainedAgent.load(run_dir), env,
+                                                     horizon_s=h, margin=m))
     return rows, choose(rows)
 
 

@@ -274,3 +274,38 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
             out.write(write)
         return final
     raise refused
+
+
+def zoo_hyperparams(algo: str) -> dict[str, dict[str, Any]]:
+    """``agents/hyperparams/<algo>.yml`` as rl-baselines3-zoo can read it: every entry without
+    the constrained runs' keys (``cost_limit``, ``lagrangian``), which zoo would pass to the
+    algorithm's constructor. zoo then trains the same pipeline on the same distribution, but
+    without the Lagrangian: it has none."""
+    from agents.constrained import COST_LIMIT, LAGRANGIAN
+    from agents.training import ALGOS, HYPERPARAMS_DIR
+    from suspension_env._validation import check_choice
+
+    check_choice("algo", algo, ALGOS)
+    table = yaml.safe_load((HYPERPARAMS_DIR / f"{algo}.yml").read_text(encoding="utf-8"))
+    return {env: {k: v for k, v in entry.items() if k not in (COST_LIMIT, LAGRANGIAN)}
+            for env, entry in table.items()}
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m agents.zoo ALGO FILE``: write :func:`zoo_hyperparams` to ``FILE``, for
+    rl-baselines3-zoo's ``-conf``."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m agents.zoo", description=(
+        "Write the project's hyperparameters for ALGO without the constrained runs' keys, as "
+        "rl-baselines3-zoo's -conf file."))
+    parser.add_argument("algo", choices=("ppo", "sac"))
+    parser.add_argument("file", type=Path)
+    args = parser.parse_args(argv)
+    path = write_text_atomic(args.file, yaml.safe_dump(zoo_hyperparams(args.algo),
+                                                       sort_keys=False))
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

@@ -150,22 +150,32 @@ def tune(env_id: str, variant: str, *, suite: str = "validation",
     kwargs, tuned = configuration(env_id, cls), cls.tuned_kwargs(env_id)
     if reference_contacts is None:
         reference_contacts = endstop_reference_contacts(env_id, suite)
+    rows = grid_rows(env_id, suite, kwargs, variant, reference_contacts, horizons_s, margins,
+                     lambda env: cls.inner_type(env, **tuned),
+                     lambda env, h, m: cls(env, horizon_s=h, margin=m, **tuned))
+    return rows, choose(rows)
+
+
+def grid_rows(env_id: str, suite: str, env_kwargs: dict[str, Any], variant: str,
+              reference_contacts: int, horizons_s: Sequence[float], margins: Sequence[float],
+              plain: Callable[[Any], Any], guarded: Callable[[Any, Array, Array], Any]
+              ) -> list[TuningRow]:
+    """The policy ``plain(env)`` unguarded (first row) and ``guarded(env, horizons, margins)``
+    (one horizon and margin per row of the vector env) at every grid point, on ``suite``."""
     check_guard_parameters(list(horizons_s), list(margins))
     grid = [(float(h), float(m)) for h in horizons_s for m in margins]
 
-    def grid_policy(env: Any, n: int) -> Controller:
+    def grid_policy(env: Any, n: int) -> Any:
         per = n // len(grid)
-        return cls(env, horizon_s=np.repeat([h for h, _ in grid], per),
-                   margin=np.repeat([m for _, m in grid], per), **tuned)
+        return guarded(env, np.repeat([h for h, _ in grid], per),
+                       np.repeat([m for _, m in grid], per))
 
-    plain = suite_rollout(env_id, suite, kwargs, 1,
-                          lambda env, n: cls.inner_type(env, **tuned))
-    res = suite_rollout(env_id, suite, kwargs, len(grid), grid_policy)
-    points = [(None, None, plain, 0), *((h, m, res, i) for i, (h, m) in enumerate(grid))]
-    rows = [TuningRow(variant, h, m, float(r["a_w"][i]), int(r["contacts"][i]),
+    alone = suite_rollout(env_id, suite, env_kwargs, 1, lambda env, n: plain(env))
+    res = suite_rollout(env_id, suite, env_kwargs, len(grid), grid_policy)
+    points = [(None, None, alone, 0), *((h, m, res, i) for i, (h, m) in enumerate(grid))]
+    return [TuningRow(variant, h, m, float(r["a_w"][i]), int(r["contacts"][i]),
                       float(r["guard_share"][i]), bool(r["contacts"][i] <= reference_contacts))
             for h, m, r, i in points]
-    return rows, choose(rows)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -421,3 +421,18 @@ def test_import_leaves_the_heavy_scientific_modules_for_when_they_are_needed():
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True).stdout.strip()
     assert loaded == "[]"
+
+
+def test_road_classes_set_the_classes_a_random_road_draws():
+    env = gym.make("suspension/QuarterCar-v0", road_classes=["E"], duration_s=0.1)
+    drawn = set()
+    for seed in range(8):
+        _, info = env.reset(seed=seed)
+        drawn.add(info["road_profile"])
+    assert drawn == {"E"}
+    default = gym.make("suspension/QuarterCar-v0").unwrapped.config.road_classes
+    assert default == ("A", "B", "C", "D")  # the definition's own
+    with pytest.raises(ValueError, match="road_classes must be"):
+        gym.make("suspension/QuarterCar-v0", road_classes=["Z"])
+    with pytest.raises(ValueError, match="road_classes must be"):
+        gym.make("suspension/QuarterCar-v0", road_classes=[])

@@ -46,17 +46,12 @@ def test_shipped_agent_records_its_command_and_evaluates_to_its_pinned_figures(
     assert not moved, pinned_figures.report("shipped_agents_smoke", moved)
 
 
-#: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): PPO 600k
-#: and SAC 150k steps take 2.3-8 and 3.6-6.5 min each on a 2-core machine, so the 36 shipped
-#: runs (about 2.6 hours) would not fit its 90 minutes.
+#: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): RUNTIME
+#: below; every shipped run at once would not fit its 90 minutes.
 RETRAINED = [leaderboard.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0" for algo in training.ALGOS]
 
 
 @pytest.mark.slow
-@pytest.mark.skip(reason="the shipped runs kept the checkpoint best on the previous (9-scenario) "
-                  "validation suite; their own command now selects on the 45-scenario suite, so "
-                  "it cannot reproduce them until the agents are retrained on today's suites "
-                  "(the constrained-agents issue), and each run would take ~20 min in CI")
 @pytest.mark.parametrize("run", RETRAINED, ids=pinned_figures.run_key)
 def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: Path, tmp_path):
     """The run's recorded command, run again, gives a policy within 1 % of the shipped one's
@@ -67,7 +62,7 @@ def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: 
     argv = [*shlex.split(config["command"])[1:], "--out", str(tmp_path), "--no-progress"]
     cli.main(argv)
     again = tmp_path / config["algo"] / run.parts[-2] / run.parts[-1]
-    kwargs = config["hyperparams"].get("env_kwargs") or {}
+    kwargs = leaderboard.scoring_env_kwargs(config["hyperparams"].get("env_kwargs"))
     shipped, retrained = (evaluation.evaluate(training.TrainedAgent.load(r), config["env_id"],
                                               "test", env_kwargs=kwargs).aggregate["a_w"]
                           for r in (run, again))

@@ -44,6 +44,36 @@ def test_hyperparameters_cover_every_env():
         training.load_hyperparams("dqn", "suspension/QuarterCar-v0")
 
 
+def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not_scored():
+    """Every YAML entry trains at speeds and on classes beyond its suites' (the unseen-speed
+    and rougher-road shifts inside), with ±10 % parameters; a run is scored without them."""
+    import gymnasium as gym
+
+    import suspension_env
+    from agents.generalisation import UNSEEN_SPEED_KMH, _rougher
+    from agents.leaderboard import TRAINING_DISTRIBUTION_KWARGS, scoring_env_kwargs
+    from suspension_env.roads import ROAD_CLASSES
+
+    for algo in training.ALGOS:
+        for env_id in suspension_env.ENV_IDS:
+            hp = training.load_hyperparams(algo, env_id)
+            kwargs = hp["env_kwargs"]
+            low, high = kwargs["speed_kmh"]
+            scenarios = [s for suite in ("validation", "test")
+                         for s in evaluation.get_suite(env_id, suite).scenarios]
+            speeds = [s.speed_kmh for s in scenarios if s.road in ROAD_CLASSES]
+            assert low < min(speeds) and max([*speeds, UNSEEN_SPEED_KMH[env_id]]) < high
+            classes = {s.road for s in scenarios if s.road in ROAD_CLASSES}
+            assert classes | {_rougher(c) for c in classes} <= set(kwargs["road_classes"])
+            assert set(kwargs["randomize"].values()) == {0.1}
+            assert hp["cost_limit"] > 0
+            gym.make(env_id, **kwargs)  # the env accepts them
+            scored = scoring_env_kwargs(kwargs)
+            assert not set(scored) & set(TRAINING_DISTRIBUTION_KWARGS)
+            assert scored == {k: v for k, v in kwargs.items()
+                              if k not in TRAINING_DISTRIBUTION_KWARGS}
+
+
 def test_shipped_agents_enter_the_leaderboard(tmp_path, monkeypatch):
     from agents import leaderboard
 

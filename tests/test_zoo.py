@@ -25,7 +25,6 @@ from suspension_env import evaluation
 from suspension_env.wrappers import ObservationHistory
 
 ENV_ID = "suspension/QuarterCar-v0"
-HYPERPARAMS = Path(training.HYPERPARAMS_DIR)
 SHIPPED = leaderboard.TRAINED_DIR / "ppo" / "QuarterCar-v0" / "seed0"
 
 
@@ -84,9 +83,10 @@ def zoo_runs(tmp_path_factory) -> dict[str, Path]:
     logs = tmp_path_factory.mktemp("zoo_logs")
     runs = {}
     for algo in training.ALGOS:
-        _zoo("rl_zoo3.train", "--algo", algo, "--env", ENV_ID, "-conf",
-             str(HYPERPARAMS / f"{algo}.yml"), "-n", "2000", "-f", str(logs), "--seed", "1",
-             "--eval-freq", "-1", "--log-interval", "-1", cwd=logs)
+        conf = logs / f"{algo}.yml"  # the YAML without the constraint zoo does not know
+        zoo.main([algo, str(conf)])
+        _zoo("rl_zoo3.train", "--algo", algo, "--env", ENV_ID, "-conf", str(conf), "-n", "2000",
+             "-f", str(logs), "--seed", "1", "--eval-freq", "-1", "--log-interval", "-1", cwd=logs)
         runs[algo] = logs / algo / f"{zoo.zoo_env_name(ENV_ID)}_1"
     return runs
 

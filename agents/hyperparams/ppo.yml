@@ -11,6 +11,29 @@
 # std 1 scored a_w 1.01-1.37 m/s² with 3-54 end-stop contacts at every evaluation to 600k
 # steps; with std 0.37, 0.73 m/s² and no contact from 30k steps on (300k steps).
 
+# The training distribution (env_kwargs; agents.leaderboard.scoring_env_kwargs drops
+# speed_kmh, road_classes and randomize when a run is scored, so it is ranked on the suites'
+# own roads and the nominal vehicle): speeds beyond every suite's range, so that the
+# generalisation shift's unseen speed (agents/generalisation.py: tractor 15, Macpherson 90,
+# cars 120 km/h) lies inside (tractor 2-18 km/h against the suites' 5 and 10; Macpherson
+# 40-100 against 60; cars 20-130 against 40 and 80), the random ISO 8608 classes one rougher
+# than the suites' (tractor A-F, the others A-E: the rougher-road shift is inside too), every
+# mass, stiffness and damping parameter drawn within ±10 % per episode (the Macpherson
+# definition has no damping field: its CVD is the device), the default sensor noise (1).
+#
+# The end-stop is a constraint (cost_limit, agents/constrained.py: PID-Lagrangian, default
+# gains), in contacts per 10 s episode. On this distribution the end-stop reference touches
+# the stops 0 times per episode on the tractor, 0.57 on the quarter cars, 1.16 on the full
+# cars (all of it on class E: 2.8 and 5.7 per class-E episode) and 4.56 on Macpherson (the
+# hardest CVD; 21 per class-E episode), and 0 on every suite but Macpherson's (110 over its 45
+# validation scenarios). The limit is 0.1 (one contact per 100 s of driving, a sixth of the
+# quarter car reference's rate and the small positive floor where the reference has none: with
+# 0 the multiplier could never fall) and 2.0 on Macpherson (under half its reference's rate).
+# The reward's own end-stop term is 0 (reward_weights): the multiplier prices the contacts,
+# and a fixed charge besides it would keep pricing them once the limit holds. Pilot (seed 0,
+# QuarterCarSemiActive-v0, 100k steps, limit 0.1): validation a_w 0.965 m/s² and 7 contacts
+# with the term at 0, 0.967 and 7 with it at 10 (λ 52 and 51): no worse without it.
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.

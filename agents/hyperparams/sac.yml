@@ -4,6 +4,9 @@
 # gradient steps per 8 transitions (an update-to-data ratio of 1/4) run at ~660 steps/s, so
 # 150k timesteps take about 4 min; the replay buffer holds the whole run.
 
+# The training distribution (env_kwargs), the constraint (cost_limit) and the end-stop
+# reward weight are ppo.yml's, for the reasons given there.
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.

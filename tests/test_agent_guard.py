@@ -1,0 +1,108 @@
+"""The end-stop guard as a trained agent's safety layer (agents.guarded): tuned on validation
+only and kept beside the run, ranked as its own ``<ALGO>+guard`` row with the seeds' spread,
+and scored as GuardedPolicy around the agent scores."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+import yaml
+
+from agents import guarded, leaderboard
+from agents.training import TrainedAgent
+from baselines.guard import GuardedPolicy, GuardSetting
+from suspension_env.evaluation import evaluate
+
+QC = "suspension/QuarterCar-v0"
+SETTING = GuardSetting(horizon_s=0.02, margin=0.8)
+
+
+@pytest.fixture
+def trained(tmp_path, monkeypatch):
+    """A copy of the shipped PPO runs of QuarterCar-v0 as the only shipped agent."""
+    source = leaderboard.TRAINED_DIR / "ppo" / "QuarterCar-v0"
+    target = tmp_path / "ppo" / "QuarterCar-v0"
+    for run in sorted(source.glob("seed*")):
+        shutil.copytree(run, target / run.name, ignore=shutil.ignore_patterns(guarded.GUARD_FILE))
+    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path)
+    return target
+
+
+def test_a_guarded_row_per_agent_only_where_its_run_holds_a_tuned_guard(trained):
+    (plain,) = leaderboard.agent_entries(QC)
+    guarded.write_setting(plain.runs[0], [], SETTING)  # the shipped seed's guard
+    entries = leaderboard.agent_entries(QC)
+    assert [e.name for e in entries] == [plain.name, plain.name.replace("PPO", "PPO+guard")]
+    row = entries[1]
+    assert (row.kind, row.runs, row.env_kwargs) == ("agent", plain.runs, plain.env_kwargs)
+    assert [e.name for e in leaderboard.agent_entries(QC, guarded=False)] == [plain.name]
+
+
+def test_the_guarded_row_scores_as_guarded_policy_around_the_agent(trained):
+    run = leaderboard.agent_entries(QC)[0].runs[0]
+    guarded.write_setting(run, [], SETTING)
+    entry = leaderboard.agent_entries(QC)[1]
+    ours = evaluate(None, QC, "smoke", env_kwargs=entry.env_kwargs,
+                    make_policy=entry.make_policy)
+    theirs = evaluate(None, QC, "smoke", env_kwargs=entry.env_kwargs, make_policy=lambda env: (
+        GuardedPolicy(TrainedAgent.load(run), env, horizon_s=SETTING.horizon_s,
+                      margin=SETTING.margin)))
+    assert ours.aggregate == theirs.aggregate
+    # every seed runs with the shipped run's guard in the spread
+    other = entry.runs[1]
+    spread = leaderboard.seed_spread(QC, "smoke", entry, ours)
+    assert spread["seeds"] == 3
+    assert spread["seed_a_w"][1] == evaluate(None, QC, "smoke", make_policy=lambda env: (
+        GuardedPolicy(TrainedAgent.load(other), env, horizon_s=SETTING.horizon_s,
+                      margin=SETTING.margin))).aggregate["a_w"]
+
+
+def test_tuning_runs_the_grid_on_validation_only_and_writes_what_it_chose(trained):
+    run = sorted(trained.glob("seed*"))[0]
+    rows, setting = guarded.tune(run, suite="smoke", horizons_s=(0.01, 0.05), margins=(0.6,))
+    assert [(r.horizon_s, r.margin) for r in rows] == [(None, None), (0.01, 0.6), (0.05, 0.6)]
+    alone = evaluate(TrainedAgent.load(run), QC, "smoke").aggregate
+    assert rows[0].mean_a_w == pytest.approx(alone["a_w"], rel=1e-12)
+    assert rows[0].endstop_contacts == alone["endstop_contacts"]
+    assert (setting.horizon_s, setting.margin) in [(r.horizon_s, r.margin) for r in rows[1:]]
+    guarded.write_setting(run, rows, setting, suite="smoke")
+    data = yaml.safe_load((run / guarded.GUARD_FILE).read_text())
+    assert (data["tuned_on"], len(data["grid"])) == ("smoke", 3)
+    assert guarded.read_setting(run) == setting
+    with pytest.raises(ValueError, match="validation"):
+        guarded.tune(run, suite="test")
+
+
+def test_a_damaged_guard_file_is_refused_naming_it(trained):
+    run = sorted(trained.glob("seed*"))[0]
+    (run / guarded.GUARD_FILE).write_text("horizon_s: 3\nmargin: 0.9\n")
+    with pytest.raises(ValueError, match=guarded.GUARD_FILE):
+        guarded.read_setting(run)
+    assert guarded.read_setting(run.parent / "nowhere") is None
+
+
+def test_the_guard_applies_where_the_agent_observes_a_stroke():
+    assert guarded.guard_applies(QC, {})
+    assert guarded.guard_applies("suspension/TractorCabin-v0", {})
+    # Macpherson-v0: one accelerometer, and the frozen filter needs forces the damping-mode
+    # agent does not command
+    assert not guarded.guard_applies("suspension/Macpherson-v0", {})
+
+
+def test_guarded_policy_counts_the_steps_it_took_over():
+    import gymnasium as gym
+
+    env = gym.make("suspension/QuarterCarSemiActive-v0", road="E", speed_kmh=120.0)
+
+    class Soft:
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            return -np.ones(1, dtype=np.float32), state
+
+    policy = GuardedPolicy(Soft(), env, horizon_s=0.05, margin=0.5)
+    obs, _ = env.reset(seed=0)
+    for _ in range(300):
+        action, _ = policy.predict(obs)
+        obs, *_ = env.step(action)
+    assert policy.guard_steps.sum() > 0
