@@ -7,8 +7,9 @@ the a_w of the best classical controller *under the same shift*, ranked by the l
 rule (admissible first, then by a_w; :func:`agents.leaderboard.rank_rows`). A ratio below 1
 means the agent still beats every classical controller there.
 
-The shifts (every one is outside what the agents were trained on — the env defaults: random
-roads of the env's classes at its speed range, unit sensor noise, nominal parameters):
+The shifts (each outside the suites; the unseen speed, the rougher classes and the ±10 %
+parameters lie inside the training distribution of the agents trained with
+``agents/hyperparams/*.yml``'s ``env_kwargs``, the doubled noise outside it):
 
 * ``nominal`` — the suite itself;
 * ``unseen_speed`` — every scenario at :data:`UNSEEN_SPEED_KMH` (above the training range);
@@ -42,8 +43,8 @@ from suspension_env.roads import ROAD_CLASSES
 
 SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
           "parameters_10pct")
-#: The speed of the ``unseen_speed`` shift (km/h), above each env's training range: the
-#: tractor trains at 3–10 km/h, the Macpherson strut at 60 km/h, the cars at 30–90 km/h.
+#: The speed of the ``unseen_speed`` shift (km/h), above every speed of each env's suites
+#: (tractor 5 and 10 km/h, Macpherson 60, cars 40 and 80) and its default range.
 UNSEEN_SPEED_KMH = {"suspension/TractorCabin-v0": 15.0, "suspension/Macpherson-v0": 90.0,
                     "suspension/QuarterCar-v0": 120.0,
                     "suspension/QuarterCarSemiActive-v0": 120.0,

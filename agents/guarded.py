@@ -110,10 +110,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         "Tune the end-stop guard of each shipped agent (the run each (algorithm, env) ships) "
         "on the validation suite and write it beside the run."))
     parser.add_argument("--tune", nargs="+", metavar="ENV_ID", required=True)
+    parser.add_argument("--algo", nargs="+", choices=("ppo", "sac"), default=["ppo", "sac"],
+                        help="the algorithms whose shipped agents are tuned (default: both)")
     args = parser.parse_args(argv)
     for env_id in args.tune:
         for entry in leaderboard.agent_entries(env_id, guarded=False):
             run = entry.runs[0]
+            if run.relative_to(leaderboard.TRAINED_DIR).parts[0] not in args.algo:
+                continue
             if not guard_applies(env_id, entry.env_kwargs):
                 print(f"{env_id} {entry.name}: the guard has no stroke signal", flush=True)
                 continue

@@ -2,8 +2,8 @@
 # not tuned per env (a 2-core CPU budget): small MLPs on a 4-step observation history (the
 # sensor observation is partial, as it is for the LQG), observations and rewards normalised
 # (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort is a short-horizon
-# objective). Timesteps: 600k (about 3 min with one torch thread on this machine, with the
-# validation-suite scoring), three seeds per env in the shipped runs.
+# objective). Timesteps: below (after the training distribution), three seeds per env in the
+# shipped runs.
 # log_std_init -1 (initial action std 0.37 instead of SB3's 1.0): with std 1 the clipped
 # Gaussian actions are mostly ±1, bang-bang forces that drive the suspension into its
 # end-stops, and the policies kept hitting them. Measured on the validation suite, seed 0
@@ -34,12 +34,17 @@
 # QuarterCarSemiActive-v0, 100k steps, limit 0.1): validation a_w 0.965 m/s² and 7 contacts
 # with the term at 0, 0.967 and 7 with it at 10 (λ 52 and 51): no worse without it.
 
+# Timesteps: 600k on QuarterCar-v0, 300k on the others (the round's budget): the constrained
+# runs were trained two at a time on a shared 2-core machine, 17 min per 600k run; QuarterCar-
+# v0's seeds 0 and 1 came within 3 % of their best validation a_w (0.770 at 600k, 0.806 at
+# 480k) by 360k (evaluations.npz).
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.
 
 suspension/TractorCabin-v0:
-  n_timesteps: 600000
+  n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -65,7 +70,7 @@ suspension/TractorCabin-v0:
   cost_limit: 0.1
 
 suspension/Macpherson-v0:
-  n_timesteps: 600000
+  n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -117,7 +122,7 @@ suspension/QuarterCar-v0:
   cost_limit: 0.1
 
 suspension/QuarterCarSemiActive-v0:
-  n_timesteps: 600000
+  n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -143,7 +148,7 @@ suspension/QuarterCarSemiActive-v0:
   cost_limit: 0.1
 
 suspension/FullCar-v0:
-  n_timesteps: 600000
+  n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -169,7 +174,7 @@ suspension/FullCar-v0:
   cost_limit: 0.1
 
 suspension/FullCarSemiActive-v0:
-  n_timesteps: 600000
+  n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy
   n_envs: 8
   normalize: true
