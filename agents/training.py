@@ -381,7 +381,8 @@ def _plot_evaluations(run_dir: Path) -> None:
         lam.plot(log["timesteps"], log["lagrange_multiplier"], color="tab:red", ls="--")
         lam.set_ylabel("Lagrange multiplier λ (dashed)", color="tab:red")
     fig.tight_layout()
-    save_figure_atomic(fig, run_dir / "evaluations.png", dpi=80)  # small: 36 runs ship
+    # small: 36 runs ship in a folder bounded to 10 MiB (tests/test_shipped_agents.py)
+    save_figure_atomic(fig, run_dir / "evaluations.png", dpi=80, colors=32)
 
 
 @dataclass(frozen=True)

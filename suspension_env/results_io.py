@@ -13,6 +13,7 @@ of that name left behind.
 from __future__ import annotations
 
 import errno
+import io
 import json
 import logging
 import os
@@ -67,13 +68,27 @@ def write_text_atomic(path: Path, text: str) -> Path:
     return write_file_atomic(path, write, ".tmp")
 
 
-def save_figure_atomic(fig: Any, path: Path, dpi: int = 120) -> Path:
-    """Save a matplotlib figure to ``path`` (PNG) atomically and close it."""
+def save_figure_atomic(fig: Any, path: Path, dpi: int = 120, colors: int | None = None
+                       ) -> Path:
+    """Save a matplotlib figure to ``path`` (PNG) atomically and close it; with ``colors``, as
+    a palette PNG of that many colours (Pillow's quantiser: a line plot's few colours in a
+    fraction of the bytes, for figures that ship in size-bounded folders)."""
     import matplotlib.pyplot as plt
 
+    def save(tmp: str) -> None:
+        if colors is None:
+            fig.savefig(tmp, dpi=dpi, format="png")
+            return
+        from PIL import Image
+
+        rendered = io.BytesIO()
+        fig.savefig(rendered, dpi=dpi, format="png")
+        rendered.seek(0)
+        with Image.open(rendered) as image:
+            image.convert("RGB").quantize(colors=colors).save(tmp, format="PNG", optimize=True)
+
     try:
-        return write_file_atomic(path, lambda tmp: fig.savefig(tmp, dpi=dpi, format="png"),
-                                 ".png")
+        return write_file_atomic(path, save, ".png")
     finally:
         plt.close(fig)
 

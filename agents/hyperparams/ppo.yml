@@ -1,9 +1,9 @@
-# PPO hyperparameters, rl-baselines3-zoo format, keyed by env id. One setting for every env,
-# not tuned per env (a 2-core CPU budget): small MLPs on a 4-step observation history (the
-# sensor observation is partial, as it is for the LQG), observations and rewards normalised
-# (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort is a short-horizon
-# objective). Timesteps: below (after the training distribution), three seeds per env in the
-# shipped runs.
+# PPO hyperparameters, rl-baselines3-zoo format, keyed by env id. One setting for every env
+# but the timesteps, not tuned per env (a 2-core CPU budget): small MLPs on a 4-step
+# observation history (the sensor observation is partial, as it is for the LQG), observations
+# and rewards normalised (VecNormalize), a 0.5 s discount horizon (gamma 0.98: ride comfort
+# is a short-horizon objective). Timesteps: below (after the training distribution); three
+# seeds per env in the shipped runs.
 # log_std_init -1 (initial action std 0.37 instead of SB3's 1.0): with std 1 the clipped
 # Gaussian actions are mostly ±1, bang-bang forces that drive the suspension into its
 # end-stops, and the policies kept hitting them. Measured on the validation suite, seed 0
