@@ -15,6 +15,7 @@ own row, with the shipped run's setting applied to every seed for the spread ove
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -67,6 +68,27 @@ def read_setting(run_dir: Path) -> GuardSetting | None:
                          f"ranges ({error})") from None
 
 
+def validation_key(run_dir: Path) -> tuple[bool, float]:
+    """A guarded run's score on the suite its guard was tuned on, as a sort key: ``(not
+    admissible, mean a_w)`` of the chosen setting's grid point in :data:`GUARD_FILE` (a file
+    without that point sorts last)."""
+    setting = read_setting(run_dir)
+    data = yaml.safe_load((Path(run_dir) / GUARD_FILE).read_text(encoding="utf-8"))
+    for row in data.get("grid") or ():
+        if (row["horizon_s"], row["margin"]) == (setting.horizon_s, setting.margin):
+            return (not row["admissible"], float(row["mean_a_w"]))
+    return (True, math.inf)
+
+
+def shipped_guarded_run(runs: Sequence[Path]) -> Path | None:
+    """The run of ``runs`` (seeds of one agent) that ships with the guard: of those with a
+    tuned guard, the best guarded on validation (admissible first, then lowest a_w; ties to
+    the first), or ``None`` if none has one. The guard can make admissible a seed whose own
+    best policy was not, so this may be another seed than the unguarded row's."""
+    tuned = [run for run in runs if (Path(run) / GUARD_FILE).is_file()]
+    return min(tuned, key=validation_key) if tuned else None
+
+
 def tune(run_dir: Path, *, suite: str = "validation",
          horizons_s: Sequence[float] = HORIZON_GRID_S,
          margins: Sequence[float] = MARGIN_GRID) -> tuple[list[TuningRow], GuardSetting]:
@@ -112,24 +134,30 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--tune", nargs="+", metavar="ENV_ID", required=True)
     parser.add_argument("--algo", nargs="+", choices=("ppo", "sac"), default=["ppo", "sac"],
                         help="the algorithms whose shipped agents are tuned (default: both)")
+    parser.add_argument("--all-seeds", action="store_true", help="tune every seed's run, not "
+                        "only the shipped one (the guarded row ships the best guarded seed)")
     args = parser.parse_args(argv)
     for env_id in args.tune:
         for entry in leaderboard.agent_entries(env_id, guarded=False):
-            run = entry.runs[0]
-            if run.relative_to(leaderboard.TRAINED_DIR).parts[0] not in args.algo:
+            if entry.runs[0].relative_to(leaderboard.TRAINED_DIR).parts[0] not in args.algo:
                 continue
-            if not guard_applies(env_id, entry.env_kwargs):
-                print(f"{env_id} {entry.name}: the guard has no stroke signal", flush=True)
-                continue
-            rows, setting = tune(run)
-            write_setting(run, rows, setting)
-            plain, chosen = rows[0], next(r for r in rows[1:] if (r.horizon_s, r.margin) == (
-                setting.horizon_s, setting.margin))
-            print(f"{env_id} {entry.name}: a_w {plain.mean_a_w:.4f}, {plain.endstop_contacts}"
-                  f" contacts -> {setting} a_w {chosen.mean_a_w:.4f}, "
-                  f"{chosen.endstop_contacts} contacts [reference "
-                  f"{endstop_reference_contacts(env_id)}]", flush=True)
+            for run in entry.runs if args.all_seeds else entry.runs[:1]:
+                _tune_and_write(env_id, f"{entry.name}: {run.name}", run, entry.env_kwargs)
     return 0
+
+
+def _tune_and_write(env_id: str, name: str, run: Path, env_kwargs: dict[str, Any]) -> None:
+    """Tune the guard of ``run`` on validation, write it beside the run and print the change."""
+    if not guard_applies(env_id, env_kwargs):
+        print(f"{env_id} {name}: the guard has no stroke signal", flush=True)
+        return
+    rows, setting = tune(run)
+    write_setting(run, rows, setting)
+    plain, chosen = rows[0], next(r for r in rows[1:] if (r.horizon_s, r.margin) == (
+        setting.horizon_s, setting.margin))
+    print(f"{env_id} {name}: a_w {plain.mean_a_w:.4f}, {plain.endstop_contacts} contacts -> "
+          f"{setting} a_w {chosen.mean_a_w:.4f}, {chosen.endstop_contacts} contacts "
+          f"[reference {endstop_reference_contacts(env_id)}]", flush=True)
 
 
 if __name__ == "__main__":

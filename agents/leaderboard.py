@@ -131,7 +131,7 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     for algo, runs in by_algo.items():
         import yaml  # the rl extra: needed only when agents are shipped
 
-        from agents.guarded import guarded_policy, read_setting
+        from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
         from agents.seeds import shipped_run
         from agents.training import TrainedAgent
 
@@ -143,22 +143,30 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
             raise ValueError(f"the {algo} runs of {env_id} under {TRAINED_DIR} were trained "
                              "with different env_kwargs: one agent's seeds must share them")
         best = shipped_run(env_id, runs, kwargs[runs[0]]) if len(runs) > 1 else runs[0]
-        run_name = "/".join(best.relative_to(TRAINED_DIR).parts[2:])
-        suffix = (f" ({run_name} of {len(runs)})" if len(runs) > 1
-                  else f" ({run_name})" if run_name else "")
-        label = algo.upper() + suffix
+        label = algo.upper() + _seed_suffix(best, len(runs))
         seeds = (best, *(r for r in runs if r != best))
         entries.append(Entry(label, kwargs[best], lambda env, r=best: TrainedAgent.load(r),
                              "agent", runs=seeds))
-        setting = read_setting(best) if guarded else None
-        if setting is not None:
-            def run_policy(run: Path, env: Any, s=setting) -> Any:
-                return guarded_policy(run, env, s)
+        shield = shipped_guarded_run(seeds) if guarded else None
+        if shield is not None:
+            shipped = read_setting(shield)
 
-            entries.append(Entry(f"{algo.upper()}+guard{suffix}", kwargs[best],
-                                 lambda env, r=best, f=run_policy: f(r, env), "agent",
-                                 runs=seeds, run_policy=run_policy))
+            def run_policy(run: Path, env: Any, s=shipped) -> Any:
+                # each seed with its own tuned guard, else the shipped guarded run's
+                return guarded_policy(run, env, read_setting(run) or s)
+
+            entries.append(Entry(f"{algo.upper()}+guard{_seed_suffix(shield, len(runs))}",
+                                 kwargs[best],
+                                 lambda env, r=shield, f=run_policy: f(r, env), "agent",
+                                 runs=(shield, *(r for r in runs if r != shield)),
+                                 run_policy=run_policy))
     return entries
+
+
+def _seed_suffix(run: Path, seeds: int) -> str:
+    """An agent row's seed label: ``" (seed1 of 3)"``, ``" (seed0)"`` for a single run."""
+    name = "/".join(run.relative_to(TRAINED_DIR).parts[2:])
+    return f" ({name} of {seeds})" if seeds > 1 else f" ({name})" if name else ""
 
 
 def user_entry(spec: str) -> Entry:

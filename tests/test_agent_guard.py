@@ -106,3 +106,20 @@ def test_guarded_policy_counts_the_steps_it_took_over():
         action, _ = policy.predict(obs)
         obs, *_ = env.step(action)
     assert policy.guard_steps.sum() > 0
+
+
+def test_the_guarded_row_ships_the_seed_best_guarded_on_validation(trained):
+    """The guard can make admissible a seed whose own best policy was not: the guarded row
+    ships the best guarded seed, whichever seed the unguarded row ships."""
+    from baselines.guard_tuning import TuningRow
+
+    (plain,) = leaderboard.agent_entries(QC)
+    shipped, other = plain.runs[0], plain.runs[1]
+    for run, (a_w, ok) in ((shipped, (0.70, False)), (other, (0.72, True))):
+        guarded.write_setting(run, [TuningRow("PPO+guard", None, None, 0.6, 3, 0.0, False),
+                                    TuningRow("PPO+guard", SETTING.horizon_s, SETTING.margin,
+                                              a_w, 0 if ok else 2, 0.01, ok)], SETTING)
+    assert guarded.shipped_guarded_run(plain.runs) == other
+    row = leaderboard.agent_entries(QC)[1]
+    assert row.name == f"PPO+guard ({other.name} of 3)" and row.runs[0] == other
+    assert guarded.validation_key(other) == (False, 0.72)

@@ -256,7 +256,12 @@ def test_cost_limit_reaches_the_config_the_curves_and_tensorboard(tmp_path):
         assert env.action_space.contains(action)
 
 
-def test_unconstrained_runs_are_written_as_before(tmp_path):
+def test_unconstrained_runs_are_written_as_before(tmp_path, monkeypatch):
+    # an entry without cost_limit (the shipped YAML constrains every env)
+    entry = training.load_hyperparams("ppo", ENV_ID)
+    del entry["cost_limit"]
+    (tmp_path / "ppo.yml").write_text(yaml.safe_dump({ENV_ID: entry}))
+    monkeypatch.setattr(training, "HYPERPARAMS_DIR", tmp_path)
     cli.main(["train", "ppo", ENV_ID, "--out", str(tmp_path), *QUICK, "--timesteps", "64",
               "--n-envs", "1"])
     run = tmp_path / "ppo" / "QuarterCar-v0" / "seed0"
