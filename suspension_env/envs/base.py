@@ -54,10 +54,10 @@ def available_memory_bytes() -> int:
 
 
 def check_memory(core: SuspensionCore) -> None:
-    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road under each
-    wheel at every substep, the observation noise, …; their size is known when they are
-    allocated, before reset fills them) exceed :func:`available_memory_bytes`."""
-    need = sum(a.nbytes for a in vars(core.ep).values() if isinstance(a, np.ndarray))
+    """``ValueError`` naming ``num_envs`` when the core's episode buffers (the road's tracks,
+    the observation noise, …; their size is known when they are allocated, before reset fills
+    them) exceed :func:`available_memory_bytes`."""
+    need = core.ep.buffers_nbytes()
     available = available_memory_bytes()
     if need > available:
         per_env = need / core.num_envs
@@ -199,8 +199,9 @@ class _Common:
         if any(scenario is None for scenario in core.ep.scenarios):
             raise RuntimeError("call reset() before reference_metrics()")
         n = core.num_envs
-        for name in ("road_input", "road_disp_at_steps", "noise"):
-            getattr(hardware.ep, name)[...] = getattr(core.ep, name)
+        for name in ("profile", "profile_x0_m", "speed_mps", "noise"):  # the same road, noise
+            setattr(hardware.ep, name, getattr(core.ep, name).copy())
+        hardware.ep._at_steps = None
         hardware.ep.scenarios = list(core.ep.scenarios)
         hardware.ep.params = list(core.ep.params)
         if self.config.randomize:  # the same (randomised) vehicle with this hardware
@@ -217,6 +218,20 @@ class _Common:
         plant, device, names, action mode and map, periods, noise, linear model, bounds."""
         return build_spec(self.definition, self.config, tuple(self.core.plant.state_names),
                           self.observation_names, self.core.n_actuators)
+
+
+def first_row_info(info: Mapping[str, Any]) -> dict[str, Any]:
+    """``row_infos(info, 1)[0]`` for a one-row core, without the per-key list building: the
+    single env's step calls it every step."""
+    out: dict[str, Any] = {}
+    for key, value in info.items():
+        if type(value) is dict:  # the core's own info: plain dicts (no ABC check per key)
+            out[key] = {name: float(v[0]) for name, v in value.items()}
+        elif value.ndim == 1:
+            out[key] = value[0].item()
+        else:
+            out[key] = value[0].copy()
+    return out
 
 
 def row_infos(info: Mapping[str, Any], n: int) -> list[dict[str, Any]]:
@@ -303,7 +318,7 @@ class SuspensionEnv(_Common, gym.Env):
             raise RuntimeError("the episode has ended or not started: call reset() first")
         a = _check_action(action, self.action_space.shape)
         obs, reward, truncated, info = self.core.step(a[None])
-        out = row_infos(info, 1)[0]
+        out = first_row_info(info)
         # The episode so far, at every step: Gymnasium's TimeLimit (gym.make(...,
         # max_episode_steps=m)) truncates after this method returns, without telling the env,
         # so the metrics must already be here on whichever step ends the episode.

@@ -38,16 +38,18 @@ from suspension_env.envs import kernel
 from suspension_env.envs.batched_plant import BatchedPlant
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
+    PROFILE_SAMPLES_PER_WAVELENGTH,
     ROAD_CLASSES,
-    RoadTimeSeries,
+    RoadProfile,
+    correlated_pair,
+    iso8608,
     kmh_to_mps,
     max_speed_mps,
     one_minus_cos_bump,
     paved_unpaved_paved_profile,
-    profile_time_series,
-    road_time_series,
+    profile_dx_m,
     sine_sweep_bump,
-    tracks_time_series,
+    wheel_layout,
 )
 
 if TYPE_CHECKING:
@@ -187,8 +189,10 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
 
 def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
     """``ValueError`` unless ``speed_kmh`` is at most the fastest speed whose ISO 8608 road the
-    physics step resolves (:func:`~suspension_env.roads.max_speed_mps`): faster, the road's
-    shortest waves pass a wheel within one physics step."""
+    physics step resolves in time (:func:`~suspension_env.roads.max_speed_mps`,
+    ``v · physics_dt ≤ 1 / (2 n_high)``): faster, the band's shortest waves (0.353 m) pass a
+    wheel in less than two physics steps and the held road input aliases them. The road's own
+    grid is fixed in space (:func:`~suspension_env.roads.profile_dx_m`) and sets no limit."""
     limit = max_speed_mps(physics_dt) * 3.6
     if speed_kmh > limit:
         raise ValueError(f"{name} must lie in (0, {limit:.6g}] km/h at physics_dt={physics_dt:g}"
@@ -286,6 +290,11 @@ class PlantDefinition(ABC):
         measured on class C at ``acc_ref_speed_kmh``.
     force_scale_n : N per unit action in the ``"force"`` action mode.
     n_noise, sensor_names : standard normals drawn per observation; names of the sensor readings.
+    sensor_recipe : each reading, in observation order: ``(sensor, output, signal, index,
+        noise column)`` with ``sensor`` a key of :meth:`make_sensors`, ``output`` ``"value"``
+        (accelerometer, gyroscope), ``"position"`` or ``"rate"`` (an LVDT channel ``index``),
+        read from ``signal[index]`` at the control instant (the compiled step's recipe; it reads
+        what :meth:`sensor_observation` reads).
     """
 
     env_id: str
@@ -303,6 +312,7 @@ class PlantDefinition(ABC):
     force_scale_n: float
     n_noise: int
     sensor_names: tuple[str, ...]
+    sensor_recipe: tuple[tuple[str, str, str, int, int], ...]
     #: The reference hardware, in words (``reference_metrics()``; comfort reductions are
     #: against it).
     reference_name: str = "the reference hardware"
@@ -311,6 +321,8 @@ class PlantDefinition(ABC):
     #: this ``"damping"``-mode setting (``endstop_reference_metrics()``).
     endstop_reference_setting: float | None = None
     endstop_reference_name: str | None = None  # ``None``: ``reference_name``
+    #: Samples per shortest ISO 8608 wave on the road's grid (``road_dx_m``).
+    road_samples_per_wavelength: int = PROFILE_SAMPLES_PER_WAVELENGTH
 
     def __init__(self, config: EnvConfig) -> None:
         self.config = config
@@ -426,26 +438,57 @@ class PlantDefinition(ABC):
         return self.acc_ref_m_s2 * 2.0**octaves * math.sqrt(
             scenario.speed_kmh / self.acc_ref_speed_kmh)
 
-    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadTimeSeries:
-        """Road under each wheel at the physics step for the whole episode."""
+    @property
+    def road_dx_m(self) -> float:
+        """Step (m) of the road's spatial grid: ``road_samples_per_wavelength`` samples per
+        shortest wave of the ISO 8608 band (:func:`~suspension_env.roads.profile_dx_m`)."""
+        return profile_dx_m(samples_per_wavelength=self.road_samples_per_wavelength)
+
+    def road_length_m(self, speed_kmh: float) -> float:
+        """Road (m) an episode at ``speed_kmh`` covers: from the rear axle at ``t = 0`` to the
+        front axle two control steps after the end (the spare step a batch may take, and the
+        velocity input's look-ahead of one physics step), plus one sample."""
+        c = self.config
+        return ((self.wheelbase_m or 0.0) + kmh_to_mps(speed_kmh) * (c.n_steps + 2)
+                * c.control_dt + self.road_dx_m)
+
+    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadProfile:
+        """The episode's tracks (one, or the full car's left and right) on the fixed grid
+        ``−L_wb + n · dx``, ``dx = road_dx_m`` (set by the ISO 8608 band, never by the speed or
+        ``physics_dt``): the kernel interpolates them at each wheel and substep."""
         c = self.config
         speed = kmh_to_mps(scenario.speed_kmh)
         duration = c.n_steps * c.control_dt
-        if scenario.road in ROAD_CLASSES:
-            return road_time_series(scenario.road, speed, duration, c.physics_dt, rng,
-                                    wheelbase_m=self.wheelbase_m, n_tracks=self.n_tracks)
-        if scenario.road in ("bump", "sine_sweep"):
-            profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
-            return profile_time_series(profile, speed, duration, c.physics_dt,
-                                       wheelbase_m=self.wheelbase_m, n_tracks=self.n_tracks)
-        # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode.
         behind = self.wheelbase_m or 0.0
+        dx = self.road_dx_m
+        length = self.road_length_m(scenario.speed_kmh)
+        if scenario.road in ROAD_CLASSES:
+            # Seed 000 eq (32): independent left and right tracks (the left one drawn first).
+            z = iso8608(scenario.road, length, dx, rng, size=self.n_tracks)
+            if self.n_tracks == 2:
+                z = correlated_pair(z[0], z[1], 0.0)
+            return RoadProfile(-behind, dx, z, speed)
+        if scenario.road in ("bump", "sine_sweep"):
+            # The closed-form events sampled on the same grid (the same on every track, seed
+            # 002: "the bump is evenly applied to the left and right wheels").
+            profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
+            x = -behind + dx * np.arange(_profile_samples(length, dx))
+            return RoadProfile(-behind, dx, np.repeat(profile(x)[None], self.n_tracks, axis=0),
+                               speed)
+        # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode; the last
+        # paved part runs on over the whole grid (the front axle's lead and the spare steps).
         paved, unpaved = c.paved_unpaved_classes
-        x, z = paved_unpaved_paved_profile(rng, speed, (duration / 3,) * 3, start_m=-behind,
-                                           paved_class=paved, unpaved_class=unpaved)
-        tracks = np.repeat(z[None], self.n_tracks, axis=0)  # the same surface on both tracks
-        return tracks_time_series(x[0], x[1] - x[0], tracks, speed, duration, c.physics_dt,
-                                  wheelbase_m=self.wheelbase_m)
+        last = (length - dx) / speed - 2 * duration / 3
+        _, z = paved_unpaved_paved_profile(rng, speed, (duration / 3, duration / 3, last),
+                                           start_m=-behind, paved_class=paved,
+                                           unpaved_class=unpaved, dx_m=dx)
+        return RoadProfile(-behind, dx, np.repeat(z[None], self.n_tracks, axis=0), speed)
+
+
+def _profile_samples(length_m: float, dx_m: float) -> int:
+    """Samples of a road ``length_m`` long at ``dx_m`` (as :func:`~suspension_env.roads.iso8608`
+    counts them)."""
+    return math.floor(length_m / dx_m + 1e-9) + 1
 
 
 def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
@@ -453,10 +496,28 @@ def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
     return -stiffness_n_m * (np.maximum(stroke - limit_m, 0.0) + np.minimum(stroke + limit_m, 0.0))
 
 
+@dataclass(frozen=True)
+class RoadLayout:
+    """Where each wheel reads the road: its track and lag behind the front axle (m), the grid
+    step ``dx_m`` (m), the physics step (s), the substeps per control step, and whether the
+    plant's road input is the velocity (the tractor) or the height."""
+
+    wheel_track: Array
+    wheel_lag_m: Array
+    dx_m: float
+    physics_dt: float
+    substeps: int
+    velocity_input: bool
+
+
 @dataclass
 class _Episode:
     """Per-row episode data, preallocated for the batch.
 
+    The road is held as each row's tracks on a fixed spatial grid (small: the full car's two
+    tracks are 34 KB a row, the quarter car's one 57 KB at 90 km/h) and read by interpolation
+    at each wheel and substep, the same way by the kernel and by :meth:`wheel_heights`;
+    ``road_disp_at_steps`` is derived from them.
     Every metric is over the physics-rate record (the end of every substep), never one sample
     per control step (a held force's intersample motion would alias into Wk's 4–8 Hz band); the
     record itself is not kept: the comfort acceleration feeds the core's
@@ -464,14 +525,19 @@ class _Episode:
     maxima here.
     """
 
-    # T is the episode's control steps plus one spare, S the substeps per control step.
-    road_input: Array  # (N, T·S, W) plant road input per substep
-    road_disp_at_steps: Array  # (N, T + 1, W) road displacement at the control instants (m)
+    # The road: each row's tracks on the grid x0 + n·dx (float32: 7 significant digits, under
+    # 1 nm on a centimetre road; the kernel interpolates in float64), where the front axle is at
+    # ``x = v·t`` and each wheel ``lag`` behind it (RoadLayout).
+    profile: Array  # (N, n_tracks, L) road height (m)
+    profile_x0_m: Array  # (N,) position of the first sample (m)
+    speed_mps: Array  # (N,) the row's speed (m/s)
+    layout: RoadLayout
+    # T is the episode's control steps plus one spare.
     noise: Array  # (N, T + 1, n_noise) standard normals, one row per observation
-    sum_stroke_sq: Array  # (N,) Σ stroke² over substeps and actuators (m²)
+    #: (N, 3) over substeps and actuators (wheels): Σ stroke² (m²), Σ (dynamic tyre load /
+    #: static load)², Σ device force² (N²)
+    sum_sq: Array
     max_stroke: Array  # (N,) max |stroke| (m)
-    sum_tire_ratio_sq: Array  # (N,) Σ (dynamic tyre load / static load)² over substeps, wheels
-    sum_force_sq: Array  # (N,) Σ device force² over substeps and actuators (N²)
     passivity_violations: Array  # (N,) substeps at which some device injected power
     t: Array  # (N,) control step index
     contacts: Array  # (N,) end-stop contact events
@@ -480,9 +546,53 @@ class _Episode:
     scenarios: list[EpisodeRoad | None] = field(default_factory=list)
     params: list[Any] = field(default_factory=list)  # each row's (randomised) parameters
 
+    _at_steps: Array | None = None  # road_disp_at_steps, once asked for
+
+    def wheel_heights(self, rows: Array, k: Array) -> Array:
+        """Road height (m) under each wheel of ``rows[r]`` at the physics instant ``k[r]·dt``
+        (``rows`` and ``k`` broadcast against each other, then flattened): (R, W), interpolated
+        as in the kernel (:func:`kernel.wheel_heights`)."""
+        lay = self.layout
+        rows, k = (np.ascontiguousarray(a, dtype=np.int64).ravel()
+                   for a in np.broadcast_arrays(rows, k))
+        out = np.empty((rows.size, lay.wheel_track.size))
+        kernel.wheel_heights(self.profile, self.profile_x0_m, lay.dx_m, self.speed_mps,
+                             lay.wheel_track, lay.wheel_lag_m, rows, k, lay.physics_dt, out)
+        return out
+
+    def road_inputs(self, rows: Array, k: Array) -> Array:
+        """The plant's road input over the substep ``[t_k, t_{k+1})`` of ``rows[r]`` (k[r]):
+        the height at ``t_k`` (m), or for a velocity-input plant the forward difference
+        ``(z(t_{k+1}) − z(t_k)) / dt`` (m/s), whose hold integrates to the height."""
+        z = self.wheel_heights(rows, k)
+        if not self.layout.velocity_input:
+            return z
+        return (self.wheel_heights(rows, np.asarray(k) + 1) - z) / self.layout.physics_dt
+
+    def road_at_steps(self, row: int, steps: Array) -> Array:
+        """Road height (m) under each wheel of ``row`` at the control instants ``steps``:
+        (len(steps), W)."""
+        steps = np.asarray(steps, dtype=np.int64)
+        return self.wheel_heights(np.full(steps.size, row), steps * self.layout.substeps)
+
+    @property
+    def road_disp_at_steps(self) -> Array:
+        """(N, T + 1, W) the road height (m) at every control instant of every row, computed
+        from the profiles on first use and kept until the next reset."""
+        if self._at_steps is None:
+            n, steps = self.profile.shape[0], self.noise.shape[1]
+            rows = np.repeat(np.arange(n), steps)
+            k = np.tile(np.arange(steps), n) * self.layout.substeps
+            self._at_steps = self.wheel_heights(rows, k).reshape(n, steps, -1)
+        return self._at_steps
+
+    def buffers_nbytes(self) -> int:
+        """Bytes held by the episode's arrays (the road's profiles, noise, counters)."""
+        return sum(v.nbytes for v in vars(self).values() if isinstance(v, np.ndarray))
+
     def clear_sums(self, rows: Array) -> None:
         """Zero the running sums and counters of ``rows`` (a new episode)."""
-        for name in ("sum_stroke_sq", "max_stroke", "sum_tire_ratio_sq", "sum_force_sq",
+        for name in ("sum_sq", "max_stroke",
                      "passivity_violations", "t", "contacts", "infeasible"):
             getattr(self, name)[rows] = 0
         self.in_contact[rows] = False
@@ -513,11 +623,18 @@ class SuspensionCore:
         # is discarded by the next-step autoreset), so every index stays in range.
         T += 1
         zeros = np.zeros
+        track, lag = wheel_layout(d.n_tracks, d.wheelbase_m)
+        if track.size != w:
+            raise RuntimeError(f"{d.env_id}: {w} wheels but {track.size} on the road layout")
+        layout = RoadLayout(track, lag, d.road_dx_m, c.physics_dt, S,
+                            self.plant.road_input == "velocity")
+        # Sized for the config's top speed (a faster reset option grows it).
+        n_x = _profile_samples(d.road_length_m(c.speed_kmh[1]), layout.dx_m)
         self.ep = _Episode(
-            road_input=zeros((num_envs, T * S, w)), road_disp_at_steps=zeros((num_envs, T + 1, w)),
+            profile=zeros((num_envs, d.n_tracks, n_x), dtype=np.float32),
+            profile_x0_m=zeros(num_envs), speed_mps=zeros(num_envs), layout=layout,
             noise=zeros((num_envs, T + 1, d.n_noise)),
-            sum_stroke_sq=zeros(num_envs), max_stroke=zeros(num_envs),
-            sum_tire_ratio_sq=zeros(num_envs), sum_force_sq=zeros(num_envs),
+            sum_sq=zeros((num_envs, 3)), max_stroke=zeros(num_envs),
             passivity_violations=zeros(num_envs, dtype=int), t=zeros(num_envs, dtype=int),
             contacts=zeros(num_envs, dtype=int), in_contact=zeros(num_envs, dtype=bool),
             infeasible=zeros(num_envs, dtype=int), scenarios=[None] * num_envs,
@@ -548,6 +665,76 @@ class SuspensionCore:
         self._contact = np.zeros(num_envs, dtype=bool)
         self._sums = np.zeros((num_envs, 4))
         self._force = np.zeros((num_envs, k))
+        self._road_now = np.zeros((num_envs, w))  # road height at the control instant (m)
+        self._force_cmd = np.zeros((num_envs, k))
+        # The reward: weights and the divisors of the means of its components
+        # (score_step), and the step's outputs.
+        d_w = c.reward_weights
+        self._reward_weights = np.array([d_w[name] for name in REWARD_COMPONENTS])
+        self._reward_scales = np.array([S, S * k * d.travel_limit_m ** 2, S * w,
+                                        S * k * d.force_ref_n ** 2], dtype=float)
+        self._rewards = np.zeros((num_envs, len(REWARD_COMPONENTS)))
+        self._reward = np.zeros(num_envs)
+        self._cost = np.zeros(num_envs)
+        self._infeasible = np.zeros(num_envs, dtype=bool)
+        self._violation = np.zeros((num_envs, k), dtype=bool)
+        self._device_kernel = self._device_constants()
+        self._sensor_kernel = self._sensor_constants()
+        self._readings = np.zeros((num_envs, len(self._sensor_kernel[0])))
+        self._all_rows = np.ones(num_envs, dtype=bool)
+
+    def _device_constants(self) -> tuple[Any, ...]:
+        """What :func:`~suspension_env.envs.kernel.device_step` reads of the device (its
+        kind, rule, range, scale and dynamics), its state arrays aside."""
+        from suspension_env.action_maps import CVD_SPAN_EPS
+        from suspension_env.devices import CVD, ActiveActuator, SemiActiveDamper
+
+        dev, c = self.device, self.config
+        mode = kernel.FORCE_MODE if c.action_mode == "force" else kernel.DAMPING_MODE
+        passive = self.hardware != "controlled"
+        scale = float(self.definition.action_map.force_scale_n) if not passive else 1.0
+        if isinstance(dev, SemiActiveDamper):
+            p = dev.params
+            kind, hold, low, high = kernel.DAMPER, p.rule == "hold", p.c_min, p.c_max
+            v_eps = p.v_eps
+        elif isinstance(dev, CVD):
+            kind, hold, low, high, v_eps = kernel.CVD_DEVICE, False, 0.0, 1.0, 0.0
+        elif isinstance(dev, ActiveActuator):
+            kind, hold, low, high, v_eps = kernel.ACTIVE, False, 0.0, 0.0, 0.0
+        else:
+            raise TypeError(f"no compiled step for the device {type(dev).__name__}")
+        f_max = math.inf if getattr(dev, "f_max", None) is None else float(dev.f_max)
+        return (kind, mode, hold, passive, float(low), float(high), float(v_eps), scale, f_max,
+                CVD_SPAN_EPS, self._cvd_fit, dev.dynamics.alpha, dev.dynamics.delay_steps)
+
+    def _sensor_constants(self) -> tuple[Array, ...]:
+        """The definition's ``sensor_recipe`` as the arrays
+        :func:`~suspension_env.envs.kernel.read_sensors` reads: each reading's kind, index and
+        noise column, its noise scale; each LVDT channel's output row and noise column, its
+        noise scale; the LVDT's derivative gain and pole."""
+        d, slices = self.definition, self._plant_arrays["slices"]
+        kinds = {"value": kernel.WHITE, "position": kernel.LVDT_POSITION,
+                 "rate": kernel.LVDT_RATE}
+        columns, coefs, channels = [], [], {}
+        for sensor, output, signal, index, noise in d.sensor_recipe:
+            row = slices[signal].start + index
+            unit = self.sensors[sensor]
+            if output == "value":
+                columns.append((kinds[output], row, noise))
+                coefs.append(unit.noise_scale * unit.noise_std)
+            else:
+                channels.setdefault(index, (row, noise, unit.noise_scale * unit.noise_std_m))
+                columns.append((kinds[output], index, noise))
+                coefs.append(0.0)
+        lvdt = self.sensors.get("lvdt")
+        order = sorted(channels)
+        if order != list(range(len(order))):
+            raise ValueError(f"{d.env_id}: sensor_recipe's LVDT channels must be 0 … n − 1, got "
+                             f"{order}")
+        rows = np.array([channels[c][:2] for c in order], dtype=np.int64).reshape(-1, 2)
+        return (np.array(columns, dtype=np.int64), np.array(coefs),
+                rows, np.array([channels[c][2] for c in order]),
+                float(lvdt.gain_per_s) if lvdt else 0.0, float(lvdt.pole) if lvdt else 0.0)
 
     # ------------------------------------------------------------------------------ reset
     def reset_rows(self, rows: Array, rngs: list[np.random.Generator],
@@ -558,17 +745,20 @@ class SuspensionCore:
         Returns the first observations of all rows (N, obs_dim).
         """
         d, c, ep = self.definition, self.config, self.ep
+        ep._at_steps = None
         for i in np.flatnonzero(rows):
             scenario = d.draw_scenario(rngs[i], options[i])
             road = d.make_road(scenario, rngs[i])
-            n = road.n_steps  # physics steps of the episode; the spare step repeats the last
-            at_steps = road.displacement_m[:, :: c.substeps].T  # (episode steps + 1, W)
-            ep.road_disp_at_steps[i, : len(at_steps)] = at_steps
-            ep.road_disp_at_steps[i, len(at_steps) :] = at_steps[-1]
-            road_input = (road.velocity_mps if self.plant.road_input == "velocity"
-                          else road.displacement_m[:, :-1]).T
-            ep.road_input[i, :n] = road_input
-            ep.road_input[i, n:] = 0.0 if self.plant.road_input == "velocity" else road_input[-1]
+            n_x = road.tracks_m.shape[1]
+            if n_x > ep.profile.shape[2]:  # a reset option faster than the config's speeds
+                grown = np.zeros((*ep.profile.shape[:2], n_x), dtype=ep.profile.dtype)
+                grown[:, :, : ep.profile.shape[2]] = ep.profile
+                grown[:, :, ep.profile.shape[2] :] = ep.profile[:, :, -1:]
+                ep.profile = grown
+            ep.profile[i, :, :n_x] = road.tracks_m
+            ep.profile[i, :, n_x:] = ep.profile[i, :, n_x - 1 : n_x]  # held beyond the road
+            ep.profile_x0_m[i] = road.x0_m
+            ep.speed_mps[i] = road.speed_mps
             ep.noise[i, : c.n_steps + 1] = rngs[i].standard_normal((c.n_steps + 1, d.n_noise))
             ep.noise[i, c.n_steps + 1 :] = 0.0
             ep.scenarios[i] = scenario
@@ -598,7 +788,8 @@ class SuspensionCore:
         sensors and counters. Returns the first observations of all rows (N, obs_dim)."""
         d, ep = self.definition, self.ep
         road = self._road_at(0 * ep.t)
-        self.x[rows] = self.plant.initial_state(ep.road_disp_at_steps[rows, 0])
+        self._road_now[rows] = ep.wheel_heights(np.flatnonzero(rows), 0)
+        self.x[rows] = self.plant.initial_state(self._road_now[rows])
         stroke, rate = self.plant.kinematics(self.x, road)
         self._stroke[rows], self._rate[rows] = stroke[rows], rate[rows]
         self._v_prev[rows] = rate[rows]
@@ -619,52 +810,62 @@ class SuspensionCore:
 
         Returns ``(obs, reward, truncated, info)``; ``info`` holds arrays over the rows.
         """
-        d, c, ep = self.definition, self.config, self.ep
-        rows = np.arange(self.num_envs)
-        S = c.substeps
-        if self.hardware == "controlled":
-            out, force_cmd = d.command(self.device, action, self._rate)
-        else:
-            out, force_cmd = d.reference_command(self.device, self._rate)
-        contact, sums = self._contact, self._sums
-        if not self._advance(out.setting):
+        ep = self.ep
+        setting, force_cmd, violation = self._command(action)
+        if not self._advance(setting):
             self._diverged()
         sig = self.signals_now()
-        obs_noise = ep.noise[rows, ep.t]
-        # The constraint's cost: the end-stop contacts this step started (a contact lasting
-        # several steps costs once), so an episode's Σ cost is its ``endstop_contacts``.
-        started = contact & ~ep.in_contact
-        cost = started.astype(float)
-        ep.contacts += started
-        ep.in_contact = contact.copy()
-        ep.infeasible += np.any(out.passivity_violation, axis=1)
-        ep.sum_stroke_sq += sums[:, 1]
-        ep.sum_tire_ratio_sq += sums[:, 2]
-        ep.sum_force_sq += sums[:, 3]
-        k, w = self.n_actuators, self.plant.n_wheels
-        rewards = {
-            # Mean over the step's substeps of the squared (capped) comfort acceleration.
-            "comfort": -sums[:, 0] / S,
-            "stroke": -sums[:, 1] / (S * k * d.travel_limit_m ** 2),
-            "tire": -sums[:, 2] / (S * w),
-            "effort": -sums[:, 3] / (S * k * d.force_ref_n ** 2),
-            "endstop": -contact.astype(float),
-        }
-        reward = sum(rewards[name] * c.reward_weights[name] for name in REWARD_COMPONENTS)
+        kernel.score_step(self._sums, self._contact, violation, self._reward_weights,
+                          self._reward_scales, ep.contacts, ep.in_contact, ep.infeasible,
+                          ep.sum_sq, self._rewards, self._reward, self._cost, self._infeasible)
+        components = self._rewards.T.copy()
+        rewards = dict(zip(REWARD_COMPONENTS, components, strict=True))
+        cost, infeasible, contact = self._cost.copy(), self._infeasible.copy(), self._contact.copy()
         self.prev_action = action.copy()
-        obs = self._observe(sig, obs_noise, None)
+        obs = self._observation(self._read_sensors(sig, self._all_rows))
         truncated = ep.t >= self.horizon
         info = {
             "acc": sig["acc"], "acc_substeps": self._acc.copy(), "stroke": sig["stroke"],
             "stroke_rate": sig["stroke_rate"], "tire_defl": sig["tire_defl"],
-            "force": sig["device_force"], "force_cmd": force_cmd, "setting": out.setting,
-            "road": ep.road_disp_at_steps[rows, ep.t], "infeasible_command":
-            np.any(out.passivity_violation, axis=1), "endstop": contact.copy(),
-            "rewards": {name: rewards[name] * c.reward_weights[name]
-                        for name in REWARD_COMPONENTS},
+            "force": sig["device_force"], "force_cmd": force_cmd.copy(),
+            "setting": setting.copy(), "road": self._road_now.copy(),
+            "infeasible_command": infeasible, "endstop": contact, "rewards": rewards,
             "cost": cost, "costs": {"endstop": cost},
         }
-        return obs, reward, truncated, info
+        return obs, self._reward.copy(), truncated, info
+
+    def _command(self, action: Array) -> tuple[Array, Array, Array]:
+        """The device's step for ``action`` (N, k) in [-1, 1] (the reference hardware: its
+        passive setting), compiled (:func:`~suspension_env.envs.kernel.device_step`) on the
+        device object's own state arrays: the held setting, the commanded force and the
+        passivity-violation flags (N, k)."""
+        dev = self.device
+        setting = dev._force if self._device_kernel[0] == kernel.ACTIVE else dev._setting
+        target = getattr(dev, "_target", setting)
+        kernel.device_step(np.ascontiguousarray(action, dtype=float), self._rate,
+                           *self._device_kernel, target, setting, dev.dynamics._y,
+                           dev.dynamics._buffer, dev.dynamics._head, self._force_cmd,
+                           self._violation)
+        return setting, self._force_cmd, self._violation
+
+    def _read_sensors(self, sig: dict[str, Array], mask: Array) -> Array:
+        """The sensor readings (N, readings) at the control instant the last step ended on
+        (:func:`~suspension_env.envs.kernel.read_sensors`, the definition's
+        ``sensor_recipe``); only the rows in ``mask`` advance the LVDT filters."""
+        columns, coefs, lvdt_rows, lvdt_coefs, gain, pole = self._sensor_kernel
+        lvdt = self.sensors.get("lvdt")
+        n = self.num_envs
+        state = ((lvdt._y_prev.reshape(n, -1), lvdt._rate.reshape(n, -1), lvdt._primed)
+                 if lvdt is not None else (np.zeros((n, 1)), np.zeros((n, 1)),
+                                           np.zeros(n, dtype=bool)))
+        kernel.read_sensors(self._y, self.ep.noise, self.ep.t, columns, coefs, lvdt_rows,
+                            lvdt_coefs, gain, pole, *state, mask, self._readings)
+        return self._readings
+
+    def _observation(self, readings: Array) -> Array:
+        """The observation: the readings (or the true state) and the previous action."""
+        head = self.x if self.config.observation == "state" else readings
+        return np.hstack([head, self.prev_action])
 
     def _advance(self, setting: Array) -> bool:
         """The step's physics substeps, every row, with the device ``setting`` held
@@ -675,7 +876,9 @@ class SuspensionCore:
         ride, comfort = self.ride, self._comfort_filter
         return kernel.advance(
             self.x, self._v_prev, self._stroke, self._rate, ep.t,
-            np.ascontiguousarray(setting, dtype=float), ep.road_input,
+            np.ascontiguousarray(setting, dtype=float), ep.profile, ep.profile_x0_m,
+            ep.layout.dx_m, ep.speed_mps, ep.layout.wheel_track, ep.layout.wheel_lag_m,
+            ep.layout.velocity_input, self._road_now,
             p["kind"], self._which, p["step_m"], p["kin_m"], p["out_m"], p["strut_c"],
             p["acc_row"], p["tire_row"],
             self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, d.endstop_stiffness_n_m,
@@ -712,13 +915,9 @@ class SuspensionCore:
             f"parameters avoid it.")
 
     # --------------------------------------------------------------------------- helpers
-    def _road_input_at(self, index: Array) -> Array:
-        return self.ep.road_input[np.arange(self.num_envs), index]
-
     def _road_at(self, step: Array) -> Array:
-        """Plant road input at the start of control step ``step`` (the last one at the end)."""
-        last = self.ep.road_input.shape[1] - 1
-        return self._road_input_at(np.minimum(step * self.config.substeps, last))
+        """Plant road input of every row over the first substep of control step ``step``."""
+        return self.ep.road_inputs(np.arange(self.num_envs), step * self.config.substeps)
 
     def _signals_at(self, x: Array, road_input: Array) -> dict[str, Array]:
         """Signals at an instant, including the device and end-stop force there."""
@@ -750,10 +949,10 @@ class SuspensionCore:
         k, w = self.n_actuators, self.plant.n_wheels
         return {
             **self.ride.values(row),
-            "rms_stroke": math.sqrt(ep.sum_stroke_sq[row] / (m * k)),
+            "rms_stroke": math.sqrt(ep.sum_sq[row, 0] / (m * k)),
             "max_stroke": float(ep.max_stroke[row]),
-            "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_tire_ratio_sq[row] / (m * w)),
-            "rms_force": math.sqrt(ep.sum_force_sq[row] / (m * k)),
+            "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_sq[row, 1] / (m * w)),
+            "rms_force": math.sqrt(ep.sum_sq[row, 2] / (m * k)),
             "endstop_contacts": int(ep.contacts[row]),
             # Some actuator's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps (a
             # substep once, however many actuators inject): never, for semi-active hardware;
