@@ -5,103 +5,103 @@ rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.416207
-  endstop_contacts: 1
+  mean_a_w: 0.416831
+  endstop_contacts: 0
   guard_share: 0.0
-  admissible: false
+  admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.423679
+  mean_a_w: 0.424325
   endstop_contacts: 0
-  guard_share: 0.002067
+  guard_share: 0.002217
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.418435
+  mean_a_w: 0.419091
   endstop_contacts: 0
-  guard_share: 0.00065
+  guard_share: 0.000628
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.416617
+  mean_a_w: 0.417229
   endstop_contacts: 0
-  guard_share: 0.000128
+  guard_share: 8.9e-05
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.416275
+  mean_a_w: 0.416854
   endstop_contacts: 0
-  guard_share: 3.9e-05
+  guard_share: 1.7e-05
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.428917
+  mean_a_w: 0.429573
   endstop_contacts: 0
-  guard_share: 0.003494
+  guard_share: 0.003561
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.421185
+  mean_a_w: 0.421893
   endstop_contacts: 0
-  guard_share: 0.001172
+  guard_share: 0.001233
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.417422
+  mean_a_w: 0.418291
   endstop_contacts: 0
   guard_share: 0.000256
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.416703
+  mean_a_w: 0.41703
   endstop_contacts: 0
-  guard_share: 8.9e-05
+  guard_share: 5.0e-05
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.440646
+  mean_a_w: 0.440131
   endstop_contacts: 0
-  guard_share: 0.006211
+  guard_share: 0.006333
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.427036
+  mean_a_w: 0.42797
   endstop_contacts: 0
-  guard_share: 0.002406
+  guard_share: 0.002517
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.420181
+  mean_a_w: 0.420977
   endstop_contacts: 0
-  guard_share: 0.000733
+  guard_share: 0.0008
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.417627
+  mean_a_w: 0.418486
   endstop_contacts: 0
-  guard_share: 0.00025
+  guard_share: 0.000267
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.475897
+  mean_a_w: 0.476666
   endstop_contacts: 0
-  guard_share: 0.016222
+  guard_share: 0.016083
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.452155
+  mean_a_w: 0.451454
   endstop_contacts: 0
-  guard_share: 0.008378
+  guard_share: 0.008194
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.43587
+  mean_a_w: 0.436175
   endstop_contacts: 0
   guard_share: 0.004083
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.426923
+  mean_a_w: 0.427699
   endstop_contacts: 0
-  guard_share: 0.001822
+  guard_share: 0.001928
   admissible: true

@@ -35,7 +35,7 @@ grid:
   admissible: false
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.740154
+  mean_a_w: 0.740157
   endstop_contacts: 0
   guard_share: 0.011
   admissible: true
@@ -53,7 +53,7 @@ grid:
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.552526
+  mean_a_w: 0.552524
   endstop_contacts: 0
   guard_share: 0.001881
   admissible: true

@@ -5,103 +5,103 @@ rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.280362
-  endstop_contacts: 10
+  mean_a_w: 0.278551
+  endstop_contacts: 14
   guard_share: 0.0
   admissible: false
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.382246
+  mean_a_w: 0.380875
   endstop_contacts: 0
-  guard_share: 0.014139
+  guard_share: 0.013378
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.352249
+  mean_a_w: 0.355556
   endstop_contacts: 0
-  guard_share: 0.007289
+  guard_share: 0.007322
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.332987
+  mean_a_w: 0.332646
   endstop_contacts: 0
-  guard_share: 0.003689
+  guard_share: 0.003783
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.305741
+  mean_a_w: 0.306401
   endstop_contacts: 0
-  guard_share: 0.001428
+  guard_share: 0.001561
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.38919
+  mean_a_w: 0.388182
   endstop_contacts: 0
-  guard_share: 0.01555
+  guard_share: 0.015439
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.361081
+  mean_a_w: 0.364635
   endstop_contacts: 0
-  guard_share: 0.008872
+  guard_share: 0.008806
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.333719
+  mean_a_w: 0.339427
   endstop_contacts: 0
-  guard_share: 0.004278
+  guard_share: 0.004689
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.307298
+  mean_a_w: 0.309345
   endstop_contacts: 0
-  guard_share: 0.001617
+  guard_share: 0.001844
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.397728
+  mean_a_w: 0.398767
   endstop_contacts: 0
-  guard_share: 0.01825
+  guard_share: 0.018311
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.377689
+  mean_a_w: 0.379838
   endstop_contacts: 0
-  guard_share: 0.011739
+  guard_share: 0.011656
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.342041
+  mean_a_w: 0.345894
   endstop_contacts: 0
-  guard_share: 0.005594
+  guard_share: 0.005711
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.31247
+  mean_a_w: 0.314965
   endstop_contacts: 0
-  guard_share: 0.002267
+  guard_share: 0.002389
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.440322
+  mean_a_w: 0.44095
   endstop_contacts: 0
-  guard_share: 0.030617
+  guard_share: 0.030172
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.40853
+  mean_a_w: 0.406965
   endstop_contacts: 0
-  guard_share: 0.018961
+  guard_share: 0.018922
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.382796
+  mean_a_w: 0.381389
   endstop_contacts: 0
-  guard_share: 0.011806
+  guard_share: 0.011428
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.342837
+  mean_a_w: 0.343535
   endstop_contacts: 0
-  guard_share: 0.005683
+  guard_share: 0.005806
   admissible: true

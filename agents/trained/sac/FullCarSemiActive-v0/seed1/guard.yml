@@ -1,107 +1,107 @@
 horizon_s: 0.03
-margin: 0.9
+margin: 0.7
 tuned_on: validation
 rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.450735
-  endstop_contacts: 2
+  mean_a_w: 0.4441
+  endstop_contacts: 3
   guard_share: 0.0
   admissible: false
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.463705
+  mean_a_w: 0.458236
   endstop_contacts: 1
-  guard_share: 0.006228
+  guard_share: 0.006333
   admissible: false
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.457596
+  mean_a_w: 0.449606
   endstop_contacts: 1
-  guard_share: 0.003039
+  guard_share: 0.003044
   admissible: false
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.453411
+  mean_a_w: 0.446768
   endstop_contacts: 1
-  guard_share: 0.001811
+  guard_share: 0.001761
   admissible: false
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.451371
+  mean_a_w: 0.444794
   endstop_contacts: 1
-  guard_share: 0.000417
+  guard_share: 0.000378
   admissible: false
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.468811
+  mean_a_w: 0.465811
   endstop_contacts: 0
-  guard_share: 0.008633
+  guard_share: 0.008806
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.46539
-  endstop_contacts: 0
-  guard_share: 0.005039
-  admissible: true
+  mean_a_w: 0.460257
+  endstop_contacts: 1
+  guard_share: 0.005172
+  admissible: false
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.45902
+  mean_a_w: 0.452443
   endstop_contacts: 1
   guard_share: 0.002906
   admissible: false
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.453947
+  mean_a_w: 0.446896
   endstop_contacts: 1
-  guard_share: 0.001067
+  guard_share: 0.001006
   admissible: false
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.480617
+  mean_a_w: 0.476398
   endstop_contacts: 0
-  guard_share: 0.012561
+  guard_share: 0.012361
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.468145
+  mean_a_w: 0.466017
   endstop_contacts: 0
-  guard_share: 0.007506
+  guard_share: 0.007656
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.46622
-  endstop_contacts: 0
-  guard_share: 0.00455
-  admissible: true
+  mean_a_w: 0.462257
+  endstop_contacts: 1
+  guard_share: 0.004644
+  admissible: false
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.460802
-  endstop_contacts: 0
-  guard_share: 0.002433
-  admissible: true
+  mean_a_w: 0.454793
+  endstop_contacts: 1
+  guard_share: 0.002489
+  admissible: false
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.504496
+  mean_a_w: 0.501346
   endstop_contacts: 0
-  guard_share: 0.023633
+  guard_share: 0.023278
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.492417
+  mean_a_w: 0.485723
   endstop_contacts: 0
-  guard_share: 0.015411
+  guard_share: 0.015139
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.479168
+  mean_a_w: 0.474937
   endstop_contacts: 0
-  guard_share: 0.010256
+  guard_share: 0.010233
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.474212
+  mean_a_w: 0.468436
   endstop_contacts: 0
-  guard_share: 0.006894
+  guard_share: 0.006778
   admissible: true

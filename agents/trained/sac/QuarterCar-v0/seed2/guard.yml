@@ -5,103 +5,103 @@ rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.692977
+  mean_a_w: 0.692967
   endstop_contacts: 0
   guard_share: 0.0
   admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.875598
+  mean_a_w: 0.873131
   endstop_contacts: 0
-  guard_share: 0.014422
+  guard_share: 0.013911
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.814862
+  mean_a_w: 0.814401
   endstop_contacts: 0
   guard_share: 0.007156
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.700165
+  mean_a_w: 0.701008
   endstop_contacts: 0
-  guard_share: 0.000822
+  guard_share: 0.000889
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.695442
+  mean_a_w: 0.695097
   endstop_contacts: 0
-  guard_share: 0.000244
+  guard_share: 0.000222
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.904793
+  mean_a_w: 0.90485
   endstop_contacts: 0
-  guard_share: 0.016089
+  guard_share: 0.016289
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.83997
+  mean_a_w: 0.841249
   endstop_contacts: 0
-  guard_share: 0.008933
+  guard_share: 0.009222
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.709705
+  mean_a_w: 0.713049
   endstop_contacts: 0
-  guard_share: 0.001511
+  guard_share: 0.001667
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.701466
+  mean_a_w: 0.701795
   endstop_contacts: 0
-  guard_share: 0.000644
+  guard_share: 0.000733
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.965367
+  mean_a_w: 0.965423
   endstop_contacts: 0
-  guard_share: 0.022689
+  guard_share: 0.023
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.888639
+  mean_a_w: 0.888141
   endstop_contacts: 0
-  guard_share: 0.012911
+  guard_share: 0.012978
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.778074
+  mean_a_w: 0.777624
   endstop_contacts: 0
-  guard_share: 0.0048
+  guard_share: 0.004644
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.714041
+  mean_a_w: 0.715824
   endstop_contacts: 0
-  guard_share: 0.001444
+  guard_share: 0.001578
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 1.120943
+  mean_a_w: 1.127682
   endstop_contacts: 0
-  guard_share: 0.041622
+  guard_share: 0.041844
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 1.03695
+  mean_a_w: 1.039401
   endstop_contacts: 0
-  guard_share: 0.026467
+  guard_share: 0.026356
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.917432
+  mean_a_w: 0.917868
   endstop_contacts: 0
-  guard_share: 0.014511
+  guard_share: 0.014689
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.781135
+  mean_a_w: 0.783379
   endstop_contacts: 0
-  guard_share: 0.006378
+  guard_share: 0.006533
   admissible: true
