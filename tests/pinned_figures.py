@@ -105,10 +105,12 @@ def run_key(run: Path) -> str:
 
 def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
     """Each shipped run, loaded with ``TrainedAgent.load``, on its env's smoke suite with the
-    env arguments it was trained with: the aggregate metrics, by :func:`run_key`."""
+    env arguments it is scored with (:func:`agents.leaderboard.scoring_env_kwargs`): the
+    aggregate metrics, by :func:`run_key`."""
     import yaml
 
     from agents import training
+    from agents.leaderboard import scoring_env_kwargs
     from suspension_env import evaluation
 
     out = {}
@@ -117,7 +119,7 @@ def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
             config = yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
             result = evaluation.evaluate(
                 training.TrainedAgent.load(run), config["env_id"], "smoke",
-                env_kwargs=config["hyperparams"].get("env_kwargs") or {})
+                env_kwargs=scoring_env_kwargs(config["hyperparams"].get("env_kwargs")))
             out[run_key(run)] = result.aggregate
     return json_copy(out)
 
