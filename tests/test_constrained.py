@@ -291,7 +291,8 @@ def test_the_yaml_keys_are_run_keys_and_the_cli_gains_merge_into_them(tmp_path, 
 @pytest.mark.parametrize("argv, message", [
     (["--cost-limit", "-1"], "cost_limit must be a finite number >= 0, got -1.0"),
     (["--cost-limit", "nan"], "cost_limit must be a finite number >= 0"),
-    (["--lagrangian", "kp:1"], "lagrangian needs cost_limit"),
+    # the shipped YAML sets a cost_limit on every env: gains without one need it removed
+    (["--params", "cost_limit:null", "--lagrangian", "kp:1"], "lagrangian needs cost_limit"),
     (["--cost-limit", "1", "--lagrangian", "kq:1"], "--lagrangian takes KEY:VALUE pairs"),
     (["--cost-limit", "1", "--lagrangian", "lambda_max:0"], "lambda_max must be a finite "
                                                             "number > 0"),
