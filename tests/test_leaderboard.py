@@ -38,11 +38,12 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3",
                           "LQSOFq2+guard"}
     assert {n for n, k in kinds.items() if k == "baseline"} == baselines_expected
-    # One row per shipped algorithm: the seed of three best on validation.
+    # One row per shipped algorithm, the seed of three best on validation, and one with its
+    # tuned end-stop guard (guard.yml beside the run: agents/guarded.py).
     agents = sorted(n for n, k in kinds.items() if k == "agent")
-    assert [n.split()[0] for n in agents] == ["PPO", "SAC"]
-    assert all(re.fullmatch(r"(PPO|SAC) \(seed[012] of 3\)", n) for n in agents), agents
-    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 9
+    assert [n.split()[0] for n in agents] == ["PPO", "PPO+guard", "SAC", "SAC+guard"]
+    assert all(re.fullmatch(r"(PPO|SAC)(\+guard)? \(seed[012] of 3\)", n) for n in agents), agents
+    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 11
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)

@@ -26,7 +26,8 @@ def test_smoke_training_writes_a_loadable_run_folder(algo, tmp_path):
     # The kept policy, loaded and evaluated again, scores what training recorded for it on
     # the selection suite (evaluations.npz at the selected timestep), to the bit.
     log = np.load(run / "evaluations.npz")
-    [kept] = np.flatnonzero(log["timesteps"] == config["selected_at_timestep"])
+    # the first scoring at that timestep (the final one may score the same policy again)
+    kept = np.flatnonzero(log["timesteps"] == config["selected_at_timestep"])[0]
     result = evaluation.evaluate(training.TrainedAgent.load(run), "suspension/QuarterCar-v0",
                                  "smoke")
     assert result.aggregate["a_w"] == log["a_w"][kept]
@@ -138,7 +139,8 @@ def test_same_seed_and_settings_give_the_same_run(algo, tmp_path):
         assert np.array_equal(p.numpy(), q.numpy()), name
     assert np.array_equal(first.normalization.mean, second.normalization.mean)
     for key in curve_a.files:
-        assert np.array_equal(curve_a[key], curve_b[key]), key
+        # NaN: no training episode ended before that scoring (train_episode_cost)
+        assert np.array_equal(curve_a[key], curve_b[key], equal_nan=True), key
 
 
 SMOKE = ["--timesteps", "64", "--n-envs", "1", "--no-progress", "--evaluations", "1",
