@@ -256,7 +256,12 @@ def test_cost_limit_reaches_the_config_the_curves_and_tensorboard(tmp_path):
         assert env.action_space.contains(action)
 
 
-def test_unconstrained_runs_are_written_as_before(tmp_path):
+def test_unconstrained_runs_are_written_as_before(tmp_path, monkeypatch):
+    # an entry without cost_limit (the shipped YAML constrains every env)
+    entry = training.load_hyperparams("ppo", ENV_ID)
+    del entry["cost_limit"]
+    (tmp_path / "ppo.yml").write_text(yaml.safe_dump({ENV_ID: entry}))
+    monkeypatch.setattr(training, "HYPERPARAMS_DIR", tmp_path)
     cli.main(["train", "ppo", ENV_ID, "--out", str(tmp_path), *QUICK, "--timesteps", "64",
               "--n-envs", "1"])
     run = tmp_path / "ppo" / "QuarterCar-v0" / "seed0"
@@ -286,7 +291,8 @@ def test_the_yaml_keys_are_run_keys_and_the_cli_gains_merge_into_them(tmp_path, 
 @pytest.mark.parametrize("argv, message", [
     (["--cost-limit", "-1"], "cost_limit must be a finite number >= 0, got -1.0"),
     (["--cost-limit", "nan"], "cost_limit must be a finite number >= 0"),
-    (["--lagrangian", "kp:1"], "lagrangian needs cost_limit"),
+    # the shipped YAML sets a cost_limit on every env: gains without one need it removed
+    (["--params", "cost_limit:null", "--lagrangian", "kp:1"], "lagrangian needs cost_limit"),
     (["--cost-limit", "1", "--lagrangian", "kq:1"], "--lagrangian takes KEY:VALUE pairs"),
     (["--cost-limit", "1", "--lagrangian", "lambda_max:0"], "lambda_max must be a finite "
                                                             "number > 0"),

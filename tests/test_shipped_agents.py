@@ -46,18 +46,29 @@ def test_shipped_agent_records_its_command_and_evaluates_to_its_pinned_figures(
     assert not moved, pinned_figures.report("shipped_agents_smoke", moved)
 
 
-#: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): PPO 600k
-#: and SAC 150k steps take 2.3-8 and 3.6-6.5 min each on a 2-core machine, so the 36 shipped
-#: runs (about 2.6 hours) would not fit its 90 minutes.
-RETRAINED = [leaderboard.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0" for algo in training.ALGOS]
+#: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): PPO's
+#: 600k steps and the two test-suite evaluations took 15 min on this 2-core machine beside
+#: other work (about 4 min alone); every shipped run at once would not fit CI's 90 minutes.
+#: SAC's shipped runs were not retrained with the constrained learner and the wider training
+#: distribution (the round's 2-core budget went to PPO): their recorded command now trains
+#: another run, so its check waits for them. PPO's was trained on the roads before the
+#: fixed-grid profiles (f429bcf): run again on today's roads, its command gave test a_w 0.750
+#: against the shipped 0.766 (2.1 %, the bar is 1 %), so its check waits for PPO's QuarterCar-v0
+#: runs to be trained again on today's roads.
+NOT_RETRAINED = {
+    "ppo": "the shipped run was trained on the roads before the fixed-grid profiles: its command "
+           "now gives test a_w 0.750 against 0.766 (2.1 %) until it is trained again",
+    "sac": "SAC's shipped runs predate the YAML's training distribution and cost_limit: their "
+           "command trains another run until they are retrained"}
+RETRAINED = [pytest.param(run, id=pinned_figures.run_key(run),
+                          marks=pytest.mark.skip(reason=NOT_RETRAINED[algo])
+                          if algo in NOT_RETRAINED else ())
+             for algo in training.ALGOS
+             for run in [leaderboard.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0"]]
 
 
 @pytest.mark.slow
-@pytest.mark.skip(reason="the shipped runs kept the checkpoint best on the previous (9-scenario) "
-                  "validation suite; their own command now selects on the 45-scenario suite, so "
-                  "it cannot reproduce them until the agents are retrained on today's suites "
-                  "(the constrained-agents issue), and each run would take ~20 min in CI")
-@pytest.mark.parametrize("run", RETRAINED, ids=pinned_figures.run_key)
+@pytest.mark.parametrize("run", RETRAINED)
 def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: Path, tmp_path):
     """The run's recorded command, run again, gives a policy within 1 % of the shipped one's
     test-suite a_w (minutes per run: slow)."""
@@ -67,7 +78,7 @@ def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: 
     argv = [*shlex.split(config["command"])[1:], "--out", str(tmp_path), "--no-progress"]
     cli.main(argv)
     again = tmp_path / config["algo"] / run.parts[-2] / run.parts[-1]
-    kwargs = config["hyperparams"].get("env_kwargs") or {}
+    kwargs = leaderboard.scoring_env_kwargs(config["hyperparams"].get("env_kwargs"))
     shipped, retrained = (evaluation.evaluate(training.TrainedAgent.load(r), config["env_id"],
                                               "test", env_kwargs=kwargs).aggregate["a_w"]
                           for r in (run, again))

@@ -4,6 +4,9 @@
 # gradient steps per 8 transitions (an update-to-data ratio of 1/4) run at ~660 steps/s, so
 # 150k timesteps take about 4 min; the replay buffer holds the whole run.
 
+# The training distribution (env_kwargs), the constraint (cost_limit) and the end-stop
+# reward weight are ppo.yml's, for the reasons given there.
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.
@@ -26,7 +29,12 @@ suspension/TractorCabin-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [2.0, 18.0]
+    road_classes: [A, B, C, D, E, F]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/Macpherson-v0:
   n_timesteps: 150000
@@ -46,7 +54,12 @@ suspension/Macpherson-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [40.0, 100.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 2.0
 
 suspension/QuarterCar-v0:
   n_timesteps: 150000
@@ -66,7 +79,12 @@ suspension/QuarterCar-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/QuarterCarSemiActive-v0:
   n_timesteps: 150000
@@ -86,7 +104,12 @@ suspension/QuarterCarSemiActive-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCar-v0:
   n_timesteps: 150000
@@ -106,7 +129,12 @@ suspension/FullCar-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
 
 suspension/FullCarSemiActive-v0:
   n_timesteps: 150000
@@ -126,4 +154,9 @@ suspension/FullCarSemiActive-v0:
   gradient_steps: 2
   policy_kwargs:
     net_arch: [64, 64]
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
