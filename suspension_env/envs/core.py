@@ -865,7 +865,7 @@ class SuspensionCore:
                             lvdt_coefs, gain, pole, *state, mask, self._readings)
         return self._readings
 
-    def _observation(self, readings: Array) -> Array:
+    def _observation(self, readings: Array | None) -> Array:
         """The observation: the readings (or the true state) and the previous action."""
         head = self.x if self.config.observation == "state" else readings
         return np.hstack([head, self.prev_action])
@@ -933,10 +933,11 @@ class SuspensionCore:
         return sig
 
     def _observe(self, sig: dict[str, Array], noise: Array, mask: Array | None = None) -> Array:
-        if self.config.observation == "state":
-            return np.hstack([self.x, self.prev_action])
-        readings = self.definition.sensor_observation(self.sensors, sig, noise, mask)
-        return np.hstack([readings, self.prev_action])
+        """The first observation at a reset: the readings by the definition's sensor objects
+        (which share their state arrays with :meth:`_read_sensors`), assembled as a step's."""
+        readings = (None if self.config.observation == "state"
+                    else self.definition.sensor_observation(self.sensors, sig, noise, mask))
+        return self._observation(readings)
 
     def episode_metrics(self, row: int) -> dict[str, float]:
         """Ride metrics of the finished (or current) episode of ``row``, all over the

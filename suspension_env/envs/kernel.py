@@ -208,14 +208,7 @@ def advance(
                 v_prev[i, a] = rate[i, a]
             if kind == LINEAR:
                 for p in range(n):
-                    total = 0.0
-                    for q in range(n):
-                        total += step_m[m, p, q] * x[i, q]
-                    for a in range(k):
-                        total += step_m[m, p, n + a] * force[a]
-                    for b in range(w):
-                        total += step_m[m, p, n + k + b] * road0[b]
-                    x_new[p] = total
+                    x_new[p] = _output(step_m, m, p, x, i, force, road0)
                 for p in range(n):
                     x[i, p] = x_new[p]
                 for a in range(2 * k):
@@ -316,8 +309,9 @@ def advance(
 @njit(cache=True, inline="always")
 def _output(out_m: Array, m: int, p: int, x: Array, i: int, force: Array, road: Array
             ) -> float:
-    """Output ``p`` of row ``i``, ``[C D_u D_r] · [x; f; r]`` with matrix set ``m`` and the
-    road input ``road`` (W,) (indices, not views: no array is created per output)."""
+    """Row ``p`` of matrix set ``m`` of ``out_m`` applied to ``[x_i; f; r]``: an output
+    ``[C D_u D_r] · [x; f; r]``, or (with the step matrices) the next state's ``p``-th entry;
+    indices, not views, so no array is created per product."""
     n, k, w = x.shape[1], force.shape[0], road.shape[0]
     total = 0.0
     for q in range(n):
