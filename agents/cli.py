@@ -220,7 +220,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--version", action="version",
                         version=f"%(prog)s {suspension_env.__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("reproduce", help="rebuild the seed papers' tables next to the "
+    rep = sub.add_parser("reproduce", help="rebuild the three papers' tables next to the "
                          "published values (Markdown, JSON, PNG)")
     rep.add_argument("--json", type=Path, help="also write the flat JSON here")
     rep.add_argument("--out", type=Path, default=Path("reproduction"),

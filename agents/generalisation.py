@@ -13,7 +13,7 @@ parameters lie inside the training distribution of the agents trained with
 
 * ``nominal`` — the suite itself;
 * ``unseen_speed`` — every scenario at :data:`UNSEEN_SPEED_KMH` (above the training range);
-* ``rougher_road`` — every ISO 8608 class one class rougher (A → B, …), seed 001's paved →
+* ``rougher_road`` — every ISO 8608 class one class rougher (A → B, …), Sohn et al. 2004's paved →
   unpaved run on classes one rougher than the env's default; the bump unchanged;
 * ``double_sensor_noise`` — ``sensor_noise = 2`` (twice every sensor's noise);
 * ``parameters_10pct`` — every mass, stiffness and damping parameter scaled by a factor drawn

@@ -42,7 +42,7 @@ GUARD_FILE = "guard.yml"
 
 def guard_applies(env_id: str, env_kwargs: dict[str, Any]) -> bool:
     """Whether the guard has a stroke signal on ``env_id`` as the agent observes it (its
-    sensors' strokes, or seed 001's frozen filter on Macpherson-v0's accelerometer)."""
+    sensors' strokes, or Sohn et al. 2004's frozen filter on Macpherson-v0's accelerometer)."""
     with make_env(env_id, **env_kwargs) as env:
         return _signal_kind(spec_of(env), None) is not None
 

@@ -1,4 +1,5 @@
-"""Road-adaptive LQG of seed 001 (Sohn, Hong, Hong & Yoo 2004) for ``suspension/Macpherson-v0``.
+"""Road-adaptive LQG of Sohn et al. 2004 (Sohn, Hong, Hong & Yoo 2004) for
+``suspension/Macpherson-v0``.
 
 One accelerometer on the body (``observation="sensors"``), a desired strut force
 (``action_mode="force"``) that the env projects onto the CVD curves (eq 55). Three blocks, as in
@@ -41,9 +42,9 @@ road shaping filter (eqs 5–11, ISO 8608 form of
   what makes the design *road-adaptive* on ISO roads, whose spectral shape does not change with
   the class (the LQR gain does not depend on the intensity of ``ε``, only the Kalman gain does).
 
-Status (measured over the physics-rate record, see the tests' module docstring): on seed 001's
-run with paved D / unpaved E roads (the env default; report seed 20 000) the adaptive LQG beats
-the passive damper (RMS 2.13 against 2.37 m/s² on today's fixed-grid roads) but not the
+Status (measured over the physics-rate record, see the tests' module docstring): on Sohn et al.
+2004's run with paved D / unpaved E roads (the env default; report seed 20 000) the adaptive LQG
+beats the passive damper (RMS 2.13 against 2.37 m/s² on today's fixed-grid roads) but not the
 conventional skyhook (1.97); on the roads of the previous release (sampled at v·dt, where the
 figures below were measured) 2.08, its own frozen class-C design 2.15, skyhook 1.98. Over road
 seeds 0–4 the picture is worse (mean RMS
@@ -62,11 +63,11 @@ STROKE_SIGMAS 0.5–10, the design's passive damping 700–3500 N·s/m, force er
 rebound, adds contacts and raises RMS. On the env's ISO roads A–C (leaderboard suite) the
 adaptive LQG does beat skyhook on ISO 2631 a_w in every scenario, by 1–7 % (test suite's first
 seeds: 0.143 / 0.271 / 0.520 against 0.150 / 0.290 / 0.531 m/s² on A / B / C; RMS within
-−1…+4 %): seed 001's claim holds where the strut stays inside its travel. On E/F every
+−1…+4 %): Sohn et al. 2004's claim holds where the strut stays inside its travel. On E/F every
 controller tried (passive included) reaches the ±0.09 m end-stops on class F and none beats the
 passive damper (RMS 5.29 / 8.22 / 11.2).
 
-Misprints of seed 001 handled here (see also DESIGN.md)
+Misprints of Sohn et al. 2004 handled here (docs/reproduce.md lists every paper's)
 ------------------------------------------------------
 * Eq (13) prints ``Φ⁻¹(t−1) θ``; the regression is ``z_r(t) = Φᵀ(t−1) θ + ε(t)``.
 * Eqs (18)–(20) print ``Φ(t)`` where the regressor of ``z_r(t)`` is ``Φ(t−1)`` (eq 15: it holds
@@ -134,7 +135,7 @@ BS6841_POLE_HZ: float = 4.0
 BS6841_DAMPING: float = 1.0 / math.sqrt(2.0)
 #: m/s² per N, ρ of eqs (53)–(54) (not given in the paper; assumption): the control weight on
 #: the force beyond the passive loop; 1e-3 weighs 1 kN like 1 m/s² of weighted acceleration
-#: (the body's own D_1 = 1/m_s ≈ 2.2e-3 m/s² per N). Chosen on seed 001's run (report seed):
+#: (the body's own D_1 = 1/m_s ≈ 2.2e-3 m/s² per N). Chosen on Sohn et al. 2004's run (report seed):
 #: RMS 2.18 / 2.08 / 2.13 m/s² at ρ = 3e-5 / 1e-3 / 3e-3 on classes D/E, 1.89 / 1.82 / 1.86 on
 #: C/E (physics-rate record).
 RHO_M_S2_PER_N: float = 1.0e-3
@@ -158,7 +159,8 @@ INITIAL_ROUGHNESS_M3: float = ROAD_CLASSES["C"].mean_m3
 
 # ----------------------------------------------------------------------------- BS 6841
 def bs6841_wb_magnitude(f_hz: Array | float) -> Array:
-    """Table 2 of seed 001: BS 6841 W_b, vertical at the seat, |W_h(f)| for 0.5 ≤ f ≤ 80 Hz."""
+    """Table 2 of Sohn et al. 2004: BS 6841 W_b, vertical at the seat, |W_h(f)| for 0.5 ≤ f ≤ 80
+    Hz."""
     f = np.asarray(f_hz, dtype=float)
     return np.select([f < 2.0, f < 5.0, f < 16.0], [np.full_like(f, 0.4), f / 5.0,
                                                    np.ones_like(f)], 16.0 / f)
@@ -492,7 +494,7 @@ def _interpolation_weights(log_grid: Array, log_g: Array) -> tuple[Array, Array,
 
 # ----------------------------------------------------------------------------- controller
 class AdaptiveLQG(Controller):
-    """Seed 001's road-adaptive LQG on ``suspension/Macpherson-v0`` (sensors, force mode).
+    """Sohn et al. 2004's road-adaptive LQG on ``suspension/Macpherson-v0`` (sensors, force mode).
 
     Per control step and row, from the accelerometer reading ``y_k`` (observation 0):
 

@@ -20,9 +20,9 @@ name                law (per actuator; ``v_s`` sprung and ``v_u`` unsprung absol
 References
 ----------
 - Karnopp, D., Crosby, M. J., Harwood, R. A. (1974) "Vibration control using semi-active force
-  generators", ASME J. Eng. Ind. 96(2):619–626 (seed 001 ref. [7]): the skyhook damper, a damper
-  to an inertial frame, ``f = −c_sky ż_s``, and its semi-active realisation, which follows the
-  skyhook force when the damper can dissipate it (``ż_s (ż_s − ż_u) > 0``) and goes as soft as
+  generators", ASME J. Eng. Ind. 96(2):619–626 (Sohn et al. 2004 ref. [7]): the skyhook damper, a
+  damper to an inertial frame, ``f = −c_sky ż_s``, and its semi-active realisation, which follows
+  the skyhook force when the damper can dissipate it (``ż_s (ż_s − ż_u) > 0``) and goes as soft as
   possible otherwise. The two-state ("on–off") version switches between ``c_max`` and ``c_min``
   on the same condition.
 - Valášek, M., Novák, M., Šika, Z., Vaculín, O. (1997) "Extended ground-hook — new concept of
@@ -34,9 +34,9 @@ References
 - Savaresi, S. M., Silani, E., Bittanti, S. (2005) "Acceleration-driven-damper (ADD): an optimal
   control algorithm for comfort-oriented semiactive suspensions", ASME J. Dyn. Syst. Meas.
   Control 127(2):218–229: two-state law on the sign of ``z̈_s (ż_s − ż_u)``.
-- Seed 001 (Sohn et al. 2004) Sect. 5 compares its LQG with "a conventional semi-active
+- Sohn et al. (2004) Sect. 5 compares its LQG with "a conventional semi-active
   suspension system (skyhook control)" without stating the law or a gain; the conventional one is
-  Karnopp's continuous skyhook, realised as seed 001 realises any desired force: the CVD's
+  Karnopp's continuous skyhook, realised as Sohn et al. 2004 realises any desired force: the CVD's
   "transformation algorithm" (Sect. 4.5) turns the desired force and the strut velocity into a
   valve current, saturating by eq (55). :func:`conventional_skyhook` builds exactly that on
   ``suspension/Macpherson-v0`` (``action_mode="force"``, the env applies eq (55)).
@@ -114,8 +114,9 @@ class SemiActiveHardware:
 
     A thin front of the env's action map (:mod:`suspension_env.action_maps`, the arithmetic the
     env applies): coefficient dampers (:class:`~suspension_env.action_maps.CoefficientMap`,
-    seed 000 eqs 30–31) and seed 001's CVD (:class:`~suspension_env.action_maps.HardnessMap`,
-    Table 3 curves, eq 55; hardness ``h = (a + 1)/2``).
+    Ahn et al. 2023 eqs 30–31) and Sohn et al. 2004's CVD
+    (:class:`~suspension_env.action_maps.HardnessMap`, Table 3 curves, eq 55; hardness
+    ``h = (a + 1)/2``).
     """
 
     def __init__(self, env: Any) -> None:
@@ -142,14 +143,15 @@ class SemiActiveHardware:
         """Coefficient (N·s/m) the env applies for ``action`` (no valve lag/delay assumed).
 
         Damping mode: the log map; force mode: the env's passivity rule
-        (:func:`~suspension_env.action_maps.semi_active_coefficient`, seed 000 eq 31, ``c_prev``
-        the previous target).
+        (:func:`~suspension_env.action_maps.semi_active_coefficient`, Ahn et al. 2023 eq 31,
+        ``c_prev`` the previous target).
         """
         return self.map.realised_coefficient(action, v_rel, c_prev)
 
 
 # ============================================================================ the controllers
-#: Devices of a semi-active (dissipative) setting: seed 000's damper and seed 001's CVD.
+#: Devices of a semi-active (dissipative) setting: Ahn et al. 2023's damper and Sohn et al. 2004's
+#: CVD.
 SEMI_ACTIVE_DEVICES = ("semi_active", "cvd")
 #: Plants whose controlled device does not stand on a wheel (the tractor's rear cabin mount
 #: stands on the 2.5 t tractor body): groundhook and hybrid, which hook the wheel to the road,
@@ -174,11 +176,12 @@ class _ClassicController(Controller):
 
 
 class Passive(_ClassicController):
-    """The passive car: ``u = 0`` on the active cars (DESIGN.md reference: passive spring/damper).
+    """The passive car: ``u = 0`` on the active cars (the reference hardware: passive
+    spring/damper).
 
     ``suspension/QuarterCar-v0`` and ``suspension/FullCar-v0`` keep their passive spring and
-    damper of seed 002 Table 1 in parallel with the actuator; with ``u = 0`` the episode is the
-    env's reference run (``reference_metrics()``).
+    damper of Jeong et al. 2022 Table 1 in parallel with the actuator; with ``u = 0`` the episode is
+    the env's reference run (``reference_metrics()``).
     """
 
     name = "passive"
@@ -192,10 +195,10 @@ class Passive(_ClassicController):
 class ConstantDamper(_ClassicController):
     """The semi-active hardware held at one setting — the honest floor every controller must beat.
 
-    DESIGN.md: "also report the semi-active hardware held at a constant coefficient, so the
-    leaderboard shows what control adds beyond softer hardware". The setting is a coefficient
+    The leaderboard reports the semi-active hardware held at a constant coefficient so that it
+    shows what control adds beyond softer hardware. The setting is a coefficient
     ``coefficient`` (N·s/m, in the damper's ``[c_min, c_max]``) or, on the Macpherson CVD, a
-    hardness ``hardness`` in [0, 1] (seed 001 Table 3 curves interpolated). Without one, the
+    hardness ``hardness`` in [0, 1] (Sohn et al. 2004 Table 3 curves interpolated). Without one, the
     setting is tuned (:meth:`tune`) on :data:`~baselines.tuning.TUNING_SEEDS` of the env's own
     configuration (its roads and speeds; the default is the env's random roads) and cached per
     configuration; the leaderboard passes the one tuned on the default roads
@@ -376,10 +379,10 @@ class _ContinuousLaw(_SemiActiveLaw):
 def default_gain(env: Any) -> float:
     """Default gain (N·s/m) of the continuous laws: the hardest low-speed damping the device has.
 
-    Coefficient dampers: ``c_max`` (passenger car 7000 N·s/m, damping ratio 0.85 of the seed 002
-    quarter-car body mode; tractor 13 354 N·s/m, see ``tractor_rear_damper``). The Macpherson CVD:
-    the hard Table 3 curve's compression slope at zero velocity, 6700 N·s/m (the extension one is
-    8500). Assumption: with a gain at the hardware's limit the law follows the skyhook force
+    Coefficient dampers: ``c_max`` (passenger car 7000 N·s/m, damping ratio 0.85 of the Jeong et al.
+    2022 quarter-car body mode; tractor 13 354 N·s/m, see ``tractor_rear_damper``). The Macpherson
+    CVD: the hard Table 3 curve's compression slope at zero velocity, 6700 N·s/m (the extension one
+    is 8500). Assumption: with a gain at the hardware's limit the law follows the skyhook force
     wherever the device can produce it, which is Karnopp's intent; gains tuned otherwise can be
     passed explicitly. Sensitivity measured on QuarterCarSemiActive-v0 (state, damping mode,
     training seeds 0–9, default random roads; a_w over the physics-rate record): mean a_w
@@ -389,7 +392,7 @@ def default_gain(env: Any) -> float:
     """
     spec = spec_of(env)
     if spec.device == "cvd":
-        return 6700.0  # N·s/m, seed 001 Table 3, −0.1 < Δl̇ < 0: 6700 Δl̇ + … (hard curve)
+        return 6700.0  # N·s/m, Sohn et al. 2004 Table 3, −0.1 < Δl̇ < 0: 6700 Δl̇ + … (hard curve)
     return float(spec.damper.c_max)
 
 
@@ -466,11 +469,12 @@ class Hybrid(_ContinuousLaw):
 
 
 def conventional_skyhook(env: Any, *, c_sky: float | None = None) -> Skyhook:
-    """Seed 001's "conventional skyhook" on ``suspension/Macpherson-v0`` (Sect. 5, Fig. 8(b)).
+    """Sohn et al. 2004's "conventional skyhook" on ``suspension/Macpherson-v0`` (Sect. 5, Fig.
+    8(b)).
 
-    Seed 001 names the comparison without stating its law or gain; the conventional law is
-    Karnopp's ``f = −c_sky ż_s``, and seed 001 realises every desired force through the CVD's
-    transformation block with the saturation of eq (55) (Sect. 4.4–4.5) — i.e. the env in
+    Sohn et al. 2004 names the comparison without stating its law or gain; the conventional law is
+    Karnopp's ``f = −c_sky ż_s``, and Sohn et al. 2004 realises every desired force through the
+    CVD's transformation block with the saturation of eq (55) (Sect. 4.4–4.5) — i.e. the env in
     ``action_mode="force"``. With its one accelerometer (``observation="sensors"``) the body
     velocity comes from the leaky integrator; with ``observation="state"`` from ``z_s_dot``.
     """
@@ -478,7 +482,7 @@ def conventional_skyhook(env: Any, *, c_sky: float | None = None) -> Skyhook:
     spec = inner.controller_spec
     if spec.env_id != MACPHERSON or spec.action_mode != "force":
         raise ValueError("conventional_skyhook drives suspension/Macpherson-v0 with "
-                         "action_mode='force' (seed 001 eq 55 realises the desired force)")
+                         "action_mode='force' (Sohn et al. 2004 eq 55 realises the desired force)")
     return Skyhook(inner, c_sky=c_sky)
 
 

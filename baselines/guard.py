@@ -29,7 +29,7 @@ Signals (only what the controller may observe):
   their rates (:func:`baselines.observers.velocity_rows`);
 * ``observation="sensors"`` with stroke sensors: the LVDT strokes and their low-pass rates
   (tractor rear mount, every car corner);
-* otherwise the controller's own observer, ``stroke_estimate()`` (seed 001's adaptive LQG
+* otherwise the controller's own observer, ``stroke_estimate()`` (Sohn et al. 2004's adaptive LQG
   on Macpherson-v0's one accelerometer), or, for a controller without one there, the same
   Kalman filter frozen at its class-C design (:class:`~baselines.adaptive_lqg.AdaptiveLQG`
   with ``adaptive=False``), fed with the forces actually sent.
@@ -39,9 +39,9 @@ A controller whose observer predicts with its own command learns the action sent
 
 :class:`EndStopGuard` is the guard itself; :class:`GuardedPolicy` runs any policy with SB3's
 ``predict`` (a trained agent) with it. Registered variants (:data:`GUARDED`): ``<name>+guard``
-for skyhook (every semi-active env), seed 000's LQG (Ahn et al. 2023), seed 001's adaptive LQG
-(Sohn et al. 2004) and the best LQ design of each active car (Jeong et al. 2022: LQSOFq2,
-LQRf3). Their horizon and margin (:data:`TUNED`) come from the validation suite only
+for skyhook (every semi-active env), Ahn et al. 2023's LQG (Ahn et al. 2023), Sohn et al. 2004's
+adaptive LQG (Sohn et al. 2004) and the best LQ design of each active car (Jeong et al. 2022:
+LQSOFq2, LQRf3). Their horizon and margin (:data:`TUNED`) come from the validation suite only
 (:mod:`baselines.guard_tuning`).
 """
 
@@ -184,8 +184,8 @@ class _MeasuredStrokes:
 
 def _signal_kind(spec: ControllerSpec, inner: type[Controller] | None) -> str | None:
     """Where the guard reads strokes: ``"state"``, ``"sensors"``, ``"controller"`` (the
-    ``stroke_estimate`` of ``inner``'s observer), ``"observer"`` (the frozen seed 001 filter)
-    or ``None``."""
+    ``stroke_estimate`` of ``inner``'s observer), ``"observer"`` (the frozen Sohn et al. 2004
+    filter) or ``None``."""
     if spec.observation == "state":
         return "state" if spec.plant in (*_STROKE_OUTPUTS, "macpherson") else None
     if _MeasuredStrokes.columns(spec) is not None:

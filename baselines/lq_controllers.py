@@ -1,10 +1,11 @@
-"""Seed 002's LQR and LQ static-output-feedback controllers as :class:`Controller` policies.
+"""Jeong et al. 2022's LQR and LQ static-output-feedback controllers as :class:`Controller`
+policies.
 
 Each controller takes its gains from :mod:`baselines.lq_design`, designed on the env's nominal
 parameters (``controller_spec.params``; with ``randomize`` the episode's vehicle differs from the
 design, as a real car's differs from its model) and the Table 2 Bryson weights, and commands the
 active force through the env's action map (``controller_spec.action_map``; the env clips it at
-its force limit; seed 002 assumes an ideal actuator, so saturation is a departure from the
+its force limit; Jeong et al. 2022 assumes an ideal actuator, so saturation is a departure from the
 paper's setting).
 
 =============  ===================  ===========================  =============================
@@ -67,14 +68,14 @@ class _LQController(Controller):
     design_name: ClassVar[str]
     plant: ClassVar[str]  # "quarter_car" or "full_car"
 
-    #: True for the designs tuned by CMA-ES on seed 002's own car (Table 3 gains): offered on
-    #: its env of ``plant`` only; the LQR designs follow from any car's parameters and apply to
+    #: True for the designs tuned by CMA-ES on Jeong et al. 2022's own car (Table 3 gains): offered
+    #: on its env of ``plant`` only; the LQR designs follow from any car's parameters and apply to
     #: every active env of that plant (:meth:`_supports`).
     paper_tuned: ClassVar[bool] = False
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        if "plant" in cls.__dict__ and cls.paper_tuned:  # seed 002's active env of that plant
+        if "plant" in cls.__dict__ and cls.paper_tuned:  # Jeong et al. 2022's active env
             cls.env_ids = (_ENV_OF_PLANT[cls.plant],)
         if "name" in cls.__dict__:  # each controller applies the design of its name
             cls.design_name = cls.name
@@ -152,8 +153,8 @@ class _SOF(_LQController):
 
 # ------------------------------------------------------------------------- quarter car
 class LQRq(_LQR):
-    """LQRq (seed 002 eq 7): full-state LQR ``u = −K_q x`` minimising eq (5) with the Table 2
-    Bryson weights; needs ``observation="state"`` of ``suspension/QuarterCar-v0``."""
+    """LQRq (Jeong et al. 2022 eq 7): full-state LQR ``u = −K_q x`` minimising eq (5) with the Table
+    2 Bryson weights; needs ``observation="state"`` of ``suspension/QuarterCar-v0``."""
 
     name = "LQRq"
     plant = "quarter_car"

@@ -1,4 +1,5 @@
-"""LQR and LQ static-output-feedback (SOF) designs of seed 002 (Jeong, Sohn, Chang, Yim 2022).
+"""LQR and LQ static-output-feedback (SOF) designs of Jeong et al. 2022 (Jeong, Sohn, Chang, Yim
+2022).
 
 Pure design functions, no environment: Bryson weights (eq 6, Table 2), the LQ objectives of the
 quarter car (eq 5) and the full car (eqs 18, 20, 21), the LQRs LQRq (eq 7), LQRf1–f3 (eq 19) and
@@ -448,7 +449,7 @@ def _design_quarter_sof(name: str, p: QuarterCarParams, limits: BrysonLimits, se
 
 def corner_sof_state_feedback(name: str, params: FullCarParams | None = None,
                               limits: BrysonLimits | None = None, seed: int = 1) -> Array:
-    """LQSOFq1 or q2 applied at every corner of the full car, as seed 002's Tables 4–5 run
+    """LQSOFq1 or q2 applied at every corner of the full car, as Jeong et al. 2022's Tables 4–5 run
     them (Sect. IV): ``u_i = K_SOF [z̈_si, s_i or ṡ_i]`` with the quarter-car ``K_SOF`` designed
     on :func:`quarter_car_of`, each corner reading its own body acceleration. The corner
     accelerations feel every force (``D_u`` of the full car), so the loop of eq (27) is closed
@@ -524,8 +525,8 @@ def _design_full_sof(name: str, p: FullCarParams, limits: BrysonLimits, seed: in
 
 
 # ---------------------------------------------------------------------- Table 3
-#: Seed 002 Table 3, as published (N per state/output unit; Table 3 prints no units). K_q is
-#: an LQR gain (u = −K_q x, x of eq 3); the others are SOF gains (u = K_SOF y). K_SOF5 is
+#: Jeong et al. 2022 Table 3, as published (N per state/output unit; Table 3 prints no units). K_q
+#: is an LQR gain (u = −K_q x, x of eq 3); the others are SOF gains (u = K_SOF y). K_SOF5 is
 #: [q1 I, q2 I]; K_SOF6 as eq (52) with h1 = 633.2, h2 = 1121.5, h3 = −1229.3. Its stroke and
 #: stroke-rate entries print as "21112.01" and "2075.01" (the "1" being the I of h4 I₄, h5 I₄)
 #: in the extracted text; we read h4 = 21112.0 N/m, h5 = 2075.0 N·s/m, but the digits are
@@ -541,7 +542,8 @@ TABLE3_PUBLISHED = {
 
 
 def table3_published() -> dict[str, Array]:
-    """Seed 002 Table 3 (PUBLISHED values, not ours), as the free parameters of each design:
+    """Jeong et al. 2022 Table 3 (PUBLISHED values, not ours), as the free parameters of each
+    design:
     ``K_q`` (4), ``K_SOF1`` … ``K_SOF3`` (2), ``[q1, q2]`` of ``K_SOF5``, ``[h1 … h5]`` of
     ``K_SOF6``. Copies, so callers cannot alter the table."""
     return {name: value.copy() for name, value in TABLE3_PUBLISHED.items()}

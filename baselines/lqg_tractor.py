@@ -1,7 +1,8 @@
-"""LQG control of the tractor's rear semi-active cabin mount (seed 000, Ahn et al. 2023, Sect. 2.2).
+"""LQG control of the tractor's rear semi-active cabin mount (Ahn et al. 2023, Ahn et al. 2023,
+Sect. 2.2).
 
-The controller of seed 000 on ``suspension/TractorCabin-v0``: a steady-state Kalman filter on the
-single rear-mount LVDT (eqs 37–43) feeds an LQR with an acceleration-weighted cost and a cross
+The controller of Ahn et al. 2023 on ``suspension/TractorCabin-v0``: a steady-state Kalman filter on
+the single rear-mount LVDT (eqs 37–43) feeds an LQR with an acceleration-weighted cost and a cross
 term (eqs 44–49, Appendix A); the desired force ``F_c = −G x̂`` (eq 47) is projected onto the
 semi-active damper by eq (31) (passive: the coefficient ``−F_c / v_rel`` within
 ``[c_min, c_max]``; active: hold the previous coefficient) — by the controller itself in the
@@ -51,7 +52,7 @@ dτ``. The gain comes from ``control.dlqe(A_d, I, C, Q_d, R_d)`` with ``C = [0 1
 * The LVDT's low-pass rate (the env's second sensor channel) is **not** used: it is a fixed
   linear filter of the same noisy deflection samples, so it adds no information the Kalman
   filter does not already extract from ``y`` (and its noise is correlated with ``y``'s).
-  Seed 000's eq (38) ``C`` also has the deflection only.
+  Ahn et al. 2023's eq (38) ``C`` also has the deflection only.
 
 The filter runs in "current estimate" form: at step k the measurement ``y_k`` updates the
 prediction, ``x̂_k = x̂_k⁻ + M (y_k − C x̂_k⁻)`` with ``M = P Cᵀ (C P Cᵀ + R_d)⁻¹`` (``P`` the a
@@ -85,10 +86,10 @@ paper (its Conclusions, point 2).
 ``Q3 = C_accᵀ C_acc`` (eq 35). The acceleration of eq (34) has the feedthrough ``D_acc = 1/m_c``
 (eq 36), so weighting ``z̈_c²`` brings the cross term ``N = q10 C_accᵀ D_acc`` and
 ``R = r + q10 D_acc²``; ``G`` from ``control.lqr(A, B, Q, R, N)`` (continuous, eqs 48–49).
-Seed 000 prints no weights; see :data:`DEFAULT_WEIGHTS` for the choice.
+Ahn et al. 2023 prints no weights; see :data:`DEFAULT_WEIGHTS` for the choice.
 
-Printed-equation notes (seed 000): eq (42) prints ``K_f = Y Cᵀ V_n`` for ``Y Cᵀ V_n⁻¹``; eq (49)
-writes ``S`` for the cross weight ``N`` of eq (44); eqs (45)–(46) call the second weight the
+Printed-equation notes (Ahn et al. 2023): eq (42) prints ``K_f = Y Cᵀ V_n`` for ``Y Cᵀ V_n⁻¹``; eq
+(49) writes ``S`` for the cross weight ``N`` of eq (44); eqs (45)–(46) call the second weight the
 cabin vertical velocity, but Appendix A's ``Q2`` is the rear relative velocity.
 """
 
@@ -129,9 +130,9 @@ MIN_NOISE_STD_M = 1.0e-6
 #: Class whose ISO 8608 intensity designs the filter when the env's road is not one class: "C",
 #: the middle of the env's random classes A–E (assumption).
 DEFAULT_DESIGN_CLASS = "C"
-#: LVDT noise scale (× 0.1 mm) of the Table 3 reproduction. Seed 000 states no sensor noise, but
-#: its rear-deflection accuracy (99.26 %, Table 3), the accuracy of the *measured* state, pins the
-#: noise-to-signal ratio: 0.07 (σ = 7 µm, 0.0035 % of a ±100 mm LVDT's range) gives 99.27 %,
+#: LVDT noise scale (× 0.1 mm) of the Table 3 reproduction. Ahn et al. 2023 states no sensor noise,
+#: but its rear-deflection accuracy (99.26 %, Table 3), the accuracy of the *measured* state, pins
+#: the noise-to-signal ratio: 0.07 (σ = 7 µm, 0.0035 % of a ±100 mm LVDT's range) gives 99.27 %,
 #: the mean over class-A seeds 0–5 at 5 km/h with the default design (0.075: 99.22 %, 0.09:
 #: 99.08 %). The env's default, 0.1 mm, is a coarser sensor (92–94 %).
 TABLE3_SENSOR_NOISE = 0.07
@@ -152,7 +153,7 @@ ROAD_FILTER_ORDER = 8
 
 @dataclass(frozen=True)
 class LQRWeights:
-    """Weights of the LQR cost, eqs (44)–(46) and Appendix A (seed 000 prints no values).
+    """Weights of the LQR cost, eqs (44)–(46) and Appendix A (Ahn et al. 2023 prints no values).
 
     Units make each term of the integrand N²: ``q1…q8`` on x1…x8 (N²/m² for deflections,
     N²·s²/m² for velocities), ``q9`` on the rear relative velocity (N²·s²/m²), ``q10`` on the
@@ -173,7 +174,7 @@ class LQRWeights:
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
 
 
-#: Default weights (seed 000 prints none): ``q10 = 1`` (the cabin acceleration, the paper's
+#: Default weights (Ahn et al. 2023 prints none): ``q10 = 1`` (the cabin acceleration, the paper's
 #: objective, Sect. 2.2), ``r = 0.01`` (a force of 10 N costs as much as 1 m/s² of cabin
 #: acceleration), ``q2 = 5e6`` N²/m² on the rear mount deflection (1 mm costs as much as
 #: 2.2 m/s²), the other ``q_i = 0``. Why ``r``: at 5 km/h on classes A–C (4 seeds, 20 s,
@@ -375,7 +376,7 @@ class TractorLQR(Controller):
 
 
 class TractorLQG(Controller):
-    """Seed 000's LQG (Sect. 2.2, Figs 4–5): Kalman filter on the rear LVDT + LQR.
+    """Ahn et al. 2023's LQG (Sect. 2.2, Figs 4–5): Kalman filter on the rear LVDT + LQR.
 
     Runs on ``observation="sensors"`` (reads column 0, the rear deflection). Per step and row:
     measurement update, ``F_c = −G x̂`` (eq 47), then in ``action_mode="force"`` ``action =
@@ -515,7 +516,7 @@ TABLE3_SIGNALS = ("rear_deflection", "rear_relative_velocity", "cabin_vertical_v
 def observer_accuracy(road: str = "A", seed: int = 0, *, speed_kmh: float = 5.0,
                       duration_s: float = 60.0, action_mode: str = "damping",
                       sensor_noise: float = 1.0, **controller_kwargs: Any) -> dict[str, float]:
-    """Accuracy index (eq 50, %) of the LQG's estimates, seed 000 Table 3 (A1, A2 for B, C).
+    """Accuracy index (eq 50, %) of the LQG's estimates, Ahn et al. 2023 Table 3 (A1, A2 for B, C).
 
     Runs :class:`TractorLQG` in closed loop on ``suspension/TractorCabin-v0`` (``road``, speed,
     seed; LVDT sensors) and compares, sample by sample over the episode, the filtered
@@ -572,7 +573,7 @@ class _EstimateRecorder:
 
 def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_kmh: float = 5.0,
                     duration_s: float = 60.0, **controller_kwargs: Any) -> dict[str, dict]:
-    """Seed 000 Tables 4–6 on the env: RMS and peak cabin acceleration per configuration.
+    """Ahn et al. 2023 Tables 4–6 on the env: RMS and peak cabin acceleration per configuration.
 
     For the roads of seeds ``seed … seed + num_envs − 1`` (one class, one speed), returns per
     configuration a dict of arrays (one entry per seed) ``rms_acc``, ``peak_acc`` (m/s²),

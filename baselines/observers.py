@@ -37,8 +37,8 @@ Array = np.ndarray
 
 #: Hz, corner of the leaky integrator turning body acceleration into body velocity,
 #: ``H(s) = 1 / (s + 2π f_c)``. Assumption: 0.2 Hz sits a factor 5–7 under the body modes of the
-#: cars (1.2–1.4 Hz: seed 002 Table 1, seed 001 Table 1), where it leads the phase by
-#: atan(0.2/1.3) ≈ 9° and keeps 99 % of the gain, while it bounds the drift of an integrated
+#: cars (1.2–1.4 Hz: Jeong et al. 2022 Table 1, Sohn et al. 2004 Table 1), where it leads the phase
+#: by atan(0.2/1.3) ≈ 9° and keeps 99 % of the gain, while it bounds the drift of an integrated
 #: accelerometer: white noise of σ_a = 0.021 m/s² per 0.01 s sample (sensors.py) gives
 #: σ_v = σ_a √(dt / (2 ω_c)) ≈ 1.3 mm/s, and road undulations below 0.2 Hz (wavelengths over
 #: 80 m at 60 km/h), which the body simply follows, are not fought by the skyhook. Measured on
@@ -90,12 +90,15 @@ def velocity_rows(env: Any) -> VelocityRows:
 
     Built from the env's ``linear_model`` (named outputs) and its state names, per plant:
 
-    - quarter car (seed 002 eq 4): ``vel_s``, ``vel_u``, ``stroke_rate`` outputs;
-    - full car (seed 002 eqs 13, 38): stroke rate = rate of ``stroke_i``, wheel velocity = rate of
+    - quarter car (Jeong et al. 2022 eq 4): ``vel_s``, ``vel_u``, ``stroke_rate`` outputs;
+    - full car (Jeong et al. 2022 eqs 13, 38): stroke rate = rate of ``stroke_i``, wheel velocity =
+    rate of
       ``tire_defl_i`` (+ road), body corner velocity = their sum (``z_si = stroke_i + z_ui``);
-    - tractor (seed 000 eqs 23–27): cabin rear corner velocity ``x4 = ż_cr``, stroke rate = rate of
+    - tractor (Ahn et al. 2023 eqs 23–27): cabin rear corner velocity ``x4 = ż_cr``, stroke rate =
+    rate of
       ``defl_rear = x2``, the body under the mount ``ż_br = x4 − ẋ2``;
-    - Macpherson (seed 001 eqs 1–2): ``z_s_dot``; wheel velocity = rate of ``tire_defl``; strut
+    - Macpherson (Sohn et al. 2004 eqs 1–2): ``z_s_dot``; wheel velocity = rate of ``tire_defl``;
+    strut
       velocity = rate of ``stroke`` (linearised; :class:`StateObserver` uses the exact geometry).
     """
     spec = spec_of(env)
@@ -182,7 +185,7 @@ def leaky_integrator_coefficients(corner_hz: float, dt_s: float) -> tuple[float,
 class SensorObserver:
     """Signals from ``observation="sensors"``: LVDT stroke rates, integrated body acceleration.
 
-    The body accelerometer (seed 002 eq 23, seed 001 Sect. 1) passes through
+    The body accelerometer (Jeong et al. 2022 eq 23, Sohn et al. 2004 Sect. 1) passes through
     :func:`leaky_integrator_coefficients` at :data:`LEAKY_INTEGRATOR_CORNER_HZ`; the first sample
     after a reset primes it (the episode starts at rest, ``v = 0``). Full car: the integrated CG
     heave velocity and the measured roll and pitch rates (eqs 48–49) give each corner's velocity

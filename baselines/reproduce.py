@@ -2,7 +2,7 @@
 
 Each section returns :class:`Row` objects keyed ``"seedNNN/table/row/column"``; the report writes
 them as one flat JSON object (``{"published": …, "ours": …}`` per key), a Markdown file with one
-table per paper table, and PNG figures. Published numbers are quoted from the seeds with their
+table per paper table, and PNG figures. Published numbers are quoted from the papers with their
 table numbers; ``ours`` is always computed here, on this package's models and environments.
 
 Every comfort figure (RMS, peak, peak-to-peak, a_w of the body or cabin acceleration) comes from
@@ -63,9 +63,9 @@ class Budget:
 
     tractor_s: float = 60.0  # s per tractor episode (the paper's Fig. 3 profiles look ~60–100 s)
     tractor_seeds: int = 4
-    macpherson_s: float = 30.0  # s, seed 001's 10 + 10 + 10 s run
+    macpherson_s: float = 30.0  # s, Sohn et al. 2004's 10 + 10 + 10 s run
     speeds_kmh: tuple[float, ...] = (3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0)  # Figs 14–15
-    suite: str = "test"  # evaluation suite of seed 002's random-road rows
+    suite: str = "test"  # evaluation suite of Jeong et al. 2022's random-road rows
 
 
 FULL = Budget()
@@ -75,14 +75,14 @@ QUICK = Budget(tractor_s=10.0, tractor_seeds=2, macpherson_s=6.0, speeds_kmh=(3.
 REPORT_SEED = 20_000
 
 
-# ------------------------------------------------------------------------------- seed 000
-#: Seed 000 Table 3 (class A) and Tables A1 (B), A2 (C): observer accuracy index (eq 50), %.
+# ------------------------------------------------------------------------------- Ahn et al. 2023
+#: Ahn et al. 2023 Table 3 (class A) and Tables A1 (B), A2 (C): observer accuracy index (eq 50), %.
 ACCURACY_PUBLISHED = {
     "A": (99.26, 99.54, 83.31, 79.87), "B": (99.08, 99.46, 75.15, 70.54),
     "C": (98.48, 99.37, 74.85, 70.62),
 }
 ACCURACY_TABLE = {"A": "table3", "B": "tableA1", "C": "tableA2"}
-#: Seed 000 Tables 4–6 (classes A–C, 5 km/h): (peak, RMS) cabin acceleration, m/s², rubber
+#: Ahn et al. 2023 Tables 4–6 (classes A–C, 5 km/h): (peak, RMS) cabin acceleration, m/s², rubber
 #: mount ("passive" in the paper) and LQG semi-active mount, and the reduction ratio (eq 52), %.
 RIDE_PUBLISHED = {
     "A": {"peak": (3.37, 1.89, 43.74), "rms": (1.16, 0.68, 41.12)},
@@ -90,14 +90,14 @@ RIDE_PUBLISHED = {
     "C": {"peak": (5.94, 3.58, 39.78), "rms": (2.16, 1.14, 47.06)},
 }
 RIDE_TABLE = {"A": "table4", "B": "table5", "C": "table6"}
-#: Seed 000 Figs 14–15 (3–10 km/h): ranges of the peak and RMS reductions, %.
+#: Ahn et al. 2023 Figs 14–15 (3–10 km/h): ranges of the peak and RMS reductions, %.
 SPEED_SWEEP_PUBLISHED = {"fig14/peak_reduction": (35.64, 57.34),
                          "fig15/rms_reduction": (30.98, 53.95)}
 #: The class of the speed sweep: the paper does not say; B, the middle of its A–C.
 SPEED_SWEEP_CLASS = "B"
 
 
-def seed000_observer(budget: Budget = FULL) -> list[Row]:
+def ahn2023_observer(budget: Budget = FULL) -> list[Row]:
     """Table 3 and A1–A2: accuracy (eq 50) of the LQG's estimates at 5 km/h, with the LVDT
     noise calibrated on Table 3's rear-deflection accuracy (``TABLE3_SENSOR_NOISE``) and, as
     ``…_default_noise``, with the env's default LVDT."""
@@ -107,7 +107,7 @@ def seed000_observer(budget: Budget = FULL) -> list[Row]:
             ours = observer_accuracy(road, REPORT_SEED, duration_s=budget.tractor_s,
                                      sensor_noise=noise)
             for signal, published in zip(TABLE3_SIGNALS, ACCURACY_PUBLISHED[road], strict=True):
-                rows.append(Row(f"seed000/{table}{suffix}/{signal}",
+                rows.append(Row(f"ahn2023/{table}{suffix}/{signal}",
                                 published if suffix == "" else None, ours[signal]))
     return rows
 
@@ -122,7 +122,7 @@ def _tractor_skyhook(road: str, speed_kmh: float, budget: Budget) -> Array:
     return np.asarray(info["metrics"]["rms_acc"])
 
 
-def seed000_ride(budget: Budget = FULL) -> list[Row]:
+def ahn2023_ride(budget: Budget = FULL) -> list[Row]:
     """Tables 4–6: rubber mount vs LQG at 5 km/h, plus constant-damper and skyhook rows."""
     rows = []
     for road, table in RIDE_TABLE.items():
@@ -130,7 +130,7 @@ def seed000_ride(budget: Budget = FULL) -> list[Row]:
                                duration_s=budget.tractor_s)
         for index in ("peak", "rms"):
             rubber, lqg, reduction = RIDE_PUBLISHED[road][index]
-            key = f"seed000/{table}/{index}"
+            key = f"ahn2023/{table}/{index}"
             rows += [Row(f"{key}/passive", rubber, float(np.mean(runs["rubber"][f"{index}_acc"]))),
                      Row(f"{key}/semi_active", lqg, float(np.mean(runs["lqg"][f"{index}_acc"]))),
                      Row(f"{key}/reduction", reduction,
@@ -138,12 +138,12 @@ def seed000_ride(budget: Budget = FULL) -> list[Row]:
             for name in ("c_min", "c_mid"):  # the semi-active hardware held constant
                 rows.append(Row(f"{key}/constant_{name}", None,
                                 float(np.mean(runs[name][f"{index}_acc"]))))
-        rows.append(Row(f"seed000/{table}/rms/skyhook_state", None,
+        rows.append(Row(f"ahn2023/{table}/rms/skyhook_state", None,
                         float(np.mean(_tractor_skyhook(road, 5.0, budget)))))
     return rows
 
 
-def seed000_speed_sweep(budget: Budget = FULL) -> list[Row]:
+def ahn2023_speed_sweep(budget: Budget = FULL) -> list[Row]:
     """Figs 14–15: LQG reduction of peak and RMS cabin acceleration vs speed (3–10 km/h), one
     row per speed (the figures print no values) and the published ranges."""
     curves: dict[str, list[float]] = {"fig14/peak_reduction": [], "fig15/rms_reduction": []}
@@ -154,16 +154,16 @@ def seed000_speed_sweep(budget: Budget = FULL) -> list[Row]:
         for key, values in curves.items():
             index = key.split("/")[1].split("_")[0]
             values.append(float(np.mean(runs["lqg"][f"{index}_reduction"])))
-            rows.append(Row(f"seed000/{key}/{speed:g}kmh", None, values[-1]))
+            rows.append(Row(f"ahn2023/{key}/{speed:g}kmh", None, values[-1]))
     for key, (low, high) in SPEED_SWEEP_PUBLISHED.items():
-        rows += [Row(f"seed000/{key}/min", low, min(curves[key])),
-                 Row(f"seed000/{key}/max", high, max(curves[key]))]
+        rows += [Row(f"ahn2023/{key}/min", low, min(curves[key])),
+                 Row(f"ahn2023/{key}/max", high, max(curves[key]))]
     return rows
 
 
-# ------------------------------------------------------------------------------- seed 001
-#: Seed 001 Sect. 5: RMS body acceleration (m/s²) over the paved–unpaved–paved run at 60 km/h
-#: and over its unpaved part (no passive value is given for the unpaved part).
+# ------------------------------------------------------------------------------- Sohn et al. 2004
+#: Sohn et al. 2004 Sect. 5: RMS body acceleration (m/s²) over the paved–unpaved–paved run at 60
+#: km/h and over its unpaved part (no passive value is given for the unpaved part).
 RUN_PUBLISHED = {"passive": 7.22, "skyhook": 4.94, "adaptive_lqg": 4.49}
 UNPAVED_PUBLISHED = {"passive": None, "skyhook": 6.63, "adaptive_lqg": 4.98}
 #: The run's road classes (paved, unpaved). The paper gives neither them nor a strut travel (its
@@ -184,8 +184,8 @@ def _macpherson_env(budget: Budget, classes: tuple[str, str]) -> gym.Env:
 
 def _macpherson_run(policy: Callable[[Any], Any], budget: Budget,
                     classes: tuple[str, str]) -> Array:
-    """Body acceleration (m/s²) at every physics substep of ``policy(env)`` over seed 001's run
-    (the report's road seed)."""
+    """Body acceleration (m/s²) at every physics substep of ``policy(env)`` over Sohn et al. 2004's
+    run (the report's road seed)."""
     run = rollout(_macpherson_env(budget, classes), make_policy=policy, seed=REPORT_SEED,
                   record=("acc_substeps",))
     return run.records["acc_substeps"].reshape(-1)
@@ -198,9 +198,9 @@ def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
     return env.unwrapped.reference_episode()["acc"]
 
 
-def seed001_run(budget: Budget = FULL) -> list[Row]:
-    """RMS body acceleration of passive, skyhook and adaptive LQG over seed 001's run, on each
-    calibration of :data:`RUN_CLASSES`, and each controller's ratio to passive; the unpaved RMS
+def sohn2004_run(budget: Budget = FULL) -> list[Row]:
+    """RMS body acceleration of passive, skyhook and adaptive LQG over Sohn et al. 2004's run, on
+    each calibration of :data:`RUN_CLASSES`, and each controller's ratio to passive; the unpaved RMS
     is over the middle third of the physics-rate record."""
     rows = []
     for suffix, classes in RUN_CLASSES.items():
@@ -209,25 +209,25 @@ def seed001_run(budget: Budget = FULL) -> list[Row]:
                    "adaptive_lqg": _macpherson_run(AdaptiveLQG, budget, classes)}
         lengths = {len(acc) for acc in records.values()}
         if len(lengths) != 1:
-            raise RuntimeError(f"seed 001's records differ in length: {sorted(lengths)}")
+            raise RuntimeError(f"Sohn et al. 2004's records differ in length: {sorted(lengths)}")
         third = lengths.pop() // 3
         passive = float(metrics.rms(records["passive"]))
         for name, acc in records.items():
             rms = float(metrics.rms(acc))
-            rows.append(Row(f"seed001/rms{suffix}/{name}", RUN_PUBLISHED[name], rms))
-            rows.append(Row(f"seed001/rms_unpaved{suffix}/{name}", UNPAVED_PUBLISHED[name],
+            rows.append(Row(f"sohn2004/rms{suffix}/{name}", RUN_PUBLISHED[name], rms))
+            rows.append(Row(f"sohn2004/rms_unpaved{suffix}/{name}", UNPAVED_PUBLISHED[name],
                             float(metrics.rms(acc[third: 2 * third]))))
             if name != "passive":
-                rows.append(Row(f"seed001/ratio_to_passive{suffix}/{name}",
+                rows.append(Row(f"sohn2004/ratio_to_passive{suffix}/{name}",
                                 RUN_PUBLISHED[name] / RUN_PUBLISHED["passive"], rms / passive))
     return rows
 
 
-# ------------------------------------------------------------------------------- seed 002
-#: Table 3's matrix names for the designs (seed 002).
+# ------------------------------------------------------------------------------- Jeong et al. 2022
+#: Table 3's matrix names for the designs (Jeong et al. 2022).
 TABLE3_NAMES = {"LQRq": "K_q", "LQSOFq1": "K_SOF1", "LQSOFq2": "K_SOF2", "LQSOFq3": "K_SOF3",
                 "LQSOFfq5": "K_SOF5", "LQSOFfq6": "K_SOF6"}
-#: Seed 002 Tables 4 (peak-to-peak) and 5 (RMS), CarMaker single bump at 30 km/h: body CG
+#: Jeong et al. 2022 Tables 4 (peak-to-peak) and 5 (RMS), CarMaker single bump at 30 km/h: body CG
 #: acceleration (m/s²), pitch (deg), front suspension stroke SS (m), tyre deflection TD (m),
 #: front control input (N).
 TABLE45_COLUMNS = ("acc", "pitch_deg", "stroke", "tire_defl", "force")
@@ -267,25 +267,25 @@ FULL_CAR_FORM: dict[str, Callable[[Any], Any] | None] = {
     "LQSOFq2": lambda env: _CornerSOF(env, "LQSOFq2"),
     "LQSOFq3": LQSOFfq4, "LQSOFfq6": LQSOFfq6}
 #: The bump of the reproduction (roads.events.one_minus_cos_bump defaults): 0.10 m high, 4 m
-#: long, both tracks; seed 002 shows it only in Fig. 8. Window: 4 s at 30 km/h from 5 m before
-#: the bump, so the RMS values depend on this window (the paper's includes a standing start).
+#: long, both tracks; Jeong et al. 2022 shows it only in Fig. 8. Window: 4 s at 30 km/h from 5 m
+#: before the bump, so the RMS values depend on this window (the paper's includes a standing start).
 BUMP_SPEED_KMH = 30.0
 BUMP_DURATION_S = 4.0
-#: The control periods of seed 002's rows: the env's default (10 ms, key without suffix) and
-#: control_dt = physics_dt = 1 ms (suffix ``"/1ms"``), the paper's ideal actuator ("infinite
+#: The control periods of Jeong et al. 2022's rows: the env's default (10 ms, key without suffix)
+#: and control_dt = physics_dt = 1 ms (suffix ``"/1ms"``), the paper's ideal actuator ("infinite
 #: bandwidth", Sect. III): a force that follows the state within the physics step.
 CONTROL_PERIODS: dict[str, dict[str, float]] = {
     "": {}, "/1ms": {"control_dt": 0.001, "physics_dt": 0.001}}
-#: Seed 002's state-feedback LQR on each active car for the random-road rows: LQRq (eq 7) on
-#: the quarter car, its full-car form LQRfq (eq 37).
+#: Jeong et al. 2022's state-feedback LQR on each active car for the random-road rows: LQRq (eq 7)
+#: on the quarter car, its full-car form LQRfq (eq 37).
 SUITE_CONTROLLERS: dict[str, type] = {"QuarterCar-v0": LQRq, "FullCar-v0": LQRfq}
 
 
-def seed002_table3(budget: Budget = FULL) -> list[Row]:
+def jeong2022_table3(budget: Budget = FULL) -> list[Row]:
     """Table 3 gains: published vs our designs (Table 1 parameters, Table 2 weights)."""
     rows = []
     for r in lq_design.table3_comparison():
-        key = f"seed002/table3/{TABLE3_NAMES[r['name']]}"
+        key = f"jeong2022/table3/{TABLE3_NAMES[r['name']]}"
         rows.append(Row(key, _number(r["published"]), _number(r["ours"])))
         rows.append(Row(f"{key}/cost", float(r["published_cost"]), float(r["our_cost"])))
     return rows
@@ -317,7 +317,7 @@ def _bump_episode(controller: Callable[[Any], Any] | None, **env_kwargs: Any
             "force": rec["force"][:, 0]}
 
 
-def seed002_tables45(budget: Budget = FULL) -> list[Row]:
+def jeong2022_tables45(budget: Budget = FULL) -> list[Row]:
     """Tables 4 (peak-to-peak) and 5 (RMS) on the single bump at 30 km/h, full car, at each of
     :data:`CONTROL_PERIODS`."""
     rows = []
@@ -325,9 +325,9 @@ def seed002_tables45(budget: Budget = FULL) -> list[Row]:
         for name, controller in FULL_CAR_FORM.items():
             rec = _bump_episode(controller, **dt)
             for i, col in enumerate(TABLE45_COLUMNS):
-                rows.append(Row(f"seed002/table4/{name}/{col}{suffix}", TABLE4_PUBLISHED[name][i],
+                rows.append(Row(f"jeong2022/table4/{name}/{col}{suffix}", TABLE4_PUBLISHED[name][i],
                                 float(metrics.peak_to_peak(rec[col]))))
-                rows.append(Row(f"seed002/table5/{name}/{col}{suffix}", TABLE5_PUBLISHED[name][i],
+                rows.append(Row(f"jeong2022/table5/{name}/{col}{suffix}", TABLE5_PUBLISHED[name][i],
                                 float(metrics.rms(rec[col]))))
     return rows
 
@@ -345,7 +345,7 @@ def suite_ride(env_id: str, controller: Callable[[Any], Any], suite: str = "test
     return result.aggregate
 
 
-def seed002_suite(budget: Budget = FULL) -> list[Row]:
+def jeong2022_suite(budget: Budget = FULL) -> list[Row]:
     """ISO 2631 a_w of the passive car and of LQRq (quarter car) / LQRfq (full car) on the env's
     frozen evaluation suite (its ISO 8608 random roads and its bump; ``budget.suite``), and the
     reduction, at each of :data:`CONTROL_PERIODS`. The paper reports no random-road figures."""
@@ -353,7 +353,7 @@ def seed002_suite(budget: Budget = FULL) -> list[Row]:
     for suffix, dt in CONTROL_PERIODS.items():
         for env_name, controller in SUITE_CONTROLLERS.items():
             agg = suite_ride(f"suspension/{env_name}", controller, budget.suite, **dt)
-            key = f"seed002/suite_a_w/{env_name}"
+            key = f"jeong2022/suite_a_w/{env_name}"
             name = controller.name
             rows += [Row(f"{key}/passive{suffix}", None, agg["reference_a_w"]),
                      Row(f"{key}/{name}{suffix}", None, agg["a_w"]),
@@ -363,34 +363,34 @@ def seed002_suite(budget: Budget = FULL) -> list[Row]:
 
 # --------------------------------------------------------------------------------- report
 SECTIONS: dict[str, Callable[[Budget], list[Row]]] = {
-    "seed000/observer": seed000_observer,
-    "seed000/ride": seed000_ride,
-    "seed000/speed": seed000_speed_sweep,
-    "seed001/run": seed001_run,
-    "seed002/table3": seed002_table3,
-    "seed002/tables4-5": seed002_tables45,
-    "seed002/suite": seed002_suite,
+    "ahn2023/observer": ahn2023_observer,
+    "ahn2023/ride": ahn2023_ride,
+    "ahn2023/speed": ahn2023_speed_sweep,
+    "sohn2004/run": sohn2004_run,
+    "jeong2022/table3": jeong2022_table3,
+    "jeong2022/tables4-5": jeong2022_tables45,
+    "jeong2022/suite": jeong2022_suite,
 }
 
 
 #: Settings the papers leave open, stated in the report.
 NOTES = (
-    "seed000 Tables 3, A1, A2: LQG in damping mode (eq 31 in the controller), road model "
+    "ahn2023 Tables 3, A1, A2: LQG in damping mode (eq 31 in the controller), road model "
     "band-limited to ISO 8608's band; LVDT noise "
     f"σ = {TABLE3_SENSOR_NOISE * LVDT_NOISE_STD_M * 1e6:g} µm, calibrated so that the rear "
     "deflection's accuracy is Table 3's 99.26 % (the paper gives no noise); `_default_noise` "
     f"rows: the env's {LVDT_NOISE_STD_M * 1e3:g} mm LVDT.",
-    "seed000 Tables 4–6, Figs 14–15: 5 km/h (3–10 km/h) on classes A–C (B), seeds from "
+    "ahn2023 Tables 4–6, Figs 14–15: 5 km/h (3–10 km/h) on classes A–C (B), seeds from "
     f"{REPORT_SEED}; the speed sweep's class is not given in the paper.",
-    "seed001: the run's road classes are not given in the paper; rows without a suffix use "
+    "sohn2004: the run's road classes are not given in the paper; rows without a suffix use "
     "paved D / unpaved E (the env default: the passive damper stays within its ±0.09 m strut "
     "travel but for a few contacts), `_EF` rows paved E / unpaved F (passive RMS nearest the "
     "published, on the end-stops dozens of times per run; see RUN_CLASSES).",
-    "seed002 Tables 4–5: a 1 − cos bump 0.10 m high and 4 m long on both tracks at 30 km/h "
+    "jeong2022 Tables 4–5: a 1 − cos bump 0.10 m high and 4 m long on both tracks at 30 km/h "
     "(the paper shows it only in Fig. 8), recorded for 4 s from 5 m before it; body "
     "acceleration at every physics step, pitch, stroke, tyre deflection and force at every "
     "control step.",
-    "seed002 rows without a suffix: control_dt = 10 ms (the env default); `/1ms`: control_dt = "
+    "jeong2022 rows without a suffix: control_dt = 10 ms (the env default); `/1ms`: control_dt = "
     "physics_dt = 1 ms, the paper's ideal actuator. `suite_a_w` rows: mean over the env's "
     "frozen `test` evaluation suite (random roads A–D at 40 and 80 km/h and the bump; the "
     "`smoke` suite with --quick); `reduction` is the mean of the per-scenario reductions vs "
@@ -437,7 +437,8 @@ def reproduce(sections: Sequence[str] | None = None, budget: Budget = FULL,
 
 
 def _figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
-    """PNG figures of the rows present: Figs 14–15 (reduction vs speed) and seed 001's RMS."""
+    """PNG figures of the rows present: Figs 14–15 (reduction vs speed) and Sohn et al. 2004's
+    RMS."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -445,37 +446,37 @@ def _figures(rows: Sequence[Row], out_dir: Path) -> list[Path]:
 
     by_key = {r.key: r for r in rows}
     written = []
-    if any(k.startswith("seed000/fig15/rms_reduction/") and k.endswith("kmh") for k in by_key):
+    if any(k.startswith("ahn2023/fig15/rms_reduction/") and k.endswith("kmh") for k in by_key):
         fig, ax = plt.subplots(figsize=(6, 3.5))
         for key, label in (("fig14/peak_reduction", "peak"), ("fig15/rms_reduction", "RMS")):
             pts = sorted((float(k.rsplit("/", 1)[1][:-3]), r.ours) for k, r in by_key.items()
-                         if k.startswith(f"seed000/{key}/") and k.endswith("kmh"))
+                         if k.startswith(f"ahn2023/{key}/") and k.endswith("kmh"))
             (line,) = ax.plot(*zip(*pts, strict=True), marker="o", label=f"ours, {label}")
             low, high = SPEED_SWEEP_PUBLISHED[key]
             ax.axhspan(low, high, color=line.get_color(), alpha=0.12,
                        label=f"published range, {label}")
         ax.set(xlabel="speed (km/h)", ylabel="reduction vs rubber mount (%)",
-               title=f"Seed 000 Figs 14–15: LQG, class {SPEED_SWEEP_CLASS}")
+               title=f"Ahn et al. 2023 Figs 14–15: LQG, class {SPEED_SWEEP_CLASS}")
         ax.legend(fontsize=7)
         fig.tight_layout()
-        written.append(save_figure_atomic(fig, out_dir / "seed000_reduction_vs_speed.png"))
-    names = [n for n in RUN_PUBLISHED if f"seed001/rms/{n}" in by_key]
+        written.append(save_figure_atomic(fig, out_dir / "ahn2023_reduction_vs_speed.png"))
+    names = [n for n in RUN_PUBLISHED if f"sohn2004/rms/{n}" in by_key]
     if names:
         fig, ax = plt.subplots(figsize=(6, 3.5))
         x = np.arange(len(names))
         width = 0.8 / (1 + len(RUN_CLASSES))
         ax.bar(x - 0.4 + width / 2, [RUN_PUBLISHED[n] for n in names], width, label="published")
         for i, (suffix, classes) in enumerate(RUN_CLASSES.items(), 1):
-            if all(f"seed001/rms{suffix}/{n}" in by_key for n in names):
+            if all(f"sohn2004/rms{suffix}/{n}" in by_key for n in names):
                 ax.bar(x - 0.4 + (i + 0.5) * width,
-                       [by_key[f"seed001/rms{suffix}/{n}"].ours for n in names], width,
+                       [by_key[f"sohn2004/rms{suffix}/{n}"].ours for n in names], width,
                        label=f"ours, classes {'/'.join(classes)}")
         ax.set_xticks(x, names)
         ax.set(ylabel="RMS body acceleration (m/s²)",
-               title="Seed 001: paved–unpaved–paved run, 60 km/h")
+               title="Sohn et al. 2004: paved–unpaved–paved run, 60 km/h")
         ax.legend()
         fig.tight_layout()
-        written.append(save_figure_atomic(fig, out_dir / "seed001_rms.png"))
+        written.append(save_figure_atomic(fig, out_dir / "sohn2004_rms.png"))
     return written
 
 
@@ -492,6 +493,6 @@ def write_report(rows: Sequence[Row], out_dir: Path, json_path: Path | None = No
     links = "".join(f"![{p.stem}]({p.name})\n" for p in figures)
     notes = "".join(f"- {n}\n" for n in NOTES)
     written.append(write_text_atomic(out_dir / "reproduction.md",
-                                     "# Reproduction of the seed papers\n\n" + notes + "\n"
+                                     "# Reproduction of the three papers\n\n" + notes + "\n"
                                      + markdown(rows) + "\n" + links))
     return [*written, *figures]

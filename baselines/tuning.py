@@ -21,9 +21,9 @@ from suspension_env.envs.spec import default_spec
 from suspension_env.evaluation import TRAINING_SEEDS
 from suspension_env.rollout import ConstantPolicy, rollout
 
-#: The seeds controllers are tuned on, ``reset(seed=s)`` (DESIGN.md, "Training roads are drawn
-#: from reset(seed=…)"): the first ten of the training range, so no tuned setting has seen an
-#: evaluation road.
+#: The seeds controllers are tuned on, ``reset(seed=s)`` (training roads are
+#: drawn from reset(seed=…), docs/evaluation.md): the first ten of the training range, so no tuned
+#: setting has seen an evaluation road.
 TUNING_SEEDS = tuple(range(10))
 #: First seed of the evaluation range (the end of the training range); tuning refuses seeds from
 #: here up.

@@ -6,13 +6,14 @@ stable-baselines3):
 ==================================== ===================================== =====================
 id                                   plant                                 actuator
 ==================================== ===================================== =====================
-``suspension/TractorCabin-v0``       tractor half-car (seed 000)           rear semi-active mount
-``suspension/Macpherson-v0``         nonlinear Macpherson strut (seed 001) CVD (Table 3, eq 55)
-``suspension/QuarterCar-v0``         2-DOF quarter car (seed 002)          active force
-``suspension/QuarterCarSemiActive-v0`` same                                semi-active damper
-``suspension/FullCar-v0``            7-DOF full car (seed 002)             four active forces
-``suspension/FullCarSemiActive-v0``  same                                  four semi-active dampers
-==================================== ===================================== =====================
+``suspension/TractorCabin-v0``       tractor half-car (Ahn et al. 2023)           rear semi-active
+mount ``suspension/Macpherson-v0``         nonlinear Macpherson strut (Sohn et al. 2004) CVD (Table
+3, eq 55) ``suspension/QuarterCar-v0``         2-DOF quarter car (Jeong et al. 2022)          active
+force ``suspension/QuarterCarSemiActive-v0`` same                                semi-active damper
+``suspension/FullCar-v0``            7-DOF full car (Jeong et al. 2022)             four active
+forces ``suspension/FullCarSemiActive-v0``  same                                  four semi-active
+dampers ==================================== =====================================
+=====================
 
 Each env module of :mod:`suspension_env.envs` declares its ids in ``ENV_SPECS``
 (:class:`~suspension_env.registration.EnvDeclaration`: id, entry points, evaluation suites);

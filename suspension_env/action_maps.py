@@ -7,23 +7,24 @@ Formulas (functions on arrays, batched by numpy broadcasting; sign convention of
 
 =============================  ===================================================================
 :func:`force_command`          ``"force"`` mode: ``f_des = a · force_scale_n``
-:func:`damping_coefficient`    ``"damping"`` mode, coefficient dampers: ``c = c_min (c_max /
-                               c_min)^((a + 1)/2)`` (a log map, ``a = 0`` the geometric mid-range)
-:func:`hardness_command`       ``"damping"`` mode, seed 001 CVD: ``h = (a + 1)/2``
-:func:`semi_active_coefficient` seed 000 eqs (29)–(31): desired force → coefficient, keeping
+:func:`damping_coefficient`    ``"damping"`` mode, coefficient dampers:
+                               ``c = c_min (c_max / c_min)^((a + 1)/2)`` (a log map, ``a = 0``
+                               the geometric mid-range)
+:func:`hardness_command`       ``"damping"`` mode, Sohn et al. 2004 CVD: ``h = (a + 1)/2``
+:func:`semi_active_coefficient` Ahn et al. 2023 eqs (29)–(31): desired force → coefficient, keeping
                                ``c_pre`` (``"hold"``) or falling to ``c_min`` (``"clip"``) where
                                the force would inject power
-:func:`project_force`          seed 001 eq (55): desired force → the feasible interval
+:func:`project_force`          Sohn et al. 2004 eq (55): desired force → the feasible interval
 :func:`cvd_hardness`           the CVD hardness whose force between the Table 3 curves is ``f``
 =============================  ===================================================================
 
 and their inverses (:func:`force_action`, :func:`damping_action`, :func:`hardness_action`).
 
 Map objects (frozen dataclasses, one per device kind, built by each env for its action mode:
-``env.unwrapped.action_map``): :class:`CoefficientMap` (seed 000 and passenger-car semi-active
-dampers), :class:`HardnessMap` (seed 001 CVD) and :class:`ForceMap` (active actuators). The env
-calls :meth:`~CoefficientMap.apply` (action → device step); a controller calls the inverse
-methods (``action_for_force``, ``two_state_action``, ``action_for_setting``), so what a
+``env.unwrapped.action_map``): :class:`CoefficientMap` (Ahn et al. 2023 and passenger-car
+semi-active dampers), :class:`HardnessMap` (Sohn et al. 2004 CVD) and :class:`ForceMap` (active
+actuators). The env calls :meth:`~CoefficientMap.apply` (action → device step); a controller calls
+the inverse methods (``action_for_force``, ``two_state_action``, ``action_for_setting``), so what a
 controller asks for and what the env applies come from the same arithmetic.
 """
 
@@ -94,7 +95,8 @@ def damping_action(c: ArrayLike, damper: SemiActiveDamperParams) -> FloatArray:
 
 
 def hardness_command(action: Any) -> Any:
-    """``"damping"`` mode on the seed 001 CVD: hardness ``h = (a + 1) / 2`` (0 soft, 1 hard)."""
+    """``"damping"`` mode on the Sohn et al. 2004 CVD: hardness ``h = (a + 1) / 2`` (0 soft, 1
+    hard)."""
     return (action + 1.0) / 2.0
 
 
@@ -109,7 +111,7 @@ def semi_active_coefficient(
     c_pre: ArrayLike,
     params: SemiActiveDamperParams,
 ) -> tuple[FloatArray, BoolArray, BoolArray]:
-    """Coefficient a semi-active damper uses for a desired force (seed 000 eq (31), batched).
+    """Coefficient a semi-active damper uses for a desired force (Ahn et al. 2023 eq (31), batched).
 
     ``c = clip(−f_des / v_rel, c_min, c_max)`` when the desired force dissipates
     (``P = −f_des · v_rel ≥ 0``, eq (29)); otherwise (``P < 0``) and inside the dead band
@@ -165,7 +167,8 @@ def clipped_optimal_coefficient(
 def project_force(
     f_des: FloatArray, v_rel: FloatArray, low: FloatArray, high: FloatArray
 ) -> tuple[FloatArray, BoolArray, BoolArray]:
-    """Seed 001 eq (55): a desired force projected onto the feasible interval ``[low, high]``.
+    """Sohn et al. 2004 eq (55): a desired force projected onto the feasible interval
+    ``[low, high]``.
 
     Eq (55) (``f_s = f_s^*`` above the maximum, ``u_s`` between, ``f_{s*}`` below the minimum) is a
     clip onto the interval (for the CVD the Table 3 bounds at ``v_rel``,
@@ -218,8 +221,8 @@ class _ActionMap:
 
 @dataclass(frozen=True, kw_only=True)
 class ForceMap(_ActionMap):
-    """An active actuator: ``"force"`` mode only, ``f_des = a · force_scale_n`` (seed 002's force
-    per corner; the device saturates it at its limit)."""
+    """An active actuator: ``"force"`` mode only, ``f_des = a · force_scale_n`` (Jeong et al. 2022's
+    force per corner; the device saturates it at its limit)."""
 
     mode: str = "force"
     modes: ClassVar[tuple[str, ...]] = ("force",)
@@ -233,11 +236,11 @@ class ForceMap(_ActionMap):
 
 @dataclass(frozen=True, kw_only=True)
 class CoefficientMap(_ActionMap):
-    """A damper of variable coefficient (seed 000 eqs (29)–(31), the passenger-car damper).
+    """A damper of variable coefficient (Ahn et al. 2023 eqs (29)–(31), the passenger-car damper).
 
-    ``"damping"``: the log map :func:`damping_coefficient`; ``"force"``: ``f_des = a ·
-    force_scale_n``, which the device turns into a coefficient by its rule
-    (:func:`semi_active_coefficient`, seed 000 eq (31)).
+    ``"damping"``: the log map :func:`damping_coefficient`; ``"force"``:
+    ``f_des = a · force_scale_n``, which the device turns into a coefficient by its rule
+    (:func:`semi_active_coefficient`, Ahn et al. 2023 eq (31)).
     """
 
     damper: SemiActiveDamperParams
@@ -290,10 +293,10 @@ class CoefficientMap(_ActionMap):
 
 @dataclass(frozen=True, kw_only=True)
 class HardnessMap(_ActionMap):
-    """Seed 001's continuously variable damper (Table 3 curves, eq (55)).
+    """Sohn et al. 2004's continuously variable damper (Table 3 curves, eq (55)).
 
-    ``"damping"``: hardness ``h = (a + 1)/2`` (:func:`hardness_command`); ``"force"``: ``f_des = a ·
-    force_scale_n``, projected by the device onto its curves (eq (55)).
+    ``"damping"``: hardness ``h = (a + 1)/2`` (:func:`hardness_command`); ``"force"``:
+    ``f_des = a · force_scale_n``, projected by the device onto its curves (eq (55)).
     """
 
     cvd: CVDParams

@@ -1,7 +1,7 @@
-"""Demo: the tractor of seed 000 with its rubber rear mount on an ISO 8608 road.
+"""Demo: the tractor of Ahn et al. 2023 with its rubber rear mount on an ISO 8608 road.
 
 ``suspension-demo`` (or ``python -m suspension_env.demo``) draws a seeded ISO 8608 road, drives the
-tractor half-car over it at constant speed and prints cabin ride figures next to seed 000's
+tractor half-car over it at constant speed and prints cabin ride figures next to Ahn et al. 2023's
 published values for the same class at 5 km/h (Tables 4–6, rubber mount). The published roads are
 single realisations of unknown seed and length, so expect agreement in magnitude, not in digits.
 """
@@ -20,7 +20,7 @@ from suspension_env.plants import tractor
 from suspension_env.plants.discretize import zoh
 from suspension_env.roads import ROAD_CLASSES, kmh_to_mps, road_time_series
 
-#: Seed 000 Tables 4–6, rubber mount at 5 km/h: (peak, RMS) of the cabin acceleration (m/s²).
+#: Ahn et al. 2023 Tables 4–6, rubber mount at 5 km/h: (peak, RMS) of the cabin acceleration (m/s²).
 PUBLISHED_RUBBER_MOUNT = {"A": (3.37, 1.16), "B": (3.55, 1.24), "C": (5.94, 2.16)}
 PHYSICS_DT_S = 1e-3  # s; 1 kHz resolves the 18 Hz cabin and body modes and the road band
 
@@ -68,15 +68,16 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
 
     result = simulate_rubber_mount(args.road_class, args.speed_kmh, args.duration_s, args.seed)
-    print(f"Tractor (seed 000, Table 2), rubber rear mount, ISO 8608 class {args.road_class}, "
-          f"{args.speed_kmh:g} km/h, {args.duration_s:g} s, road seed {args.seed}")
+    print(f"Tractor (Ahn et al. 2023, Table 2), rubber rear mount, "
+          f"ISO 8608 class {args.road_class}, {args.speed_kmh:g} km/h, {args.duration_s:g} s, "
+          f"road seed {args.seed}")
     print(f"  RMS cabin acceleration        {result['rms']:6.3f} m/s²")
     print(f"  peak cabin acceleration       {result['peak']:6.3f} m/s²")
     print(f"  ISO 2631-1 a_w (Wk)           {result['a_w']:6.3f} m/s²")
     print(f"  VDV (Wk)                      {result['vdv']:6.3f} m/s^1.75")
     if args.road_class in PUBLISHED_RUBBER_MOUNT and args.speed_kmh == 5.0:
         peak, rms = PUBLISHED_RUBBER_MOUNT[args.road_class]
-        print(f"  published (seed 000 Tables 4–6): RMS {rms} m/s², peak {peak} m/s²")
+        print(f"  published (Ahn et al. 2023 Tables 4–6): RMS {rms} m/s², peak {peak} m/s²")
 
 
 if __name__ == "__main__":

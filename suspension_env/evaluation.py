@@ -8,7 +8,7 @@ here in code so every number on the leaderboard says which suite produced it.
 :func:`evaluate` runs any object with stable-baselines3's ``predict(observation, state,
 episode_start, deterministic)`` — a trained agent or a :mod:`baselines` controller — and returns
 per-scenario and aggregate metrics, including the reduction against the env's reference hardware
-on the same road (seed 000 eq 52).
+on the same road (Ahn et al. 2023 eq 52).
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from suspension_env import metrics, registration
 from suspension_env._validation import check_choice
 from suspension_env.rollout import make_env, rollout
 
-#: Seed ranges (DESIGN.md: evaluation seeds disjoint from training).
+#: Seed ranges (evaluation seeds disjoint from training: docs/evaluation.md).
 TRAINING_SEEDS = range(0, 10_000)
 VALIDATION_SEED_START = 50_000
 TEST_SEED_START = 10_000

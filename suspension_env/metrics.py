@@ -5,7 +5,8 @@ and an ``(N, T)`` batch of records gives an ``(N,)`` array.
 
 Sources
 -------
-* Seed 000 (tractor): RMS eq (51), peak value (performance index 1, section 3.2), reduction ratio
+* Ahn et al. 2023 (tractor): RMS eq (51), peak value (performance index 1, section 3.2), reduction
+ratio
   eq (52), accuracy index eq (50), semi-active mechanical power eq (29).
 * ISO 2631-1:1997 *Mechanical vibration and shock — Evaluation of human exposure to whole-body
   vibration*: frequency weightings Wk (vertical, seated/standing/recumbent z-axis) and Wd
@@ -481,13 +482,13 @@ def frequency_weighted(acc: ArrayLike, fs_hz: float, weighting: Weighting = "Wk"
 
 
 def rms(x: ArrayLike) -> float | Array:
-    """Root mean square along the last axis, seed 000 eq (51): ``√(Σ x² / k)``."""
+    """Root mean square along the last axis, Ahn et al. 2023 eq (51): ``√(Σ x² / k)``."""
     arr = _as_record(x, "x")
     return _out(np.sqrt(np.mean(arr * arr, axis=-1)))
 
 
 def peak(x: ArrayLike) -> float | Array:
-    """Peak value ``max |x|`` along the last axis (seed 000, performance index (1))."""
+    """Peak value ``max |x|`` along the last axis (Ahn et al. 2023, performance index (1))."""
     return _out(np.max(np.abs(_as_record(x, "x")), axis=-1))
 
 
@@ -612,11 +613,11 @@ def _check_finite_array(name: str, x: Array) -> None:
 
 
 def reduction_ratio(reference: ArrayLike, controlled: ArrayLike) -> float | Array:
-    """Reduction ratio of a performance index, seed 000 eq (52), in %.
+    """Reduction ratio of a performance index, Ahn et al. 2023 eq (52), in %.
 
     ``100 · (reference − controlled) / reference`` — positive when the controlled system does
     better. Applies elementwise to index values (peak, RMS, a_w, …), e.g. the passive and the
-    semi-active RMS cabin acceleration of seed 000 Tables 4–6.
+    semi-active RMS cabin acceleration of Ahn et al. 2023 Tables 4–6.
 
     Parameters
     ----------
@@ -635,7 +636,7 @@ def reduction_ratio(reference: ArrayLike, controlled: ArrayLike) -> float | Arra
 
 
 def accuracy_index(true: ArrayLike, estimate: ArrayLike) -> float | Array:
-    """State-estimate accuracy index, seed 000 eq (50), in %.
+    """State-estimate accuracy index, Ahn et al. 2023 eq (50), in %.
 
     ``[1 − √Σ(x − x̂)² / √Σ x²] · 100`` along the last axis: 100 % for a perfect estimate, 0 %
     for ``x̂ = 0``, negative when the error exceeds the signal.
@@ -657,7 +658,7 @@ def dynamic_tire_load_ratio(
     """RMS dynamic tyre load over static wheel load (dimensionless), along the last axis.
 
     ``rms(F_dyn) / F_static`` with ``F_dyn`` the deviation of the tyre force from its static
-    value (N), e.g. ``−k_t (z_u − z_r)`` of seed 002 eq (10) about equilibrium, and
+    value (N), e.g. ``−k_t (z_u − z_r)`` of Jeong et al. 2022 eq (10) about equilibrium, and
     ``F_static = (m_s + m_u) g`` per wheel (N). At 1/3 the static load is three standard
     deviations away, so a Gaussian wheel load reaches zero about 0.13 % of the time.
 
@@ -675,7 +676,7 @@ def dynamic_tire_load_ratio(
 
 
 def power(force_n: ArrayLike, relative_velocity_m_s: ArrayLike) -> Array:
-    """Mechanical power absorbed by the suspension element, seed 000 eq (29), in W.
+    """Mechanical power absorbed by the suspension element, Ahn et al. 2023 eq (29), in W.
 
     ``P = −f (ż_s − ż_u)`` with ``f`` the force the element applies to the sprung side and
     ``ż_s − ż_u`` the relative (stroke) velocity: ``P ≥ 0`` dissipates energy (what a passive or
@@ -703,7 +704,7 @@ PASSIVITY_TOL_W = 1e-9
 def passivity_violations(
     force_n: ArrayLike, relative_velocity_m_s: ArrayLike, *, tol_w: float = PASSIVITY_TOL_W
 ) -> int | Array:
-    """Number of samples with ``P < −tol_w`` (energy injected, seed 000 eqs 29–31).
+    """Number of samples with ``P < −tol_w`` (energy injected, Ahn et al. 2023 eqs 29–31).
 
     A semi-active damper must have zero; ``tol_w`` (W) absorbs round-off at ``v ≈ 0``.
     """

@@ -1,8 +1,8 @@
 """One rollout: any policy with stable-baselines3's ``predict`` driven through one episode.
 
 :func:`rollout` is the one loop every caller uses — the evaluation suites, the reproduction's
-runs, the constant-damper tuning, the observer accuracy of seed 000 Table 3 — on a single or a
-vector env, given or made from an id: reset with the seeds (and reset options), then
+runs, the constant-damper tuning, the observer accuracy of Ahn et al. 2023 Table 3 — on a single or
+a vector env, given or made from an id: reset with the seeds (and reset options), then
 ``predict(obs, state, episode_start, deterministic)`` and ``step`` until the episode ends,
 recording the ``info`` entries asked for at every control step. :func:`episode_steps` is the
 one place an episode's length is computed from the env arguments, :func:`make_env` the one way

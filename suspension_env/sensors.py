@@ -10,14 +10,16 @@ multiplies the documented default noise (1 = default, 0 = ideal sensor), the env
 
 Sources
 -------
-* Seed 000 section 2.2 and Fig. 5 step (1): the rear mount deflection is measured by an LVDT with
+* Ahn et al. 2023 section 2.2 and Fig. 5 step (1): the rear mount deflection is measured by an LVDT
+with
   additive sensor noise ``v`` (eq 38), and the rear relative velocity is obtained by
   differentiating the measured deflection through a low-pass filter.
-* Seed 001 introduction and conclusions: one sprung-mass accelerometer per quarter car.
-* Seed 002 section II.C: sprung-mass vertical acceleration, suspension stroke (LVDT or laser) and
+* Sohn et al. 2004 introduction and conclusions: one sprung-mass accelerometer per quarter car.
+* Jeong et al. 2022 section II.C: sprung-mass vertical acceleration, suspension stroke (LVDT or
+laser) and
   its filtered derivative, roll and pitch rates from an IMU (outputs eqs 23–25, 38, 48–49).
 
-None of the seeds states noise levels or filter corners; the defaults below are stated
+None of the papers states noise levels or filter corners; the defaults below are stated
 assumptions, justified where they are defined.
 """
 
@@ -40,13 +42,13 @@ Array = np.ndarray
 LVDT_NOISE_STD_M = 1.0e-4
 #: Corner of the first-order low-pass on the differentiated stroke (Hz). Assumption: 20 Hz sits
 #: above the sprung/unsprung modes of the three plants (car wheel hop √((k_s+k_t)/m_u)/2π ≈
-#: 13 Hz with seed 002 Table 1; cabin and body modes of seeds 000/001 lower), so phase lag at
-#: the 1–2 Hz body modes is < 6°, and below the 50 Hz Nyquist frequency of the 100 Hz control
+#: 13 Hz with Jeong et al. 2022 Table 1; cabin and body modes of seeds 000/001 lower), so phase lag
+#: at the 1–2 Hz body modes is < 6°, and below the 50 Hz Nyquist frequency of the 100 Hz control
 #: loop so that the filter still removes the noise the differentiation amplifies.
 LVDT_CUTOFF_HZ = 20.0
 #: Accelerometer noise density (m/s²/√Hz). Assumption: 300 µg/√Hz, the order of automotive and
 #: consumer MEMS accelerometers (≈ 0.021 m/s² std at 100 Hz sampling, ~2 % of the 1.2 m/s² RMS
-#: cabin acceleration of seed 000 Table 4).
+#: cabin acceleration of Ahn et al. 2023 Table 4).
 ACCELEROMETER_NOISE_DENSITY = 300.0e-6 * STANDARD_GRAVITY_M_S2
 #: Gyroscope noise density (rad/s/√Hz). Assumption: 0.01 °/s/√Hz, the order of MEMS IMU rate
 #: gyros (≈ 1.2e-3 rad/s std at 100 Hz sampling).
@@ -138,9 +140,9 @@ def lowpass_derivative_coefficients(cutoff_hz: float, dt_s: float) -> tuple[floa
 class LVDT:
     """Suspension-stroke LVDT with additive white noise and a low-pass-filtered derivative.
 
-    ``y = x + noise_scale · σ · n`` with ``n ~ N(0, 1)`` per sample and channel (seed 000 eq 38),
-    and the stroke rate ``v`` from ``y`` through :func:`lowpass_derivative_coefficients`
-    (seed 000 Fig. 5 step 1, seed 002 section II.C).
+    ``y = x + noise_scale · σ · n`` with ``n ~ N(0, 1)`` per sample and channel (Ahn et al. 2023 eq
+    38), and the stroke rate ``v`` from ``y`` through :func:`lowpass_derivative_coefficients`
+    (Ahn et al. 2023 Fig. 5 step 1, Jeong et al. 2022 section II.C).
 
     Parameters
     ----------
@@ -289,7 +291,8 @@ class Accelerometer(_WhiteNoiseSensor):
 
 
 class Gyroscope(_WhiteNoiseSensor):
-    """IMU rate gyro for body roll and pitch rates (seed 002 eqs 48–49): ``ω + scale · σ · n``.
+    """IMU rate gyro for body roll and pitch rates (Jeong et al. 2022 eqs 48–49):
+    ``ω + scale · σ · n``.
 
     Parameters
     ----------

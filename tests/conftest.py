@@ -10,24 +10,24 @@ import pinned_figures
 import pytest
 
 
-def seed001_run_env(classes: tuple[str, str]) -> gym.Env:
-    """Seed 001's Sect. 5 run as ``reproduce`` drives it: 30 s paved → unpaved → paved at
+def sohn2004_run_env(classes: tuple[str, str]) -> gym.Env:
+    """Sohn et al. 2004's Sect. 5 run as ``reproduce`` drives it: 30 s paved → unpaved → paved at
     60 km/h on ISO classes ``classes``, the CVD commanded in force."""
     return gym.make("suspension/Macpherson-v0", road="paved_unpaved", speed_kmh=60.0,
                     duration_s=30.0, action_mode="force", paved_unpaved_classes=classes)
 
 
 @pytest.fixture(scope="session")
-def seed001_reference_de() -> dict[str, Any]:
-    """The passive damper's episode over seed 001's full 30 s run on classes D/E, report seed
-    (``reference_episode()``: ``acc`` at every physics substep and ``metrics``).
+def sohn2004_reference_de() -> dict[str, Any]:
+    """The passive damper's episode over Sohn et al. 2004's full 30 s run on classes D/E, report
+    seed (``reference_episode()``: ``acc`` at every physics substep and ``metrics``).
 
     The Macpherson strut is integrated substep by substep (RK4), so this one episode costs
     6–18 s; test_reproduce (its end-stop contacts) and test_adaptive_lqg (its RMS) share it.
     """
     from baselines import reproduce
 
-    env = seed001_run_env(("D", "E"))
+    env = sohn2004_run_env(("D", "E"))
     env.reset(seed=reproduce.REPORT_SEED)
     episode = env.unwrapped.reference_episode()
     episode["acc"].flags.writeable = False  # shared: no test may alter another's input

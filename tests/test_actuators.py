@@ -1,6 +1,6 @@
-"""Actuators: passivity (seed 000 eqs 29–31), CVD bounds (seed 001 eq 55, Table 3), lag/delay,
-saturation. References are closed forms, Table 3 evaluated by hand, a scalar re-implementation of
-eq (31), and the 2-DOF cabin eigenproblem for the tractor range."""
+"""Actuators: passivity (Ahn et al. 2023 eqs 29–31), CVD bounds (Sohn et al. 2004 eq 55, Table 3),
+lag/delay, saturation. References are closed forms, Table 3 evaluated by hand, a scalar
+re-implementation of eq (31), and the 2-DOF cabin eigenproblem for the tractor range."""
 
 from __future__ import annotations
 
@@ -76,7 +76,8 @@ def test_semi_active_never_injects_power(commands, velocities, use_force, rule, 
 
 
 def _eq31_scalar(f_des, v, c_pre, c_min, c_max, rule, v_eps):
-    """Plain scalar reading of seed 000 eq (31) with a coefficient range (second implementation)."""
+    """Plain scalar reading of Ahn et al. 2023 eq (31) with a coefficient range (second
+    implementation)."""
     if f_des * v > 0 or abs(v) <= v_eps:  # P < 0, or no coefficient defined
         return c_pre if rule == "hold" else c_min
     return min(max(-f_des / v, c_min), c_max)
@@ -177,13 +178,13 @@ def test_batched_damper_equals_independent_single_dampers_and_masked_reset():
 # Tractor and passenger-car ranges
 # ---------------------------------------------------------------------------------------------
 
-# Seed 000 Table 2
+# Ahn et al. 2023 Table 2
 M_C, I_C, L_CF, L_CR, K_SR, K_SF, C_SF = 275.0, 91.4, 0.799, 0.667, 5608.0, 1_132_550.0, 2208.0
 
 
 def _cabin_on_fixed_body_eigenvalues(c_rear: float) -> np.ndarray:
-    """Eigenvalues of the cabin (heave z_c, pitch θ_c, seed 000 eqs (1)–(2), (7)–(8)) on a rigid
-    body, with the front rubber mount and a rear damper c_rear, sorted by magnitude."""
+    """Eigenvalues of the cabin (heave z_c, pitch θ_c, Ahn et al. 2023 eqs (1)–(2), (7)–(8)) on a
+    rigid body, with the front rubber mount and a rear damper c_rear, sorted by magnitude."""
     t_f, t_r = np.array([1.0, -L_CF]), np.array([1.0, L_CR])
     m_inv = np.linalg.inv(np.diag([M_C, I_C]))
     k = K_SF * np.outer(t_f, t_f) + K_SR * np.outer(t_r, t_r)
@@ -219,19 +220,20 @@ def test_passenger_car_range_brackets_the_seeds_passive_dampers():
     params = passenger_car_damper()
     assert params.rule == "clip"
     assert (params.c_min, params.c_max) == (PASSENGER_CAR_C_MIN, PASSENGER_CAR_C_MAX)
-    for passive in (3500.0, 2000.0):  # seed 002 Table 1 b_s; seed 001 c_p
+    for passive in (3500.0, 2000.0):  # Jeong et al. 2022 Table 1 b_s; Sohn et al. 2004 c_p
         assert params.c_min < passive < params.c_max
-    c_crit = 2 * math.sqrt(35_000.0 * 1950.0 / 4)  # seed 002 Table 1 quarter car
+    c_crit = 2 * math.sqrt(35_000.0 * 1950.0 / 4)  # Jeong et al. 2022 Table 1 quarter car
     assert 0.03 < params.c_min / c_crit < 0.1 and 0.7 < params.c_max / c_crit < 1.0
 
 
 # ---------------------------------------------------------------------------------------------
-# CVD (seed 001 eq 55, Table 3)
+# CVD (Sohn et al. 2004 eq 55, Table 3)
 # ---------------------------------------------------------------------------------------------
 
 
 def _table3_scalar(x: float) -> tuple[float, float]:
-    """Table 3 of seed 001 as printed (paper sign), scalar, used as the independent reference."""
+    """Table 3 of Sohn et al. 2004 as printed (paper sign), scalar, used as the independent
+    reference."""
     if x > 0.25:
         return 440 + 1650 * x + 420 * x**2, 95 + 405 * x + 402 * x**2
     if x > 0:

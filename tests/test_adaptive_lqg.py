@@ -1,11 +1,11 @@
-"""Tests of ``baselines.adaptive_lqg`` (seed 001's road-adaptive LQG) against independent
+"""Tests of ``baselines.adaptive_lqg`` (Sohn et al. 2004's road-adaptive LQG) against independent
 references.
 
-References: Table 2 of seed 001 (BS 6841 W_b), python-control feedback interconnections and
+References: Table 2 of Sohn et al. 2004 (BS 6841 W_b), python-control feedback interconnections and
 frequency responses, scipy's ``freqz``, a simulated ARMA process with known parameters, ISO 8608
 roads of known roughness, and the printed eq (21) (for its right-half-plane zero).
 
-Closed-loop status on seed 001's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; RMS over
+Closed-loop status on Sohn et al. 2004's 30 s run at 60 km/h (report seed 20 000, ρ = 1e-3; RMS over
 the physics-rate record; asserted below on classes D/E, the env default): on D/E the passive
 damper gives RMS 2.37 m/s², skyhook 1.97, the adaptive LQG 2.13 on today's fixed-grid roads
 (on the previous release's roads, where the figures that follow were measured: 1.98 and 2.08,
@@ -27,7 +27,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import scipy.signal
-from conftest import seed001_run_env
+from conftest import sohn2004_run_env
 
 import baselines
 import suspension_env  # noqa: F401 - registers the envs
@@ -36,7 +36,7 @@ from suspension_env.plants import macpherson
 from suspension_env.roads.iso8608 import ROAD_CLASSES, iso8608
 
 DT = 0.01  # s, the env's control_dt
-SPEED = 60.0 / 3.6  # m/s, seed 001 Sect. 5
+SPEED = 60.0 / 3.6  # m/s, Sohn et al. 2004 Sect. 5
 
 
 @pytest.fixture(scope="module")
@@ -268,22 +268,23 @@ def test_controller_runs_and_sees_the_rougher_surface() -> None:
     assert unpaved > paved + math.log(1.5), (math.exp(paved), math.exp(unpaved))
 
 
-# ----------------------------------------------------------------------------- seed 001's run
+# ----------------------------------------------------------------------------- Sohn et al. 2004's
+# run
 @pytest.fixture(scope="module")
-def run_de(seed001_reference_de) -> dict[str, float]:
-    """RMS body acceleration (m/s²) over seed 001's 30 s run on classes D/E (report seed); the
-    passive record is the session's (conftest.py), shared with test_reproduce."""
+def run_de(sohn2004_reference_de) -> dict[str, float]:
+    """RMS body acceleration (m/s²) over Sohn et al. 2004's 30 s run on classes D/E (report seed);
+    the passive record is the session's (conftest.py), shared with test_reproduce."""
     from baselines import reproduce
     from baselines.classic import conventional_skyhook
     from suspension_env import metrics
     from suspension_env.rollout import rollout
 
     def acc(policy) -> np.ndarray:
-        run = rollout(seed001_run_env(("D", "E")), make_policy=policy, seed=reproduce.REPORT_SEED,
+        run = rollout(sohn2004_run_env(("D", "E")), make_policy=policy, seed=reproduce.REPORT_SEED,
                       record=("acc_substeps",))
         return run.records["acc_substeps"].reshape(-1)
 
-    return {"passive": metrics.rms(seed001_reference_de["acc"]),
+    return {"passive": metrics.rms(sohn2004_reference_de["acc"]),
             "skyhook": metrics.rms(acc(conventional_skyhook)),
             "adaptive_lqg": metrics.rms(acc(alqg.AdaptiveLQG))}
 
@@ -302,8 +303,8 @@ def test_adaptive_lqg_beats_skyhook_on_the_run(run_de) -> None:
 
 @pytest.mark.parametrize("road", ["A", "B", "C"])
 def test_adaptive_lqg_beats_skyhook_on_iso_roads_within_travel(road) -> None:
-    """Seed 001's claim where the env's strut stays inside its travel (ISO A–C, 60 km/h, 10 s):
-    the BS 6841-weighted LQG beats the conventional skyhook on ISO 2631 a_w (measured on seed 3
+    """Sohn et al. 2004's claim where the env's strut stays inside its travel (ISO A–C, 60 km/h, 10
+    s): the BS 6841-weighted LQG beats the conventional skyhook on ISO 2631 a_w (measured on seed 3
     over the physics-rate record: 7.2 / 4.6 / 1.2 % on A / B / C; RMS within −5…+3 %)."""
     from baselines.classic import conventional_skyhook
 

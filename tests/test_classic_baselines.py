@@ -128,7 +128,7 @@ def test_tuned_constant_is_reproducible_and_its_bookkeeping_right():
 def test_skyhook_on_off_switches_on_the_sign_of_vs_times_vrel():
     rng = np.random.default_rng(1)
     obs = _quarter_car_states(rng)
-    v_s, v_rel = obs[:, 2], obs[:, 2] - obs[:, 3]  # seed 002 eq (24): ż_s − ż_u
+    v_s, v_rel = obs[:, 2], obs[:, 2] - obs[:, 3]  # Jeong et al. 2022 eq (24): ż_s − ż_u
     on = v_s * v_rel > 0
     assert 50 < on.sum() < 350
     ctrl = SkyhookOnOff(gym.make(QC, observation="state"))
@@ -148,7 +148,7 @@ def test_full_car_skyhook_on_off_uses_each_corner_velocity():
     n = 300
     x = rng.normal(0, 0.2, (n, 14))
     obs = np.hstack([x, np.zeros((n, 4))])
-    # Corner body velocity ż_si = ż_ui + (ż_si − ż_ui): seed 002 eq (38) stroke rates.
+    # Corner body velocity ż_si = ż_ui + (ż_si − ż_ui): Jeong et al. 2022 eq (38) stroke rates.
     v_rel = x @ full_car.stroke_rate_matrix().T
     v_s = v_rel + x[:, 10:14]
     ctrl = SkyhookOnOff(gym.make("suspension/FullCarSemiActive-v0", observation="state"))

@@ -16,7 +16,7 @@ from suspension_env import demo
     (demo.main, ["--speed-kmh", "-5"], "--speed-kmh: must be a number > 0, got '-5'"),
     (demo.main, ["--duration-s", "nan"], "--duration-s: must be a number > 0"),
     (cli.main, ["reproduce", "--sections", "x"], "--sections: unknown ['x']; valid values: "
-                                                 "seed000/observer"),
+                                                 "ahn2023/observer"),
     (cli.main, ["leaderboard", "--torch-threads", "0"],
      "--torch-threads must be an integer >= 1, got 0"),
 ])

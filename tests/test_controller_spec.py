@@ -16,13 +16,13 @@ from suspension_env.envs.spec import DEVICES, PLANTS, ControllerSpec
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
-#: Independent expectations from the seeds: plant, device, actuators, states.
+#: Independent expectations from the papers: plant, device, actuators, states.
 EXPECTED = {
-    "suspension/TractorCabin-v0": ("tractor", "semi_active", 1, 8),       # seed 000 eq 23: 8 states
-    "suspension/Macpherson-v0": ("macpherson", "cvd", 1, 4),             # seed 001 eq 1–2
-    "suspension/QuarterCar-v0": ("quarter_car", "active", 1, 4),         # seed 002 eq 4
+    "suspension/TractorCabin-v0": ("tractor", "semi_active", 1, 8),  # Ahn et al. 2023 eq 23
+    "suspension/Macpherson-v0": ("macpherson", "cvd", 1, 4),  # Sohn et al. 2004 eq 1–2
+    "suspension/QuarterCar-v0": ("quarter_car", "active", 1, 4),  # Jeong et al. 2022 eq 4
     "suspension/QuarterCarSemiActive-v0": ("quarter_car", "semi_active", 1, 4),
-    "suspension/FullCar-v0": ("full_car", "active", 4, 14),              # seed 002: 14 states
+    "suspension/FullCar-v0": ("full_car", "active", 4, 14),  # Jeong et al. 2022 eq 16
     "suspension/FullCarSemiActive-v0": ("full_car", "semi_active", 4, 14),
 }
 

@@ -1,4 +1,5 @@
-"""The documented calibration of every env still holds (DESIGN.md: comfort against rattle space).
+"""The documented calibration of every env still holds (comfort against rattle space,
+docs/evaluation.md).
 
 * a mid-range constant damper (u = 0 on the active cars) scores about −1 per step on class C;
 * the softest constant damper reaches the end-stops on the roughest default class at top speed,

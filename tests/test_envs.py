@@ -385,7 +385,7 @@ def test_iso_weighted_comfort_reward_is_the_wk_weighted_acceleration():
     np.testing.assert_allclose(comfort, -np.mean((weighted / 1.34) ** 2, axis=1), rtol=1e-9)
 
 
-def test_paved_unpaved_classes_set_the_roughness_of_seed_001s_run():
+def test_paved_unpaved_classes_set_the_roughness_of_sohn2004s_run():
     rms = {}
     for classes in (("D", "E"), ("E", "F")):
         env = gym.make("suspension/Macpherson-v0", road="paved_unpaved", duration_s=3.0,

@@ -1,5 +1,5 @@
-"""7-DOF full car (seed 002, eqs 8–17) against an independent Lagrangian assembly, closed-form
-modes of a symmetric car, exact quarter-car decompositions and python-control."""
+"""7-DOF full car (Jeong et al. 2022, eqs 8–17) against an independent Lagrangian assembly,
+closed-form modes of a symmetric car, exact quarter-car decompositions and python-control."""
 
 from __future__ import annotations
 

@@ -26,7 +26,7 @@ def test_each_shift_changes_one_thing_of_the_suite():
         "sensor_noise": 2.0}
     assert generalisation.shifted(ENV_ID, "test", "parameters_10pct")[1] == {
         "randomize": {"mass": 0.1, "stiffness": 0.1, "damping": 0.1}}
-    # Seed 001's paved → unpaved run moves to classes one rougher than the env's D/E.
+    # Sohn et al. 2004's paved → unpaved run moves to classes one rougher than the env's D/E.
     strut = generalisation.shifted("suspension/Macpherson-v0", "test", "rougher_road")[1]
     assert strut == {"paved_unpaved_classes": ("E", "F")}
     with pytest.raises(ValueError, match="shift must be one of"):

@@ -12,8 +12,8 @@ from tests.substep_oracle import use_oracle
 
 ROUGH = {"road": "E", "duration_s": 3.0}  # end-stop contacts within the episode
 #: The cases beyond the defaults: per-row vehicles, the Wd and Wk comfort weightings, the
-#: force action mode (seed 000 eq 31's "hold" rule on the tractor, "clip" on the car, eq 55 on
-#: the CVD) with valve lag and delay.
+#: force action mode (Ahn et al. 2023 eq 31's "hold" rule on the tractor, "clip" on the car, eq 55
+#: on the CVD) with valve lag and delay.
 VARIANTS = {
     "suspension/QuarterCar-v0": {"randomize": {"mass": 0.2, "stiffness": 0.1},
                                  "comfort_weighting": "Wd"},

@@ -1,8 +1,8 @@
-"""Seed 002 LQR / LQ-SOF designs against python-control, closed forms and Table 3.
+"""Jeong et al. 2022 LQR / LQ-SOF designs against python-control, closed forms and Table 3.
 
-References used here, none of them the design code's own output: Table 1–3 of seed 002 (typed
-in below), the quarter-car equations (1)–(2) written out by hand, ``control.lqr``, a Van Loan /
-doubling quadrature of the LQ cost integral (instead of the Lyapunov solver), Nelder–Mead from
+References used here, none of them the design code's own output: Table 1–3 of Jeong et al. 2022
+(typed in below), the quarter-car equations (1)–(2) written out by hand, ``control.lqr``, a Van Loan
+/ doubling quadrature of the LQ cost integral (instead of the Lyapunov solver), Nelder–Mead from
 scipy (instead of CMA-ES), and the structure equations (28), (37), (43), (52).
 """
 
@@ -22,10 +22,10 @@ from baselines import lq_design as lq
 from baselines.lq_controllers import LQ_CONTROLLERS, LQRq, LQSOFq1, LQSOFq3
 from suspension_env.plants import full_car, quarter_car
 
-# Seed 002 Table 1 (quarter car) and Table 2 (maximum allowable values).
+# Jeong et al. 2022 Table 1 (quarter car) and Table 2 (maximum allowable values).
 M_Q, M_U, K_S, B_S, K_T = 1950.0 / 4, 62.0, 35_000.0, 3_500.0, 391_961.0
 ETA = {"acc": 1.0, "stroke": 0.2, "z_u": 0.2, "force": 3000.0}
-# Seed 002 Table 3.
+# Jeong et al. 2022 Table 3.
 K_Q_TABLE3 = np.array([-28929.0, 31605.0, -1533.4, 3019.5])
 K_SOF3_TABLE3 = np.array([31336.0, 2991.7])
 K_SOF5_TABLE3 = np.array([32007.0, 3037.0])

@@ -1,6 +1,6 @@
-"""Seed 000's LQG on TractorCabin-v0 against Appendix A, scipy/python-control and the env.
+"""Ahn et al. 2023's LQG on TractorCabin-v0 against Appendix A, scipy/python-control and the env.
 
-References: Appendix A's printed Q2 and Q3 (seed 000), scipy's Riccati solvers (eqs 43, 49),
+References: Appendix A's printed Q2 and Q3 (Ahn et al. 2023), scipy's Riccati solvers (eqs 43, 49),
 python-control's ZOH discretisation and continuous ``lqe`` (eq 43), numerical quadrature,
 the ISO 8608 road generator, and the rubber mount simulated by the env (Tables 4–6, eq 52).
 """
@@ -38,11 +38,11 @@ from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, iso8608
 from suspension_env.sensors import LVDT_NOISE_STD_M
 
 ENV_ID = "suspension/TractorCabin-v0"
-SPEED_KMH = 5.0  # seed 000 Sect. 2.1.3, "the standard speed for rotary work"
+SPEED_KMH = 5.0  # Ahn et al. 2023 Sect. 2.1.3, "the standard speed for rotary work"
 V_MPS = SPEED_KMH / 3.6
 DT = 0.01  # s, the env's control period
 
-# Appendix A (seed 000), printed to 4 significant digits or 2 decimals.
+# Appendix A (Ahn et al. 2023), printed to 4 significant digits or 2 decimals.
 Q2_PRINTED = {(3, 3): 1.0, (3, 6): 0.0658, (3, 7): -1.0658, (6, 6): 0.0043, (6, 7): -0.0701,
               (7, 7): 1.1358}
 Q3_PRINTED = {(0, 0): 16_960_919.04, (0, 1): 83_984.66, (0, 2): 33_066.71, (0, 6): -15_437.84,
@@ -311,7 +311,7 @@ def test_the_lvdt_noise_sets_the_accuracy_of_the_measured_deflection(table3_accu
                                                                      default_lvdt_accuracy):
     """TABLE3_SENSOR_NOISE was calibrated to give Table 3's 99.26 % (so asserting that figure
     here would test the calibration against itself; the figure is pinned with the reproduction,
-    tests/data/reproduce_quick.json, seed000/table3/rear_deflection). What the calibration
+    tests/data/reproduce_quick.json, ahn2023/table3/rear_deflection). What the calibration
     relies on: the measured deflection's accuracy falls as the LVDT noise grows."""
     for calibrated, coarse in zip(table3_accuracy, default_lvdt_accuracy, strict=True):
         assert set(calibrated) == set(TABLE3_SIGNALS)

@@ -1,4 +1,4 @@
-"""Tests of the nonlinear Macpherson strut quarter-car (seed 001, eqs (1)–(4), Table 1).
+"""Tests of the nonlinear Macpherson strut quarter-car (Sohn et al. 2004, eqs (1)–(4), Table 1).
 
 References used here are independent of the module's code path: the paper's printed numbers
 (eqs (3)–(4) and H below eq (21)), the paper's symbolic expressions for B1, B2, D1, D2, closed

@@ -1,4 +1,5 @@
-"""Tests of suspension_env.metrics against closed forms, ISO 2631-1 tables and seed 000 numbers."""
+"""Tests of suspension_env.metrics against closed forms, ISO 2631-1 tables and Ahn et al. 2023
+numbers."""
 
 from __future__ import annotations
 
@@ -156,13 +157,13 @@ def test_reduction_ratio_hand_cases() -> None:
 
 @pytest.mark.parametrize(
     ("passive", "semi", "published"),
-    [  # seed 000 Tables 4–6: peak and RMS cabin acceleration (m/s²), reduction ratio (%)
+    [  # Ahn et al. 2023 Tables 4–6: peak and RMS cabin acceleration (m/s²), reduction ratio (%)
         (3.37, 1.89, 43.74), (1.16, 0.68, 41.12),  # class A
         (3.55, 1.81, 48.97), (1.24, 0.70, 43.12),  # class B
         (5.94, 3.58, 39.78), (2.16, 1.14, 47.06),  # class C
     ],
 )
-def test_reduction_ratio_consistent_with_seed000_tables(
+def test_reduction_ratio_consistent_with_ahn2023_tables(
     passive: float, semi: float, published: float
 ) -> None:
     """The tables print values rounded to 0.01; eq (52) over the rounding box brackets the %."""

@@ -26,7 +26,7 @@ NEW_ID = "test/SoftQuarterCarSemiActive-v0"
 REPO = Path(__file__).resolve().parents[1]
 
 MODULE = textwrap.dedent(f'''
-    """A quarter car with a spring 20 % softer than seed 002's, semi-active damper."""
+    """A quarter car with a spring 20 % softer than Jeong et al. 2022's, semi-active damper."""
 
     import dataclasses
 

@@ -1,4 +1,4 @@
-"""Quarter car (seed 002, eqs 1–4) against closed forms, python-control and Table 3."""
+"""Quarter car (Jeong et al. 2022, eqs 1–4) against closed forms, python-control and Table 3."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""Road events against their closed forms: 1 − cos bump, sine-sweep bump (seed 002), and the
-paved → unpaved → paved run of seed 001."""
+"""Road events against their closed forms: 1 − cos bump, sine-sweep bump (Jeong et al. 2022), and
+the paved → unpaved → paved run of Sohn et al. 2004."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 
 from suspension_env.roads import (
     ROAD_CLASSES,
-    SEED001_SPEED_MPS,
+    SOHN2004_SPEED_MPS,
     one_minus_cos_bump,
     paved_unpaved_paved,
     paved_unpaved_paved_profile,
@@ -80,7 +80,7 @@ def test_sine_sweep_closed_form():
 
 
 def test_paved_unpaved_paved_profile_scaling_and_lengths():
-    v = SEED001_SPEED_MPS
+    v = SOHN2004_SPEED_MPS
     x, z = paved_unpaved_paved_profile(np.random.default_rng(0), v)
     x_ref, z_ref = paved_unpaved_paved_profile(np.random.default_rng(0), v, unpaved_class="E")
     np.testing.assert_array_equal(x, x_ref)

@@ -1,5 +1,5 @@
-"""ISO 8608 profiles (seed 000, eq (32), Table 1): PSD level and slope by Welch, variance against
-the closed-form integral of eq (32), class table against the printed numbers, determinism,
+"""ISO 8608 profiles (Ahn et al. 2023, eq (32), Table 1): PSD level and slope by Welch, variance
+against the closed-form integral of eq (32), class table against the printed numbers, determinism,
 errors."""
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ def _welch(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return scipy.signal.welch(z, fs=1.0 / DX, nperseg=NPERSEG)  # one-sided, m²/(cycle/m)
 
 
-def test_class_table_matches_seed000_table1_and_iso_ladder():
-    # Seed 000 Table 1 (10^-6 m³): A –/16/32, B 32/64/128, C 128/256/512; ISO 8608 continues
+def test_class_table_matches_ahn2023_table1_and_iso_ladder():
+    # Ahn et al. 2023 Table 1 (10^-6 m³): A –/16/32, B 32/64/128, C 128/256/512; ISO 8608 continues
     # the factor-4 ladder to H = 262144.
     printed = {"A": (0.0, 16, 32), "B": (32, 64, 128), "C": (128, 256, 512)}
     for name, (low, mean, high) in printed.items():

@@ -1,4 +1,4 @@
-"""Shaping filter of seed 001, eqs (5)–(11): frequency response (python-control) against the
+"""Shaping filter of Sohn et al. 2004, eqs (5)–(11): frequency response (python-control) against the
 closed-form PSD of eq (7), the ISO 8608 mapping, simulated paths (Welch, variance by quadrature)
 and the exact discretisation (numerical integral)."""
 
@@ -25,10 +25,11 @@ from suspension_env.roads import (
     temporal_psd,
 )
 
-# m = 1, n = 2 as in seed 001: S_v = (b0 + b1 ν²) / (a0 + a1 ν² + a2 ν⁴), illustrative values
+# m = 1, n = 2 as in Sohn et al. 2004: S_v = (b0 + b1 ν²) / (a0 + a1 ν² + a2 ν⁴), illustrative
+# values
 B_V = (2.0e-6, 4.0e-6)
 A_V = (1.0e-2, 1.5, 1.0)
-V = 60 / 3.6  # m/s, seed 001's speed
+V = 60 / 3.6  # m/s, Sohn et al. 2004's speed
 
 
 def _closed_form_sr(omega, b, a, v):

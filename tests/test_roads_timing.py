@@ -1,5 +1,5 @@
-"""Distance → time (resampling, seed 000 eq (33) wheelbase delay, tracks, road velocity), checked
-against numpy.interp, shifted copies, python-control's ZOH integrator and cross-spectra."""
+"""Distance → time (resampling, Ahn et al. 2023 eq (33) wheelbase delay, tracks, road velocity),
+checked against numpy.interp, shifted copies, python-control's ZOH integrator and cross-spectra."""
 
 from __future__ import annotations
 
@@ -20,8 +20,8 @@ from suspension_env.roads import (
     wheelbase_delay_s,
 )
 
-TRACTOR_WHEELBASE_M = 1.508 + 1.244  # seed 000 Table 2: L_tf + L_tr
-CAR_WHEELBASE_M = 1.172 + 1.488  # seed 002 Table 1: l_f + l_r
+TRACTOR_WHEELBASE_M = 1.508 + 1.244  # Ahn et al. 2023 Table 2: L_tf + L_tr
+CAR_WHEELBASE_M = 1.172 + 1.488  # Jeong et al. 2022 Table 1: l_f + l_r
 
 
 def test_speed_conversion_and_delay_closed_form():

@@ -1,4 +1,5 @@
-"""Tractor half-car (seed 000) against Appendix A and an independent assembly of eqs (7)–(10)."""
+"""Tractor half-car (Ahn et al. 2023) against Appendix A and an independent assembly of eqs
+(7)–(10)."""
 
 from __future__ import annotations
 

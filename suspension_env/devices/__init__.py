@@ -6,12 +6,12 @@ One module per device, all implementing the :class:`Device` protocol the simulat
 :class:`SettingDevice`, the state machine of the two semi-active dampers):
 
 - :mod:`~suspension_env.devices.semi_active` — :class:`SemiActiveDamper`, a damper of variable
-  coefficient ``c ∈ [c_min, c_max]`` with seed 000's passivity rule (eqs (29)–(31)) or the
+  coefficient ``c ∈ [c_min, c_max]`` with Ahn et al. 2023's passivity rule (eqs (29)–(31)) or the
   clipped-optimal one; the ranges :func:`tractor_rear_damper` and :func:`passenger_car_damper`.
-- :mod:`~suspension_env.devices.cvd` — :class:`CVD`, seed 001's continuously variable damper
+- :mod:`~suspension_env.devices.cvd` — :class:`CVD`, Sohn et al. 2004's continuously variable damper
   (Table 3 curves, eq (55)).
 - :mod:`~suspension_env.devices.active` — :class:`ActiveActuator`, any force within ``±f_max``
-  (seed 002 assumes an ideal actuator).
+  (Jeong et al. 2022 assumes an ideal actuator).
 
 The formulas that turn an env's normalised action or a desired force into a device command
 (eq (31), the eq (55) projection, the action scalings) live in :mod:`suspension_env.action_maps`,

@@ -1,4 +1,4 @@
-"""The active actuator: any force within ``±f_max`` (seed 002 assumes an ideal actuator).
+"""The active actuator: any force within ``±f_max`` (Jeong et al. 2022 assumes an ideal actuator).
 
 Sign convention: :mod:`suspension_env.devices.base`.
 """
@@ -27,9 +27,9 @@ class ActiveActuator:
 
     The command is clipped to ``[−f_max, f_max]`` and then delayed and lagged
     (:class:`ActuatorDynamics`, acting on the force: motor or servo-valve dynamics), so the output
-    stays within the limit. Seed 002 assumes an ideal actuator (infinite bandwidth, Sect. IV; no
-    force limit given): ``f_max=None`` and no dynamics reproduce it. An active actuator may inject
-    power, so ``passivity_violation`` is always ``False``.
+    stays within the limit. Jeong et al. 2022 assumes an ideal actuator (infinite bandwidth, Sect.
+    IV; no force limit given): ``f_max=None`` and no dynamics reproduce it. An active actuator may
+    inject power, so ``passivity_violation`` is always ``False``.
 
     Parameters
     ----------

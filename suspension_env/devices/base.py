@@ -5,13 +5,14 @@ Sign convention (every device module)
 -------------------------------------
 - ``v_rel`` (m/s) is the suspension stroke rate, positive in **extension**: the sprung side
   (cabin, car body) moves away from the unsprung side (tractor body, wheel). For the tractor of
-  seed 000 this is ``ż_cr − ż_br`` of eqs (29)–(30); for the Macpherson strut of seed 001 the
-  strut-length rate ``L̇`` (``strut_vel`` of :mod:`suspension_env.plants.macpherson`), the rate
-  Table 3 tabulates its forces against (written ``Δl̇`` there, extension positive).
+  Ahn et al. 2023 this is ``ż_cr − ż_br`` of eqs (29)–(30); for the Macpherson strut of Sohn et al.
+  2004 the strut-length rate ``L̇`` (``strut_vel`` of :mod:`suspension_env.plants.macpherson`), the
+  rate Table 3 tabulates its forces against (written ``Δl̇`` there, extension positive).
 - ``f`` (N) is the device force on the **sprung** side, positive **upward** (pushing the two sides
-  apart); the unsprung side receives ``−f``. A passive damper gives ``f = −c · v_rel`` (seed 000 eq
-  (30): ``f_s = −c_sr (ż_cr − ż_br)`` enters the cabin heave eq (7) with a plus sign).
-- Mechanical power delivered *into* the vehicle by the device is ``f · v_rel``; seed 000 eq (29)
+  apart); the unsprung side receives ``−f``. A passive damper gives ``f = −c · v_rel`` (Ahn et al.
+  2023 eq (30): ``f_s = −c_sr (ż_cr − ż_br)`` enters the cabin heave eq (7) with a plus sign).
+- Mechanical power delivered *into* the vehicle by the device is ``f · v_rel``; Ahn et al. 2023 eq
+(29)
   defines the dissipated power ``P = −f_c (ż_cr − ż_br) = −f · v_rel``. A semi-active device must
   satisfy ``f · v_rel ≤ 0`` (``P ≥ 0``) at every instant; both damper classes guarantee it for any
   finite command, and report the commands that would have violated it (``passivity_violation``).
@@ -55,8 +56,9 @@ class ActuatorOutput(NamedTuple):
         (:class:`~suspension_env.devices.CVD`) or force in N
         (:class:`~suspension_env.devices.ActiveActuator`).
     passivity_violation : ndarray of bool
-        The command asked for power injection (``f_des · v_rel > 0``, i.e. ``P < 0`` in seed 000
-        eq (29)) and was replaced by the device's rule. Always ``False`` for the active actuator.
+        The command asked for power injection (``f_des · v_rel > 0``, i.e. ``P < 0`` in Ahn et al.
+        2023 eq (29)) and was replaced by the device's rule. Always ``False`` for the active
+        actuator.
     saturated : ndarray of bool
         The command was passive but outside the reachable range (coefficient outside
         ``[c_min, c_max]``, force outside the CVD curves, ``|f| > f_max``) and was clipped.
@@ -165,10 +167,10 @@ def row_mask(mask: ArrayLike | None, n_rows: int) -> BoolArray:
 class ActuatorDynamics:
     """Transport delay followed by a first-order lag, applied elementwise to a batch signal.
 
-    Seed 000 (Conclusions, point 2) names the two delays of a real semi-active mount: the valve
-    controller (a transport delay) and the dynamics of the proportional valve (modelled here as a
-    first-order lag ``τ ẏ = u − y``); seed 001 (Sect. 4.5) neglects its ≈300 Hz valve. Both are off
-    by default, which makes :meth:`step` the identity.
+    Ahn et al. 2023 (Conclusions, point 2) names the two delays of a real semi-active mount: the
+    valve controller (a transport delay) and the dynamics of the proportional valve (modelled here
+    as a first-order lag ``τ ẏ = u − y``); Sohn et al. 2004 (Sect. 4.5) neglects its ≈300 Hz valve.
+    Both are off by default, which makes :meth:`step` the identity.
 
     Discretisation, for a command held constant over each control step ``dt_s`` (zero-order hold):
 
@@ -319,7 +321,7 @@ class SettingDevice(ABC):
 
     @property
     def previous_target(self) -> FloatArray:
-        """The last target setting (a copy): ``c_pre`` of seed 000 eq (31) on the damper."""
+        """The last target setting (a copy): ``c_pre`` of Ahn et al. 2023 eq (31) on the damper."""
         return self._target.copy()
 
     def reset(self, initial: ArrayLike | None = None, mask: ArrayLike | None = None) -> None:

@@ -1,4 +1,4 @@
-"""The continuously variable damper (CVD) of seed 001: Table 3 force curves, eq (55).
+"""The continuously variable damper (CVD) of Sohn et al. 2004: Table 3 force curves, eq (55).
 
 The force at a stroke rate lies between the two measured curves of Table 3
 (:func:`cvd_force_bounds`); a desired force is projected onto them by eq (55)
@@ -29,8 +29,9 @@ from suspension_env.devices.base import (
 __all__ = ["CVD", "CVD_SPAN_EPS", "CVD_V_FIT_HIGH", "CVD_V_FIT_LOW", "CVDParams", "cvd_curves",
            "cvd_force_bounds", "cvd_paper_curves", "cvd_project"]
 
-#: m/s, default validity range of the Table 3 fit: seed 001 Sect. 4.5 evaluates the polynomials
-#: for "relative velocity ... within ±1.4 m/s"; beyond it the curves are extended linearly.
+#: m/s, default validity range of the Table 3 fit: Sohn et al. 2004 Sect. 4.5 evaluates the
+#: polynomials for "relative velocity ... within ±1.4 m/s"; beyond it the curves are extended
+#: linearly.
 CVD_V_FIT_LOW = -1.4
 CVD_V_FIT_HIGH = 1.4
 V_PIECE_EXT = 0.25  # m/s, Table 3 piece boundary in extension
@@ -39,7 +40,7 @@ V_PIECE_COMP = -0.1  # m/s, Table 3 piece boundary in compression
 
 @dataclass(frozen=True)
 class CVDParams:
-    """Validity range of the Table 3 polynomials of seed 001 (outside it: linear extension).
+    """Validity range of the Table 3 polynomials of Sohn et al. 2004 (outside it: linear extension).
 
     Attributes
     ----------
@@ -63,8 +64,8 @@ class CVDParams:
         return cvd_curves(v_rel, self)
 
 
-# Table 3 of seed 001, literally, in the paper's sign (force positive in extension): for each
-# piece of x = Δl̇ (m/s), the coefficients of x⁰, x¹, x², x³ of the hard (0 A) and soft (1.6 A)
+# Table 3 of Sohn et al. 2004, literally, in the paper's sign (force positive in extension): for
+# each piece of x = Δl̇ (m/s), the coefficients of x⁰, x¹, x², x³ of the hard (0 A) and soft (1.6 A)
 # curves. ``x = 0`` belongs to the compression piece (force 0); the table's strict inequalities
 # leave it open.
 TABLE3 = np.array([
@@ -101,9 +102,9 @@ def _table3(x: FloatArray) -> tuple[FloatArray, FloatArray]:
 def cvd_paper_curves(
     dl_dot: ArrayLike, params: CVDParams | None = None
 ) -> tuple[FloatArray, FloatArray]:
-    """The two damping-force curves of seed 001 Table 3 in the **paper's** sign convention.
+    """The two damping-force curves of Sohn et al. 2004 Table 3 in the **paper's** sign convention.
 
-    Seed 001 plots and tabulates the damper force positive in extension (``Δl̇ > 0``, first
+    Sohn et al. 2004 plots and tabulates the damper force positive in extension (``Δl̇ > 0``, first
     quadrant of its Fig. 5) and negative in compression: the force *resisting* the stroke
     (tension positive, ``f_s = c_p Δl̇`` in Sect. 3). Table 3's "maximum" curve (0 A, hardest) and
     "minimum" curve (1.6 A, softest) are ordered by *magnitude*: in compression the "maximum" one
@@ -147,7 +148,8 @@ def cvd_curves(
 def cvd_force_bounds(
     v_rel: ArrayLike, params: CVDParams | None = None
 ) -> tuple[FloatArray, FloatArray]:
-    """Feasible force interval ``[f_low, f_high]`` of the seed 001 CVD at stroke rate ``v_rel``.
+    """Feasible force interval ``[f_low, f_high]`` of the Sohn et al. 2004 CVD at stroke rate
+    ``v_rel``.
 
     Mapping onto the module convention: ``v_rel = Δl̇`` (both positive in extension) and
     ``f = −F_paper`` (the paper's tension-positive damper force pulls the sprung side down in
@@ -174,7 +176,7 @@ def _ordered(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
 def cvd_project(
     f_des: ArrayLike, v_rel: ArrayLike, params: CVDParams | None = None
 ) -> tuple[FloatArray, BoolArray, BoolArray]:
-    """Seed 001 eq (55) at stroke rate ``v_rel``: a desired force projected onto the CVD's
+    """Sohn et al. 2004 eq (55) at stroke rate ``v_rel``: a desired force projected onto the CVD's
     feasible interval :func:`cvd_force_bounds`
     (:func:`~suspension_env.action_maps.project_force`). A desired force that would inject power
     lands on the bound nearest zero (usually the soft curve).
@@ -193,12 +195,12 @@ def cvd_project(
 
 
 class CVD(SettingDevice):
-    """Batched continuously variable damper of seed 001 (Table 3 curves, eq (55)).
+    """Batched continuously variable damper of Sohn et al. 2004 (Table 3 curves, eq (55)).
 
     The device state is the valve **hardness** ``h ∈ [0, 1]``: the force at stroke rate ``v`` is
     ``f = f_soft(v) + h (f_hard(v) − f_soft(v))`` — ``h = 1`` the 0 A (hardest) curve, ``h = 0`` the
     1.6 A (softest) one; intermediate currents are interpolated linearly between the two measured
-    curves (seed 001 maps force to current through its own look-up, not published). As for
+    curves (Sohn et al. 2004 maps force to current through its own look-up, not published). As for
     :class:`~suspension_env.devices.SemiActiveDamper` (the same state machine,
     :class:`~suspension_env.devices.base.SettingDevice`), lag and delay act on the valve setting
     ``h``, and the force follows the current stroke rate, so it always lies on or between the two
@@ -217,7 +219,7 @@ class CVD(SettingDevice):
         Batch shape.
     lag_s, delay_s, dt_s : float
         Valve dynamics, see :class:`~suspension_env.devices.base.ActuatorDynamics` (default none,
-        as in seed 001 Sect. 4.5).
+        as in Sohn et al. 2004 Sect. 4.5).
     h_initial : float
         Hardness before the first step, in [0, 1].
     """

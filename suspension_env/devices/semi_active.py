@@ -1,10 +1,10 @@
-"""Semi-active damper of variable coefficient, seed 000 eqs (29)–(31), and its two ranges.
+"""Semi-active damper of variable coefficient, Ahn et al. 2023 eqs (29)–(31), and its two ranges.
 
 :class:`SemiActiveDamper` is a damper of coefficient ``c ∈ [c_min, c_max]`` (``f = −c · v_rel``,
 eq (30)); a desired force becomes a coefficient by the passivity rule of eq (31)
 (:func:`~suspension_env.action_maps.semi_active_coefficient`: ``"hold"`` keeps the previous
 coefficient ``c_pre``, ``"clip"`` falls back to ``c_min``, the classic clipped-optimal rule).
-Range factories: :func:`tractor_rear_damper` (seed 000 gives none, derived below) and
+Range factories: :func:`tractor_rear_damper` (Ahn et al. 2023 gives none, derived below) and
 :func:`passenger_car_damper`. Sign convention: :mod:`suspension_env.devices.base`.
 """
 
@@ -37,8 +37,8 @@ DEFAULT_V_EPS = 1e-6
 
 @dataclass(frozen=True)
 class SemiActiveDamperParams:
-    """Range and passivity rule of a variable-coefficient damper (``f = −c · v_rel``, seed 000
-    eq (30)).
+    """Range and passivity rule of a variable-coefficient damper (``f = −c · v_rel``, Ahn et al.
+    2023 eq (30)).
 
     Attributes
     ----------
@@ -48,7 +48,7 @@ class SemiActiveDamperParams:
         Hardest coefficient, N·s/m, ``>= c_min`` and ``> 0``.
     rule : str
         What replaces a desired force that would inject power (``f_des · v_rel > 0``): ``"hold"``
-        keeps the previous coefficient ``c_pre`` (seed 000 eq (31)); ``"clip"`` falls back to
+        keeps the previous coefficient ``c_pre`` (Ahn et al. 2023 eq (31)); ``"clip"`` falls back to
         ``c_min`` (the clipped-optimal rule).
     v_eps : float
         Stroke-rate dead band, m/s, ``> 0``: for ``|v_rel| <= v_eps`` the desired force defines no
@@ -173,7 +173,8 @@ class SemiActiveDamper(SettingDevice):
         return float(self.params.c_min), float(self.params.c_max)
 
 
-# Tractor rear mount (seed 000, Table 2) -----------------------------------------------------
+# Tractor rear mount (Ahn et al. 2023, Table 2)
+# -----------------------------------------------------
 
 
 def rear_mount_effective_mass(
@@ -188,14 +189,15 @@ def rear_mount_effective_mass(
     ``m_eff = (I_c + m_c L_cf²) / (L_cf + L_cr)²``. The body (``m_b = 2526.5`` kg, body modes above
     3 Hz on its tyres) is taken as fixed at the ≈1 Hz of this mode.
 
-    Parameters are Table 2 of seed 000: ``m_c`` (kg), ``I_c`` (kg·m²), ``L_cf``, ``L_cr`` (m).
+    Parameters are Table 2 of Ahn et al. 2023: ``m_c`` (kg), ``I_c`` (kg·m²), ``L_cf``, ``L_cr``
+    (m).
     """
     for name, v in (("m_c", m_c), ("I_c", I_c), ("L_cf", L_cf), ("L_cr", L_cr)):
         check_positive(name, v)
     return (I_c + m_c * L_cf**2) / (L_cf + L_cr) ** 2
 
 
-_K_SR = 5608.0  # N/m, rear semi-active spring stiffness k_sr, seed 000 Table 2
+_K_SR = 5608.0  # N/m, rear semi-active spring stiffness k_sr, Ahn et al. 2023 Table 2
 #: kg, cabin mass at the rear mount (Table 2 numbers): (91.4 + 275·0.799²) / 1.466² ≈ 124.2 kg.
 TRACTOR_REAR_M_EFF = rear_mount_effective_mass()
 #: N·s/m, critical damping of the rear-mount mode: 2 √(k_sr m_eff) ≈ 1669 N·s/m (f_n ≈ 1.07 Hz).
@@ -207,10 +209,10 @@ TRACTOR_REAR_C_MAX = 8.0 * TRACTOR_REAR_C_CRIT
 
 
 def tractor_rear_damper(rule: str = "hold") -> SemiActiveDamperParams:
-    """Coefficient range of the tractor's rear semi-active hydro-pneumatic mount (seed 000).
+    """Coefficient range of the tractor's rear semi-active hydro-pneumatic mount (Ahn et al. 2023).
 
-    Seed 000 gives the rear spring (``k_sr = 5608`` N/m, Table 2) and shows the damping only as
-    curves against valve current (Fig. 2, from its ref. [18]) without numbers, so the range is
+    Ahn et al. 2023 gives the rear spring (``k_sr = 5608`` N/m, Table 2) and shows the damping only
+    as curves against valve current (Fig. 2, from its ref. [18]) without numbers, so the range is
     stated here relative to the rear-mount mode. With the front mount as a pivot
     (:func:`rear_mount_effective_mass`), ``m_eff ≈ 124.2`` kg, ``f_n = √(k_sr/m_eff)/2π ≈ 1.07`` Hz
     (the 2-DOF cabin-on-rigid-body eigenproblem with ``k_sf`` gives 1.069 Hz, the pivot model is
@@ -227,15 +229,15 @@ def tractor_rear_damper(rule: str = "hold") -> SemiActiveDamperParams:
     Parameters
     ----------
     rule : str
-        ``"hold"`` (seed 000 eq (31), default) or ``"clip"``.
+        ``"hold"`` (Ahn et al. 2023 eq (31), default) or ``"clip"``.
     """
     return SemiActiveDamperParams(c_min=TRACTOR_REAR_C_MIN, c_max=TRACTOR_REAR_C_MAX, rule=rule)
 
 
-#: N·s/m, softest passenger-car setting, ≈ the soft low-speed slope of the seed 001 CVD
+#: N·s/m, softest passenger-car setting, ≈ the soft low-speed slope of the Sohn et al. 2004 CVD
 #: (Table 3: 530 N·s/m in compression for −0.1 < Δl̇ < 0).
 PASSENGER_CAR_C_MIN = 500.0
-#: N·s/m, hardest passenger-car setting, ≈ the hard low-speed slope of the seed 001 CVD
+#: N·s/m, hardest passenger-car setting, ≈ the hard low-speed slope of the Sohn et al. 2004 CVD
 #: (Table 3: 6700 N·s/m in compression, 8500 N·s/m in extension at Δl̇ → 0).
 PASSENGER_CAR_C_MAX = 7000.0
 
@@ -243,15 +245,16 @@ PASSENGER_CAR_C_MAX = 7000.0
 def passenger_car_damper(rule: str = "clip") -> SemiActiveDamperParams:
     """Per-corner coefficient range of a passenger-car semi-active damper: 500–7000 N·s/m.
 
-    Taken from the one measured car damper of the seeds, the CVD of seed 001 (Table 3, low-speed
-    slopes: soft 530 N·s/m, hard 6700–8500 N·s/m), rounded inward. It brackets the passive
-    dampers of the seeds (seed 002 Table 1: ``b_s = 3500`` N·s/m; seed 001: ``c_p = 2000`` N·s/m)
-    and, for the seed 002 quarter car (``m_s/4 = 487.5`` kg, ``k_s = 35 000`` N/m, ``c_crit = 8261``
-    N·s/m), spans body-mode damping ratios 0.06 … 0.85 — from float to firmly damped.
+    Taken from the one measured car damper of the papers, the CVD of Sohn et al. 2004 (Table 3,
+    low-speed slopes: soft 530 N·s/m, hard 6700–8500 N·s/m), rounded inward. It brackets the passive
+    dampers of the papers (Jeong et al. 2022 Table 1: ``b_s = 3500`` N·s/m; Sohn et al. 2004:
+    ``c_p = 2000`` N·s/m) and, for the Jeong et al. 2022 quarter car (``m_s/4 = 487.5`` kg,
+    ``k_s = 35 000`` N/m, ``c_crit = 8261`` N·s/m), spans body-mode damping
+    ratios 0.06 … 0.85 — from float to firmly damped.
 
     Parameters
     ----------
     rule : str
-        ``"clip"`` (clipped-optimal, default for cars) or ``"hold"`` (seed 000 eq (31)).
+        ``"clip"`` (clipped-optimal, default for cars) or ``"hold"`` (Ahn et al. 2023 eq (31)).
     """
     return SemiActiveDamperParams(c_min=PASSENGER_CAR_C_MIN, c_max=PASSENGER_CAR_C_MAX, rule=rule)

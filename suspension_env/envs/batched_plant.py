@@ -155,7 +155,7 @@ class LinearBatchedPlant(BatchedPlant):
 
 
 class MacphersonBatchedPlant(BatchedPlant):
-    """Seed 001's nonlinear strut (eqs 1–2), one RK4 step per substep.
+    """Sohn et al. 2004's nonlinear strut (eqs 1–2), one RK4 step per substep.
 
     With domain randomisation each row has its own parameters and is integrated on its own
     (a loop over the rows: slower, but every row computes exactly what it would alone).

@@ -2,7 +2,7 @@
 
 One :class:`SuspensionCore` advances ``N`` environments together; the single Gymnasium env is
 the core with ``N = 1`` and the vector env the core with ``N`` rows, so both run the same code on
-the same numbers (DESIGN.md, "Data flow of one control step"):
+the same numbers (docs/architecture.md, "One control step"):
 
 road (drawn per episode from the episode's Generator) → actuator (the action becomes a feasible
 force; passivity, bounds, lag, delay) → ``control_dt / physics_dt`` plant substeps, each with the
@@ -466,20 +466,20 @@ class PlantDefinition(ABC):
         dx = self.road_dx_m
         length = self.road_length_m(scenario.speed_kmh)
         if scenario.road in ROAD_CLASSES:
-            # Seed 000 eq (32): independent left and right tracks (the left one drawn first).
+            # Ahn et al. 2023 eq (32): independent left and right tracks (the left one drawn first).
             z = iso8608(scenario.road, length, dx, rng, size=self.n_tracks)
             if self.n_tracks == 2:
                 z = correlated_pair(z[0], z[1], 0.0)
             return RoadProfile(-behind, dx, z, speed)
         if scenario.road in ("bump", "sine_sweep"):
-            # The closed-form events sampled on the same grid (the same on every track, seed
-            # 002: "the bump is evenly applied to the left and right wheels").
+            # The closed-form events sampled on the same grid (the same on every track,
+            # Jeong et al. 2022: "the bump is evenly applied to the left and right wheels").
             profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
             x = -behind + dx * np.arange(_profile_samples(length, dx))
             return RoadProfile(-behind, dx, np.repeat(profile(x)[None], self.n_tracks, axis=0),
                                speed)
-        # Seed 001's paved → unpaved → paved run, in three equal thirds of the episode; the last
-        # paved part runs on over the whole grid (the front axle's lead and the spare steps).
+        # Sohn et al. 2004's paved → unpaved → paved run, in three equal thirds of the episode; the
+        # last paved part runs on over the whole grid (the front axle's lead and the spare steps).
         paved, unpaved = c.paved_unpaved_classes
         last = (length - dx) / speed - 2 * duration / 3
         _, z = paved_unpaved_paved_profile(rng, speed, (duration / 3, duration / 3, last),
@@ -958,8 +958,8 @@ class SuspensionCore:
             "rms_dynamic_tire_load_ratio": math.sqrt(ep.sum_sq[row, 1] / (m * w)),
             "rms_force": math.sqrt(ep.sum_sq[row, 2] / (m * k)),
             "endstop_contacts": int(ep.contacts[row]),
-            # Some actuator's own power f · v_rel > 0 (seed 000 eq 29), counted in substeps (a
-            # substep once, however many actuators inject): never, for semi-active hardware;
+            # Some actuator's own power f · v_rel > 0 (Ahn et al. 2023 eq 29), counted in substeps
+            # (a substep once, however many actuators inject): never, for semi-active hardware;
             # commands the device had to replace are counted apart, in control steps.
             "passivity_violations": int(ep.passivity_violations[row]),
             "infeasible_commands": int(ep.infeasible[row]),

@@ -110,7 +110,7 @@ def _no_force(num_envs: int, n: int) -> ActiveActuator:
 
 # ------------------------------------------------------------------------------ tractor
 class TractorDefinition(_SemiActiveMixin, PlantDefinition):
-    """Seed 000 tractor, rear semi-active cabin mount; reference: the rubber rear mount."""
+    """Ahn et al. 2023 tractor, rear semi-active cabin mount; reference: the rubber rear mount."""
 
     env_id = "suspension/TractorCabin-v0"
     reference_name = "the rubber rear mount (k_rr, c_rr, Table 2)"
@@ -119,7 +119,7 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     params_type = tractor.TractorParams
     damper = tractor_rear_damper(rule="hold")  # eq (31)
     random_road_classes = ("A", "B", "C", "D", "E")  # field work is rougher than the paper's A–C
-    default_speed_kmh = (3.0, 10.0)  # seed 000 Figs 14–15 sweep
+    default_speed_kmh = (3.0, 10.0)  # Ahn et al. 2023 Figs 14–15 sweep
     n_actuators_ = 1
     #: Rear mount travel ± (m), the order of tractor cab suspensions (assumption); with it the
     #: softest damper (c_min) reaches the stops on class E at 10 km/h (max stroke 0.13 m without
@@ -174,7 +174,8 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
 
 # ---------------------------------------------------------------------------- Macpherson
 class MacphersonDefinition(PlantDefinition):
-    """Seed 001 Macpherson strut with its CVD; reference: the passive damper c_p = 2000 N·s/m."""
+    """Sohn et al. 2004 Macpherson strut with its CVD; reference: the passive damper c_p = 2000
+    N·s/m."""
 
     env_id = "suspension/Macpherson-v0"
     benchmark_max_ratios = (10.0, 4.0)  # RK4 on the nonlinear strut
@@ -191,9 +192,9 @@ class MacphersonDefinition(PlantDefinition):
     params_type = macpherson.MacphersonParams
     action_modes = ("damping", "force")
     random_road_classes = ("A", "B", "C", "D")  # public roads at 60 km/h
-    default_speed_kmh = 60.0  # seed 001 Sect. 6
+    default_speed_kmh = 60.0  # Sohn et al. 2004 Sect. 6
     n_actuators_ = 1
-    cvd = CVDParams()  # Table 3's fit range of seed 001 Sect. 4.5 (±1.4 m/s)
+    cvd = CVDParams()  # Table 3's fit range of Sohn et al. 2004 Sect. 4.5 (±1.4 m/s)
     #: m, strut travel ±: the softest CVD setting reaches it on class D at 60 km/h (0.109 m
     #: without stops), the mid setting stays clear on class C (0.044 m).
     travel_limit_m = 0.09
@@ -204,8 +205,8 @@ class MacphersonDefinition(PlantDefinition):
     sensor_names = ("body_acc_m_s2",)
     sensor_recipe = (("accelerometer", "value", "acc", 0, 0),)
     wheelbase_m = None
-    #: Seed 001's run (paved → unpaved → paved): the paper gives neither its road classes nor a
-    #: strut travel. With the ±0.09 m travel, paved D / unpaved E keeps the passive damper off
+    #: Sohn et al. 2004's run (paved → unpaved → paved): the paper gives neither its road classes
+    #: nor a strut travel. With the ±0.09 m travel, paved D / unpaved E keeps the passive damper off
     #: the end-stops but for a few contacts (2–10 per 30 s run, road seeds 0–4, 10 100, 20 000);
     #: E/F, nearer the published passive RMS, puts it on them 37–56 times per run.
     default_paved_unpaved_classes = ("D", "E")
@@ -318,19 +319,20 @@ class _QuarterCarBase(PlantDefinition):
 
 
 class QuarterCarDefinition(_ActiveMixin, _QuarterCarBase):
-    """Seed 002 quarter car with an active force; reference: the passive car, u = 0."""
+    """Jeong et al. 2022 quarter car with an active force; reference: the passive car, u = 0."""
 
     env_id = "suspension/QuarterCar-v0"
     reference_name = "the passive car (u = 0)"
 
-    #: N, actuator force limit (assumption: seed 002 assumes an ideal actuator; 3 kN is about
-    #: the static corner load and the order of electro-hydraulic active suspension units).
+    #: N, actuator force limit (assumption: Jeong et al. 2022 assumes an ideal actuator; 3 kN is
+    #: about the static corner load and the order of electro-hydraulic active suspension units).
     force_limit_n = 3000.0
     acc_ref_m_s2 = 1.60  # m/s², RMS of the passive car (u = 0) on class C at 60 km/h
 
 
 class QuarterCarSemiActiveDefinition(_SemiActiveMixin, _QuarterCarBase):
-    """Seed 002 quarter car whose damper is semi-active; reference: the passive b_s damper."""
+    """Jeong et al. 2022 quarter car whose damper is semi-active; reference: the passive b_s
+    damper."""
 
     env_id = "suspension/QuarterCarSemiActive-v0"
     reference_name = "the passive damper b_s (Table 1)"
@@ -426,7 +428,7 @@ class _FullCarBase(PlantDefinition):
 
 
 class FullCarDefinition(_ActiveMixin, _FullCarBase):
-    """Seed 002 full car with four active forces; reference: the passive car, u = 0."""
+    """Jeong et al. 2022 full car with four active forces; reference: the passive car, u = 0."""
 
     env_id = "suspension/FullCar-v0"
     reference_name = "the passive car (u = 0)"
@@ -436,7 +438,8 @@ class FullCarDefinition(_ActiveMixin, _FullCarBase):
 
 
 class FullCarSemiActiveDefinition(_SemiActiveMixin, _FullCarBase):
-    """Seed 002 full car with four semi-active dampers; reference: the passive b_s dampers."""
+    """Jeong et al. 2022 full car with four semi-active dampers; reference: the passive b_s
+    dampers."""
 
     env_id = "suspension/FullCarSemiActive-v0"
     reference_name = "the passive dampers b_s (Table 1)"

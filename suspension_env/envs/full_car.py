@@ -1,4 +1,4 @@
-"""``suspension/FullCar-v0`` and ``suspension/FullCarSemiActive-v0`` (seed 002, 7 DOF)."""
+"""``suspension/FullCar-v0`` and ``suspension/FullCarSemiActive-v0`` (Jeong et al. 2022, 7 DOF)."""
 
 from __future__ import annotations
 
@@ -8,10 +8,11 @@ from suspension_env.envs.quarter_car import CAR_SUITES
 from suspension_env.registration import EnvDeclaration
 
 _COMMON = """
-    Corners are ordered front-left, front-right, rear-left, rear-right (seed 002's ①–④).
+    Corners are ordered front-left, front-right, rear-left, rear-right (Jeong et al. 2022's ①–④).
 
     ## Observation Space
-    ``observation="sensors"`` (default), what seed 002 assumes a car measures (eqs 38, 48–49):
+    ``observation="sensors"`` (default), what Jeong et al. 2022 assumes a car measures (eqs 38,
+    48–49):
 
     | index | observation | unit |
     |---|---|---|
@@ -47,13 +48,13 @@ _COMMON = """
 class FullCarEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The 7-DOF full car of seed 002 (eqs 5–17, Table 1): body heave, roll and pitch and four
+    The 7-DOF full car of Jeong et al. 2022 (eqs 5–17, Table 1): body heave, roll and pitch and four
     wheels, with an active force actuator in parallel with each corner's spring and damper.
 
     ## Action Space
-    ``Box(-1, 1, (4,), float32)``: corner forces ``u_i = a_i · 3000 N`` (an assumed limit; seed
-    002 assumes ideal actuators). Finite actions outside [-1, 1] are clipped; NaN/inf or a
-    wrong shape raise ``ValueError``.
+    ``Box(-1, 1, (4,), float32)``: corner forces ``u_i = a_i · 3000 N`` (an assumed limit;
+    Jeong et al. 2022 assume ideal actuators). Finite actions outside [-1, 1] are clipped; NaN/inf
+    or a wrong shape raise ``ValueError``.
 
     ## Rewards
     ``r = Σ w_i r_i``, each in ``info["rewards"]`` and each a mean over the step's physics
@@ -72,8 +73,8 @@ class FullCarEnv(SuspensionEnv):
 class FullCarSemiActiveEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The 7-DOF full car of seed 002 whose four passive dampers are replaced by semi-active ones
-    (clipped-optimal rule: a force that would inject power falls back to the softest setting).
+    The 7-DOF full car of Jeong et al. 2022 whose four passive dampers are replaced by semi-active
+    ones (clipped-optimal rule: a force that would inject power falls back to the softest setting).
 
     ## Action Space
     ``Box(-1, 1, (4,), float32)``. ``action_mode="damping"`` (default): per corner
@@ -104,7 +105,7 @@ class FullCarSemiActiveVectorEnv(SuspensionVectorEnv):
 
 
 #: The registration of this module's envs (:mod:`suspension_env.registration`); the suites of
-#: seed 002's cars (:data:`~suspension_env.envs.quarter_car.CAR_SUITES`).
+#: Jeong et al. 2022's cars (:data:`~suspension_env.envs.quarter_car.CAR_SUITES`).
 ENV_SPECS = (
     EnvDeclaration(
         id=FullCarDefinition.env_id,

@@ -11,15 +11,15 @@ holds over the step and the episode's road, and runs the ``S`` physics substeps 
 * the road under each wheel at each substep instant ``t_k = k·dt``: the linear interpolation of
   its track's profile (stored once per episode on the fixed grid of
   :func:`~suspension_env.roads.profile_dx_m`) at the wheel's position ``x = v·t_k − lag``, the
-  rear wheels ``L_wb`` behind the front ones (seed 000, eq (33)); a velocity-input plant (the
-  tractor, seed 000 eq (37)) holds the forward difference ``(z(t_{k+1}) − z(t_k)) / dt`` over
+  rear wheels ``L_wb`` behind the front ones (Ahn et al. 2023, eq (33)); a velocity-input plant (the
+  tractor, Ahn et al. 2023 eq (37)) holds the forward difference ``(z(t_{k+1}) − z(t_k)) / dt`` over
   ``[t_k, t_{k+1})``, so its zero-order hold integrates exactly to the interpolated height;
 * the device force at the stroke rate extrapolated to the substep midpoint (``1.5 v_j −
   0.5 v_{j−1}``; the force law of the held setting: a damping coefficient ``f = −c v``
-  (seed 000 eq 30), an active force, or the CVD hardness between the Table 3 curves of
-  seed 001), plus the end-stop spring at the midpoint stroke where it leaves the travel;
+  (Ahn et al. 2023 eq 30), an active force, or the CVD hardness between the Table 3 curves of
+  Sohn et al. 2004), plus the end-stop spring at the midpoint stroke where it leaves the travel;
 * the plant over the substep: the exact zero-order hold ``x⁺ = [A_d B_d] [x; f; r]`` of the
-  linear plants, or one RK4 step of the Macpherson strut (seed 001 eqs 1–2, as corrected in
+  linear plants, or one RK4 step of the Macpherson strut (Sohn et al. 2004 eqs 1–2, as corrected in
   :mod:`suspension_env.plants.macpherson`);
 * the outputs at the end of the substep (the device force at that instant's rate, the end-stop
   force at its stroke), and from them everything scored at the physics rate: the ISO 2631-1
@@ -73,7 +73,7 @@ def _horner(coef: Array, x: float) -> float:
 
 @njit(cache=True, inline="always")
 def cvd_curves(v: float, fit_low: float, fit_high: float) -> tuple[float, float]:
-    """Hard and soft CVD force (N, sprung side) at stroke rate ``v``: seed 001 Table 3,
+    """Hard and soft CVD force (N, sprung side) at stroke rate ``v``: Sohn et al. 2004 Table 3,
     extended along the end tangents beyond ``[fit_low, fit_high]``
     (:func:`~suspension_env.devices.cvd.cvd_curves`)."""
     xc = min(max(v, fit_low), fit_high)
@@ -324,8 +324,8 @@ def _output(out_m: Array, m: int, p: int, x: Array, i: int, force: Array, road: 
 
 
 # ------------------------------------------------------------------- the device, per step
-#: Device kinds of :func:`device_step`: a variable-coefficient damper (seed 000 eqs 29–31),
-#: the CVD (seed 001 Table 3, eq 55), an active force actuator.
+#: Device kinds of :func:`device_step`: a variable-coefficient damper (Ahn et al. 2023 eqs 29–31),
+#: the CVD (Sohn et al. 2004 Table 3, eq 55), an active force actuator.
 DAMPER, CVD_DEVICE, ACTIVE = 0, 1, 2
 #: Action modes: a device setting, a desired force.
 DAMPING_MODE, FORCE_MODE = 0, 1

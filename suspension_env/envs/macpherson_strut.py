@@ -1,4 +1,4 @@
-"""``suspension/Macpherson-v0``: the nonlinear Macpherson strut with a CVD (seed 001)."""
+"""``suspension/Macpherson-v0``: the nonlinear Macpherson strut with a CVD (Sohn et al. 2004)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from suspension_env.registration import EnvDeclaration, ScenarioGrid
 class MacphersonEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The Macpherson strut quarter car of Sohn et al. (2004, seed 001): a 453 kg sprung mass and a
+    The Macpherson strut quarter car of Sohn et al. (2004): a 453 kg sprung mass and a
     36 kg wheel on a rotating control arm, with the coil spring and a continuously variable
     damper (CVD) along the strut (nonlinear eqs 1–2, Table 1; stepped by RK4 at ``physics_dt``).
     The agent sets the CVD valve every ``control_dt`` to keep the body's vertical acceleration
@@ -28,7 +28,7 @@ class MacphersonEnv(SuspensionEnv):
     a wrong shape raise ``ValueError``.
 
     ## Observation Space
-    ``observation="sensors"`` (default): seed 001's single sprung-mass accelerometer.
+    ``observation="sensors"`` (default): Sohn et al. 2004's single sprung-mass accelerometer.
 
     | index | observation | unit | source |
     |---|---|---|---|
@@ -57,8 +57,8 @@ class MacphersonEnv(SuspensionEnv):
     As ``suspension/TractorCabin-v0``; ``road="random"`` draws a class from A–D,
     ``speed_kmh`` defaults to 60, ``params`` is a
     :class:`~suspension_env.plants.macpherson.MacphersonParams`. ``road="paved_unpaved"`` is
-    seed 001's paved → unpaved → paved run in three equal thirds of the episode, on the ISO 8608
-    classes ``paved_unpaved_classes`` (default ("D", "E")). The paper gives neither the run's
+    Sohn et al. 2004's paved → unpaved → paved run in three equal thirds of the episode, on the ISO
+    8608 classes ``paved_unpaved_classes`` (default ("D", "E")). The paper gives neither the run's
     classes nor a strut travel (its model has no end-stops). On D/E the passive damper stays
     within the ±0.09 m travel but for a few end-stop contacts (2–10 per 30 s run over the road
     seeds measured); ("E", "F"), whose passive RMS (5.3–7.9 m/s²) is nearer the published
@@ -83,8 +83,8 @@ class MacphersonVectorEnv(SuspensionVectorEnv):
     definition_type = MacphersonDefinition
 
 
-#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 001:
-#: 60 km/h on classes A–D (10 seeds each), and its paved–unpaved run (30 s, 5 seeds): 45
+#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, Sohn et al.
+#: 2004: 60 km/h on classes A–D (10 seeds each), and its paved–unpaved run (30 s, 5 seeds): 45
 #: scenarios, so that one end-stop contact cannot decide a ranking.
 ENV_SPECS = (
     EnvDeclaration(

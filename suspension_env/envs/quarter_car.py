@@ -1,4 +1,4 @@
-"""``suspension/QuarterCar-v0`` and ``suspension/QuarterCarSemiActive-v0`` (seed 002)."""
+"""``suspension/QuarterCar-v0`` and ``suspension/QuarterCarSemiActive-v0`` (Jeong et al. 2022)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from suspension_env.registration import EnvDeclaration, ScenarioGrid
 
 _COMMON = """
     ## Observation Space
-    ``observation="sensors"`` (default), what seed 002 assumes a car measures:
+    ``observation="sensors"`` (default), what Jeong et al. 2022 assumes a car measures:
 
     | index | observation | unit | source |
     |---|---|---|---|
@@ -44,13 +44,13 @@ _COMMON = """
 class QuarterCarEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The 2-DOF quarter car of seed 002 (eqs 1–4, Table 1) with an active force actuator in
+    The 2-DOF quarter car of Jeong et al. 2022 (eqs 1–4, Table 1) with an active force actuator in
     parallel with its passive spring and damper. The agent sets the force every ``control_dt``
     to keep the body's vertical acceleration low on a seeded ISO 8608 road.
 
     ## Action Space
     ``Box(-1, 1, (1,), float32)``: force ``u = a · 3000 N`` (positive pushes body and wheel
-    apart; the limit is an assumption, seed 002 assumes an ideal actuator). Finite actions
+    apart; the limit is an assumption, Jeong et al. 2022 assumes an ideal actuator). Finite actions
     outside [-1, 1] are clipped; NaN/inf or a wrong shape raise ``ValueError``.
 
     ## Rewards
@@ -69,9 +69,9 @@ class QuarterCarEnv(SuspensionEnv):
 class QuarterCarSemiActiveEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The 2-DOF quarter car of seed 002 (eqs 1–4, Table 1) whose passive damper b_s is replaced
-    by a semi-active one (it can only dissipate: a force that would inject power falls back to
-    the softest setting, the clipped-optimal rule). The agent sets it every ``control_dt``.
+    The 2-DOF quarter car of Jeong et al. 2022 (eqs 1–4, Table 1) whose passive damper b_s is
+    replaced by a semi-active one (it can only dissipate: a force that would inject power falls back
+    to the softest setting, the clipped-optimal rule). The agent sets it every ``control_dt``.
 
     ## Action Space
     ``Box(-1, 1, (1,), float32)``. ``action_mode="damping"`` (default): coefficient
@@ -103,8 +103,8 @@ class QuarterCarSemiActiveVectorEnv(SuspensionVectorEnv):
     definition_type = QuarterCarSemiActiveDefinition
 
 
-#: Suites of seed 002's cars: public roads at two speeds, and its single bump at 30 km/h (5 s),
-#: 5 seeds per cell (45 scenarios): enough that one end-stop contact cannot decide a ranking.
+#: Suites of Jeong et al. 2022's cars: public roads at two speeds, and its single bump at 30 km/h (5
+#: s), 5 seeds per cell (45 scenarios): enough that one end-stop contact cannot decide a ranking.
 CAR_SUITES = (ScenarioGrid(("A", "B", "C", "D"), (40.0, 80.0), seeds_per_cell=5),
               ScenarioGrid(("bump",), (30.0,), seeds_per_cell=5, seed_offset=100,
                            duration_s=5.0))

@@ -26,8 +26,9 @@ from suspension_env.devices import CVDParams, SemiActiveDamperParams
 
 #: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
 PLANTS = ("tractor", "macpherson", "quarter_car", "full_car")
-#: Values of :attr:`ControllerSpec.device`: seed 000's semi-active damper (eqs 29–31), seed
-#: 001's continuously variable damper (Table 3, eq 55), or an active force within ±f_max.
+#: Values of :attr:`ControllerSpec.device`: Ahn et al. 2023's semi-active damper (eqs 29–31),
+#: Sohn et al. 2004's continuously variable damper (Table 3, eq 55), or an active force within
+#: ±f_max.
 DEVICES = ("semi_active", "cvd", "active")
 
 
@@ -47,8 +48,8 @@ class ControllerSpec:
     ``"force"``, the one it was made with) and ``action_map`` (the frozen map the
     env applies to an action: :class:`~suspension_env.action_maps.CoefficientMap`,
     ``HardnessMap`` or ``ForceMap``), ``force_scale_n`` (N per unit action in force mode),
-    ``damper`` (the coefficient range and passivity rule of a semi-active damper, seed 000 eqs
-    29–31; ``None`` otherwise), ``cvd`` (seed 001's Table 3 curves; ``None`` otherwise),
+    ``damper`` (the coefficient range and passivity rule of a semi-active damper, Ahn et al. 2023
+    eqs 29–31; ``None`` otherwise), ``cvd`` (Sohn et al. 2004's Table 3 curves; ``None`` otherwise),
     ``actuator_lag_s`` and ``actuator_delay_s``.
 
     Timing: ``control_dt`` and ``physics_dt`` (s), ``duration_s`` and ``n_steps`` (control steps of

@@ -1,4 +1,5 @@
-"""``suspension/TractorCabin-v0``: the tractor cabin with a rear semi-active mount (seed 000)."""
+"""``suspension/TractorCabin-v0``: the tractor cabin with a rear semi-active mount (Ahn et al.
+2023)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from suspension_env.registration import EnvDeclaration, ScenarioGrid
 class TractorCabinEnv(SuspensionEnv):
     __doc__ = """
     ## Description
-    The agricultural tractor half-car of Ahn et al. (2023, seed 000): a 275 kg cabin on a
+    The agricultural tractor half-car of Ahn et al. (2023): a 275 kg cabin on a
     2527 kg body (4 DOF, 8 states, eqs 23–28, Table 2), the cabin held by a stiff front rubber
     mount and a rear hydro-pneumatic mount whose damping is controllable. The agent sets the rear
     mount's damping every ``control_dt`` to keep the cabin's vertical acceleration low while the
@@ -18,7 +19,7 @@ class TractorCabinEnv(SuspensionEnv):
     track ``L_wb / v`` later (eq 33).
 
     The damper is semi-active: it can only dissipate. With ``action_mode="force"`` a desired
-    force that would inject power is replaced by the previous coefficient (seed 000 eq 31).
+    force that would inject power is replaced by the previous coefficient (Ahn et al. 2023 eq 31).
 
     ## Action Space
     ``Box(-1, 1, (1,), float32)``. ``action_mode="damping"`` (default): the coefficient
@@ -30,8 +31,8 @@ class TractorCabinEnv(SuspensionEnv):
     ``ValueError``.
 
     ## Observation Space
-    ``observation="sensors"`` (default), what seed 000's tractor measures — one LVDT on the rear
-    mount (eq 38) and its low-pass-filtered derivative (Fig. 5 step 1):
+    ``observation="sensors"`` (default), what Ahn et al. 2023's tractor measures — one LVDT on the
+    rear mount (eq 38) and its low-pass-filtered derivative (Fig. 5 step 1):
 
     | index | observation | unit | source |
     |---|---|---|---|
@@ -122,8 +123,8 @@ class TractorCabinVectorEnv(SuspensionVectorEnv):
     definition_type = TractorDefinition
 
 
-#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, seed 000:
-#: rotary work at 5 km/h on classes A–E, and transport up to 10 km/h; 6 seeds per cell (42
+#: The registration of this module's env (:mod:`suspension_env.registration`). Suites, Ahn et al.
+#: 2023: rotary work at 5 km/h on classes A–E, and transport up to 10 km/h; 6 seeds per cell (42
 #: scenarios), so that one end-stop contact cannot decide a ranking.
 ENV_SPECS = (
     EnvDeclaration(

@@ -1,4 +1,5 @@
-"""7-DOF full car with four active actuators (seed 002, Jeong et al. 2022, Fig. 2–3, eqs 8–17).
+"""7-DOF full car with four active actuators (Jeong et al. 2022, Jeong et al. 2022, Fig. 2–3, eqs
+8–17).
 
 Corners are numbered as in the paper (Fig. 2): 1 = front left (``fl``), 2 = front right (``fr``),
 3 = rear left (``rl``), 4 = rear right (``rr``). Every per-corner signal below is in that order.
@@ -28,7 +29,7 @@ Model, with ``z_s = Gᵀ p`` the body displacement above each wheel (eq 13) and 
 - body, eq (9)/(11): ``diag(m_s, I_x, I_y) p̈ = G f``;
 - wheels, eq (10) corrected: ``m_ui z̈_ui = −f_i − k_ti (z_ui − z_ri)``.
 
-Misprints in the paper corrected here (see also DESIGN.md):
+Misprints in the paper corrected here (docs/reproduce.md lists every paper's):
 
 - eq (10) prints ``+k_ti (z_ui − z_ri)``: a tyre with that sign pushes the wheel away from the
   road and the model is unstable; eq (2) of the quarter car has the correct ``−k_t (z_u − z_r)``.
@@ -78,7 +79,7 @@ OUTPUTS = (
 
 @dataclass(frozen=True)
 class FullCarParams:
-    """Full-car parameters, defaults from seed 002 Table 1 (Demo_Lexus_NX300h of CarMaker).
+    """Full-car parameters, defaults from Jeong et al. 2022 Table 1 (Demo_Lexus_NX300h of CarMaker).
 
     Per-corner fields carry the paper's corner number: 1 = front left, 2 = front right,
     3 = rear left, 4 = rear right. The centre of gravity lies on the vehicle's centre line (eq 12
@@ -219,7 +220,7 @@ def linear_model(params: FullCarParams | None = None) -> control.StateSpace:
     Parameters
     ----------
     params:
-        Full-car parameters (default: seed 002 Table 1).
+        Full-car parameters (default: Jeong et al. 2022 Table 1).
 
     Returns
     -------

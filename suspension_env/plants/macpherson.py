@@ -1,6 +1,6 @@
-"""Nonlinear Macpherson strut quarter-car with a rotating control arm (seed 001, Sohn et al. 2004).
+"""Nonlinear Macpherson strut quarter-car with a rotating control arm (Sohn et al. 2004).
 
-Two degrees of freedom (eqs (1)–(2) of seed 001, parameters of its Table 1):
+Two degrees of freedom (eqs (1)–(2) of Sohn et al. 2004, parameters of its Table 1):
 
 * ``z_s`` — vertical displacement of the sprung mass from static equilibrium [m], up positive;
 * ``theta`` — rotation of the control arm (and of the unsprung mass at its tip) about the body
@@ -29,8 +29,8 @@ positive in extension). The paper works with the compression ``Δl = L(0) - L(th
 passive damper ``f_s = c_p Δl̇`` is ``f_s = -c_p L̇`` here, and its ``H = [0 0 0 614]`` (below
 eq (21)) corresponds to ``f_s = -c_p (∂L̇/∂theta_dot) theta_dot`` with ``∂L̇/∂theta_dot < 0``.
 
-Corrections to the printed equations (see DESIGN.md, "Known defects"), all verified numerically by
-``tests/test_macpherson.py``:
+Corrections to the printed equations (docs/reproduce.md lists every paper's), all verified
+numerically by ``tests/test_macpherson.py``:
 
 * Gravity is absent from eqs (1)–(2): the coil spring's free length is taken equal to the static
   strut length ``L(0)`` and the tyre deflection is measured from static, so ``x = 0`` is the static
@@ -72,7 +72,8 @@ STATE_NAMES: tuple[str, ...] = ("z_s", "z_s_dot", "theta", "theta_dot")
 INPUT_NAMES: tuple[str, ...] = ("u", "z_r")
 OUTPUT_NAMES: tuple[str, ...] = ("acc", "stroke", "strut_vel", "tire_defl")
 
-# Seed 001, eqs (3)–(4): the paper's printed numbers, kept verbatim for the side-by-side record.
+# Sohn et al. 2004, eqs (3)–(4): the paper's printed numbers, kept verbatim for the side-by-side
+# record.
 PUBLISHED_A_M = np.array(
     [
         [0.0, 1.0, 0.0, 0.0],
@@ -95,7 +96,7 @@ PUBLISHED_G_RS_DEN = np.array([1.0, 45.7, 509765.0, 17212.4, 317359.0])
 
 @dataclass(frozen=True)
 class MacphersonParams:
-    """Physical parameters of the Macpherson quarter-car; defaults are Table 1 of seed 001.
+    """Physical parameters of the Macpherson quarter-car; defaults are Table 1 of Sohn et al. 2004.
 
     Raises
     ------
@@ -368,7 +369,8 @@ def _check_state(x: Array) -> Array:
 def dynamics(
     params: MacphersonParams, x: Array, damper_force: Array | float, road: Array | float
 ) -> Array:
-    """State derivative of the nonlinear plant, eqs (1)–(2) of seed 001 (corrected, see module).
+    """State derivative of the nonlinear plant, eqs (1)–(2) of Sohn et al. 2004 (corrected, see
+    module).
 
     Parameters
     ----------
@@ -560,7 +562,7 @@ def linear_model(
 
 
 def published_linear_model() -> control.StateSpace:
-    """The paper's printed eqs (3)–(4) (seed 001) — **published numbers, not derived**.
+    """The paper's printed eqs (3)–(4) (Sohn et al. 2004) — **published numbers, not derived**.
 
     Inputs ``["u", "z_r"]``, single output ``acc`` (``C_m = [a21 0 a23 0]``). Kept for the
     side-by-side record: ``B1``, ``B2``, ``D1``, ``D2``, ``a21``, ``a41`` agree with

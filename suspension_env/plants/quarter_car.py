@@ -1,4 +1,5 @@
-"""2-DOF quarter car with an active actuator (seed 002, Jeong et al. 2022, Fig. 1, eqs 1–4).
+"""2-DOF quarter car with an active actuator (Jeong et al. 2022, Jeong et al. 2022, Fig. 1, eqs
+1–4).
 
 States in the order of eq (3) (the printed ``[z_r z_u ż_r ż_u]`` is a typesetting slip for
 ``[z_s z_u ż_s ż_u]``: eq (23) takes the stroke as ``[1 −1 0 0] x_q``):
@@ -50,7 +51,8 @@ OUTPUTS = (
 
 @dataclass(frozen=True)
 class QuarterCarParams:
-    """Quarter-car parameters, defaults from seed 002 Table 1 (Demo_Lexus_NX300h of CarMaker).
+    """Quarter-car parameters, defaults from Jeong et al. 2022 Table 1 (Demo_Lexus_NX300h of
+    CarMaker).
 
     The quarter car carries a quarter of the full car's sprung mass (Table 1: ``m_q = m_s / 4``
     with ``m_s`` = 1950 kg) and the front-corner spring (Table 1 gives the quarter car
@@ -112,7 +114,7 @@ def linear_model(params: QuarterCarParams | None = None) -> control.StateSpace:
     Parameters
     ----------
     params:
-        Quarter-car parameters (default: seed 002 Table 1).
+        Quarter-car parameters (default: Jeong et al. 2022 Table 1).
 
     Returns
     -------

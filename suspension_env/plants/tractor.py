@@ -1,4 +1,4 @@
-"""Agricultural tractor half-car with a cabin on the body (seed 000, Ahn et al. 2023).
+"""Agricultural tractor half-car with a cabin on the body (Ahn et al. 2023).
 
 Four degrees of freedom — cabin heave and pitch, body heave and pitch — and eight states in the
 paper's order (eqs 23–26):
@@ -20,9 +20,10 @@ The road enters as *velocity* ż_r under each tyre (eq 27). Two rear mounts exis
 semi-active hydro-pneumatic mount (spring k_sr, damping force ``u`` as an input, eq 27) and the
 rubber mount (spring k_rr and damper c_rr, no input, eq 28).
 
-Printed-equation defect corrected here (DESIGN.md): the last block of ``A`` in eq (27) prints
-``+R_tᵀM_b⁻¹R_tC_t``; tyre damping must enter with a minus sign, as eq (22) has it, otherwise the
-body is unstable. With the sign corrected, ``C_accᵀ C_acc`` reproduces Appendix A's ``Q3``.
+Printed-equation defect corrected here (docs/reproduce.md lists every paper's): the last block of
+``A`` in eq (27) prints ``+R_tᵀM_b⁻¹R_tC_t``; tyre damping must enter with a minus sign, as eq (22)
+has it, otherwise the body is unstable. With the sign corrected, ``C_accᵀ C_acc`` reproduces
+Appendix A's ``Q3``.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ RearMount = Literal["semi_active", "rubber"]
 
 @dataclass(frozen=True)
 class TractorParams:
-    """Tractor half-car parameters, defaults from seed 000 Table 2."""
+    """Tractor half-car parameters, defaults from Ahn et al. 2023 Table 2."""
 
     m_c: float = 275.0  # cabin mass (kg)
     I_c: float = 91.4  # cabin pitch moment of inertia (kg·m²)
@@ -180,7 +181,7 @@ def linear_model(
     Parameters
     ----------
     params:
-        Tractor parameters (default: seed 000 Table 2).
+        Tractor parameters (default: Ahn et al. 2023 Table 2).
     rear_mount:
         ``"semi_active"`` — eq (27): inputs ``["u", "zr_dot_front", "zr_dot_rear"]``, ``u`` the rear
         mount damping force f_s (N, acting upward on the cabin, downward on the body, eq 13–14);

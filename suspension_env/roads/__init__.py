@@ -1,12 +1,12 @@
 """Road inputs: ISO 8608 random profiles, distance → time per wheel, events, shaping filter.
 
-* :mod:`~suspension_env.roads.iso8608` — classes A–H (seed 000, eq (32), Table 1), profiles.
-* :mod:`~suspension_env.roads.timing` — constant-speed resampling, wheelbase delay (seed 000,
+* :mod:`~suspension_env.roads.iso8608` — classes A–H (Ahn et al. 2023, eq (32), Table 1), profiles.
+* :mod:`~suspension_env.roads.timing` — constant-speed resampling, wheelbase delay (Ahn et al. 2023,
   eq (33)), left/right tracks, road velocity consistent with displacement, and the envs' fixed
   spatial grid (:func:`~suspension_env.roads.timing.profile_dx_m`, set by the ISO 8608 band).
-* :mod:`~suspension_env.roads.events` — 1 − cos bump and sine-sweep bump (seed 002), the
-  paved → unpaved → paved run (seed 001).
-* :mod:`~suspension_env.roads.shaping_filter` — road as filtered white noise (seed 001,
+* :mod:`~suspension_env.roads.events` — 1 − cos bump and sine-sweep bump (Jeong et al. 2022), the
+  paved → unpaved → paved run (Sohn et al. 2004).
+* :mod:`~suspension_env.roads.shaping_filter` — road as filtered white noise (Sohn et al. 2004,
   eqs (5)–(11)).
 
 All lengths in m, spatial frequencies in cycle/m (``_cpm``), speeds in m/s (``_mps``), times in s.
@@ -15,8 +15,8 @@ All lengths in m, spatial frequencies in cycle/m (``_cpm``), speeds in m/s (``_m
 from __future__ import annotations
 
 from suspension_env.roads.events import (
-    SEED001_SPEED_MPS,
-    SEED002_SPEED_MPS,
+    JEONG2022_SPEED_MPS,
+    SOHN2004_SPEED_MPS,
     one_minus_cos_bump,
     paved_unpaved_paved,
     paved_unpaved_paved_profile,
@@ -65,12 +65,12 @@ from suspension_env.roads.timing import (
 
 __all__ = [
     "ISO8608_BAND_CPM",
+    "JEONG2022_SPEED_MPS",
     "N0_CPM",
     "PROFILE_SAMPLES_PER_WAVELENGTH",
     "ROAD_CLASSES",
-    "SEED001_SPEED_MPS",
-    "SEED002_SPEED_MPS",
     "SHAPING_NOISE_INTENSITY",
+    "SOHN2004_SPEED_MPS",
     "RoadClass",
     "RoadProfile",
     "RoadTimeSeries",

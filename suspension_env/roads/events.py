@@ -1,12 +1,14 @@
-"""Deterministic road events and the mixed-surface run of seed 001.
+"""Deterministic road events and the mixed-surface run of Sohn et al. 2004.
 
-* :func:`one_minus_cos_bump` — single bump of seed 002 (Fig. 8, CarMaker, 30 km/h). The paper only
+* :func:`one_minus_cos_bump` — single bump of Jeong et al. 2022 (Fig. 8, CarMaker, 30 km/h). The
+paper only
   shows the bump in a figure; its height and length here are stated assumptions (arguments).
-* :func:`sine_sweep_bump` — seed 002's "sine-sweep bump" (Fig. 11), "a bump profile [that] can
+* :func:`sine_sweep_bump` — Jeong et al. 2022's "sine-sweep bump" (Fig. 11), "a bump profile [that]
+can
   generate a wide range of frequencies", used for frequency responses. Defined here as a train of
   1 − cos bumps of constant height whose spatial frequency sweeps linearly with distance (so also
   linearly in time at constant speed).
-* :func:`paved_unpaved_paved` — seed 001, Section 5: "driven on a paved road for 10 sec, a
+* :func:`paved_unpaved_paved` — Sohn et al. 2004, Section 5: "driven on a paved road for 10 sec, a
   standard unpaved road for 10 sec, and again on a paved road for 10 sec, sequentially, at the
   speed of 60 km/h".
 """
@@ -26,11 +28,11 @@ from suspension_env.roads.iso8608 import (
 )
 from suspension_env.roads.timing import RoadTimeSeries, auto_dx_m, tracks_time_series
 
-#: Seed 001's speed for the paved → unpaved → paved run (m/s): 60 km/h.
-SEED001_SPEED_MPS: float = 60.0 / 3.6
+#: Sohn et al. 2004's speed for the paved → unpaved → paved run (m/s): 60 km/h.
+SOHN2004_SPEED_MPS: float = 60.0 / 3.6
 
-#: Seed 002's speed for the bump tests (m/s): 30 km/h.
-SEED002_SPEED_MPS: float = 30.0 / 3.6
+#: Jeong et al. 2022's speed for the bump tests (m/s): 30 km/h.
+JEONG2022_SPEED_MPS: float = 30.0 / 3.6
 
 
 def one_minus_cos_bump(
@@ -38,13 +40,14 @@ def one_minus_cos_bump(
 ) -> np.ndarray:
     """Single 1 − cos bump: ``z = (h/2)·(1 − cos(2π (x − x_s) / L))`` on ``[x_s, x_s + L]``, else 0.
 
-    Continuous with continuous slope; peak ``h`` at ``x_s + L/2``. Defaults (assumption: seed 002
-    gives the bump only as Fig. 8): 0.10 m high, 4.0 m long, starting 5 m ahead of the front wheel;
-    at 30 km/h it lasts 0.48 s. On the linear quarter car of seed 002 (Table 1: m_s/4, m_u = 62 kg,
-    k_s = 35 000 N/m, b_s = 3 500 N·s/m, k_t = 391 961 N/m) it gives peak-to-peak sprung
-    acceleration 13.0 m/s², stroke 0.119 m and tyre deflection 0.017 m, against the passive row
-    of seed 002 Table 4 (CarMaker, nonlinear full car): 8.5 m/s², 0.138 m, 0.019 m. No single
-    (h, L) matches all three on the linear model (h = 0.1 m, L = 3 m: 16.9 m/s², 0.133 m,
+    Continuous with continuous slope; peak ``h`` at ``x_s + L/2``. Defaults (assumption: Jeong et
+    al. 2022 gives the bump only as Fig. 8): 0.10 m high, 4.0 m long, starting 5 m ahead of the
+    front wheel; at 30 km/h it lasts 0.48 s. On the linear quarter car of Jeong et al. 2022 (Table
+    1: m_s/4, m_u = 62 kg, k_s = 35 000 N/m, b_s = 3 500 N·s/m, k_t = 391 961 N/m) it gives
+    peak-to-peak sprung acceleration 13.0 m/s², stroke 0.119 m and tyre deflection 0.017 m, against
+    the passive row of Jeong et al. 2022 Table 4 (CarMaker, nonlinear full car): 8.5 m/s², 0.138 m,
+    0.019 m. No single (h, L) matches all three on the linear model (h = 0.1 m, L = 3 m: 16.9 m/s²,
+    0.133 m,
     0.022 m; L = 5 m: 10.5 m/s², 0.104 m, 0.014 m).
 
     Parameters
@@ -92,9 +95,9 @@ def sine_sweep_bump(
     (:func:`sine_sweep_cycles`): ``L' = 2·N / (n_s + n_e)``; then ``φ(L') = 2πN`` and profile and
     slope are continuous at both ends.
 
-    Defaults (assumption, seed 002 shows the profile only as Fig. 11): 0.02 m high, 0.05 → 2.5
-    cycle/m over ~100 m; at seed 002's 30 km/h that is 0.42 → 20.8 Hz in 24 s, which covers the
-    body (≈1–2 Hz) and wheel-hop (≈10–13 Hz) modes and ISO 2631's 4–10 Hz band.
+    Defaults (assumption, Jeong et al. 2022 shows the profile only as Fig. 11): 0.02 m high, 0.05 →
+    2.5 cycle/m over ~100 m; at Jeong et al. 2022's 30 km/h that is 0.42 → 20.8 Hz in 24 s, which
+    covers the body (≈1–2 Hz) and wheel-hop (≈10–13 Hz) modes and ISO 2631's 4–10 Hz band.
     """
     check_nonnegative("height_m", height_m)
     n_cycles = sine_sweep_cycles(n_start_cpm, n_end_cpm, length_m)
@@ -114,7 +117,7 @@ def sine_sweep_length_m(n_start_cpm: float = 0.05, n_end_cpm: float = 2.5,
 
 def paved_unpaved_paved_profile(
     rng: np.random.Generator,
-    speed_mps: float = SEED001_SPEED_MPS,
+    speed_mps: float = SOHN2004_SPEED_MPS,
     segment_s: tuple[float, float, float] = (10.0, 10.0, 10.0),
     *,
     paved_class: str | None = "E",
@@ -128,7 +131,7 @@ def paved_unpaved_paved_profile(
     dx_m: float = 0.01,
     start_m: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Spatial profile of seed 001's paved → unpaved → paved run: ``(x_m, z_m)``.
+    """Spatial profile of Sohn et al. 2004's paved → unpaved → paved run: ``(x_m, z_m)``.
 
     One unit-roughness ISO 8608 realisation ``u(x)`` (``G_d(n0) = 1 m³``, drawn from ``rng``) is
     scaled by ``sqrt(G_d(n0))`` of the current surface, ``z = sqrt(G_d(x))·u(x)``, so the profile
@@ -136,8 +139,8 @@ def paved_unpaved_paved_profile(
     raised-cosine ramp. Segment lengths are ``speed_mps · segment_s``; the grid starts at
     ``start_m`` (the front wheel at t = 0) and covers the whole run plus one sample.
 
-    Class choice (assumption, calibrated against the Macpherson plant later): seed 001 names the
-    surfaces only "paved" and "standard unpaved", but its passive RMS sprung acceleration is
+    Class choice (assumption, calibrated against the Macpherson plant later): Sohn et al. 2004 names
+    the surfaces only "paved" and "standard unpaved", but its passive RMS sprung acceleration is
     7.22 m/s² over the run (and skyhook 6.63 m/s² on the unpaved part alone), which is far above
     what smooth paved roads produce. An equivalent linear quarter car (m_s = 453 kg, m_u = 36 kg,
     k_t = 183 887 N/m, wheel rate 12–18 kN/m, wheel damping 1.4–2 kN·s/m) at 60 km/h gives RMS
@@ -166,7 +169,7 @@ def paved_unpaved_paved_profile(
 def paved_unpaved_paved(
     rng: np.random.Generator,
     dt_s: float,
-    speed_mps: float = SEED001_SPEED_MPS,
+    speed_mps: float = SOHN2004_SPEED_MPS,
     segment_s: tuple[float, float, float] = (10.0, 10.0, 10.0),
     *,
     paved_class: str | None = "E",
@@ -178,7 +181,7 @@ def paved_unpaved_paved(
     transition_m: float = 1.0,
     dx_m: float | None = None,
 ) -> RoadTimeSeries:
-    """Seed 001's run as a single-wheel time series (the Macpherson quarter car).
+    """Sohn et al. 2004's run as a single-wheel time series (the Macpherson quarter car).
 
     See :func:`paved_unpaved_paved_profile` for the surfaces; the duration is ``sum(segment_s)``.
     """
@@ -217,8 +220,8 @@ def _check_finite_position(name: str, value: float) -> None:
 
 
 __all__ = [
-    "SEED001_SPEED_MPS",
-    "SEED002_SPEED_MPS",
+    "JEONG2022_SPEED_MPS",
+    "SOHN2004_SPEED_MPS",
     "one_minus_cos_bump",
     "paved_unpaved_paved",
     "paved_unpaved_paved_profile",

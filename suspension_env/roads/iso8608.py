@@ -1,6 +1,6 @@
-"""ISO 8608 random road profiles (seed 000, eq (32) and Table 1, extended to classes D–H).
+"""ISO 8608 random road profiles (Ahn et al. 2023, eq (32) and Table 1, extended to classes D–H).
 
-The displacement PSD of a road class is (seed 000, eq (32))::
+The displacement PSD of a road class is (Ahn et al. 2023, eq (32))::
 
     G_d(n) = G_d(n0) (n / n0)^(-w),   n0 = 0.1 cycle/m,
 
@@ -25,7 +25,7 @@ from suspension_env._validation import (
     check_range,
 )
 
-#: Reference spatial frequency of eq (32), cycle/m (seed 000, Table 1 caption).
+#: Reference spatial frequency of eq (32), cycle/m (Ahn et al. 2023, Table 1 caption).
 N0_CPM: float = 0.1
 
 #: Default spatial band, cycle/m: the range over which ISO 8608 classifies roads (wavelengths
@@ -38,7 +38,7 @@ ISO8608_BAND_CPM: tuple[float, float] = (0.011, 2.83)
 
 @dataclass(frozen=True)
 class RoadClass:
-    """Degree of roughness ``G_d(n0)`` of one ISO 8608 class (seed 000, Table 1).
+    """Degree of roughness ``G_d(n0)`` of one ISO 8608 class (Ahn et al. 2023, Table 1).
 
     ``lower_m3 = 0`` means "no lower limit" (class A) and ``upper_m3 = inf`` "no upper limit"
     (class H), as in ISO 8608.
@@ -78,7 +78,7 @@ def _build_classes() -> Mapping[str, RoadClass]:
     return MappingProxyType(classes)
 
 
-#: ISO 8608 classes A–H; A–C as printed in seed 000 Table 1 (A: –/16/32, B: 32/64/128,
+#: ISO 8608 classes A–H; A–C as printed in Ahn et al. 2023 Table 1 (A: –/16/32, B: 32/64/128,
 #: C: 128/256/512 · 10⁻⁶ m³), D–H continued with the same factor-4 ladder.
 ROAD_CLASSES: Mapping[str, RoadClass] = _build_classes()
 
@@ -100,7 +100,7 @@ def draw_gd_n0(road_class: str, rng: np.random.Generator) -> float:
 def iso8608_psd(
     n_cpm: np.ndarray | float, gd_n0_m3: float, waviness: float = 2.0, n0_cpm: float = N0_CPM
 ) -> np.ndarray:
-    """One-sided displacement PSD ``G_d(n)`` (m³ = m²/(cycle/m)) of seed 000 eq (32)."""
+    """One-sided displacement PSD ``G_d(n)`` (m³ = m²/(cycle/m)) of Ahn et al. 2023 eq (32)."""
     check_positive("gd_n0_m3", gd_n0_m3)
     check_positive("n0_cpm", n0_cpm)
     _check_waviness(waviness)
@@ -162,7 +162,7 @@ def iso8608(
     rng : numpy.random.Generator
         Source of all randomness (phases and, if ``within_class``, ``G_d(n0)``).
     waviness : float
-        Exponent ``w`` of eq (32) (2 for most roads, seed 000), in (0, 5].
+        Exponent ``w`` of eq (32) (2 for most roads, Ahn et al. 2023), in (0, 5].
     gd_n0_m3 : float, optional
         Degree of roughness ``G_d(n0)`` (m³) given directly, instead of ``road_class``.
     within_class : bool

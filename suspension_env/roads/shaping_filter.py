@@ -1,4 +1,4 @@
-"""Road as filtered white noise: the shaping filter of seed 001, eqs (5)–(11).
+"""Road as filtered white noise: the shaping filter of Sohn et al. 2004, eqs (5)–(11).
 
 The road's spatial PSD is rational in the spatial frequency ν (cycle/m), eq (5)::
 
@@ -12,7 +12,8 @@ The filter ``G_r(s) = z_r / ε`` with ``S_r = |G_r|² S_ε`` (eq (8)) is, eq (9)
 
     G_r(s) = sqrt((2πV)^(2n-2m-1) · b_vm / a_vn) · Π_{j=1}^{m} (s - z_j) / Π_{i=1}^{n} (s - p_i),
 
-with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Seed 001 uses m = 1, n = 2.
+with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Sohn et al. 2004 uses m = 1, n
+= 2.
 
 Conventions (the paper leaves them implicit): ``S_v`` is one-sided over ν ≥ 0 like ISO 8608's
 ``G_d`` (variance = ∫_0^∞ S_v dν), hence ``S_r`` is one-sided over ω ≥ 0, and the "normalised"
@@ -20,7 +21,7 @@ white noise has one-sided PSD ``S_ε = 1`` per rad/s, i.e. covariance ``E[ε(t)�
 (:data:`SHAPING_NOISE_INTENSITY`, the ``QN`` to give ``control.lqe``).
 
 Link to ISO 8608 (:func:`iso8608_shaping_coefficients`): with m = 0, n = 1,
-``S_v = G_d(n0)·n0² / (ν² + ν_c²)`` equals eq (32) of seed 000 with w = 2 for ν ≫ ν_c and is
+``S_v = G_d(n0)·n0² / (ν² + ν_c²)`` equals eq (32) of Ahn et al. 2023 with w = 2 for ν ≫ ν_c and is
 flat below the cut-off ν_c; the filter is the familiar first-order model
 ``ż_r = -2π ν_c V z_r + sqrt(2π V G_d(n0)) n0 ε``.
 """
@@ -61,7 +62,7 @@ def _check_coefficients(b_v: Sequence[float], a_v: Sequence[float]) -> tuple[np.
 
 def spatial_psd(n_cpm: np.ndarray | float, b_v: Sequence[float], a_v: Sequence[float]
                 ) -> np.ndarray:
-    """Rational spatial PSD ``S_v(ν)`` (m³ = m²/(cycle/m)) of seed 001 eq (5)."""
+    """Rational spatial PSD ``S_v(ν)`` (m³ = m²/(cycle/m)) of Sohn et al. 2004 eq (5)."""
     b, a = _check_coefficients(b_v, a_v)
     nu2 = np.asarray(n_cpm, dtype=float) ** 2
     return np.polynomial.polynomial.polyval(nu2, b) / np.polynomial.polynomial.polyval(nu2, a)
@@ -69,7 +70,8 @@ def spatial_psd(n_cpm: np.ndarray | float, b_v: Sequence[float], a_v: Sequence[f
 
 def temporal_psd(omega_rad_s: np.ndarray | float, b_v: Sequence[float], a_v: Sequence[float],
                  speed_mps: float) -> np.ndarray:
-    """Temporal PSD ``S_r(ω)`` (m²/(rad/s)) at speed ``speed_mps`` (m/s), seed 001 eq (7)."""
+    """Temporal PSD ``S_r(ω)`` (m²/(rad/s)) at speed ``speed_mps`` (m/s), Sohn et al. 2004 eq
+    (7)."""
     b, a = _check_coefficients(b_v, a_v)
     check_positive("speed_mps", speed_mps)
     c = 2.0 * math.pi * speed_mps
@@ -91,7 +93,8 @@ def _lhp_roots(coeffs: np.ndarray, scale: float) -> np.ndarray:
 
 def shaping_filter(b_v: Sequence[float], a_v: Sequence[float], speed_mps: float
                    ) -> control.StateSpace:
-    """Continuous shaping filter ``G_r(s) = z_r / ε`` of seed 001 eqs (9)–(11) at ``speed_mps``.
+    """Continuous shaping filter ``G_r(s) = z_r / ε`` of Sohn et al. 2004 eqs (9)–(11) at
+    ``speed_mps``.
 
     Parameters
     ----------
@@ -139,14 +142,16 @@ def iso8608_shaping_coefficients(
     cutoff_cpm: float = ISO8608_BAND_CPM[0],
     n0_cpm: float = N0_CPM,
 ) -> tuple[tuple[float], tuple[float, float]]:
-    """Coefficients ``(b_v, a_v)`` of eq (5) for an ISO 8608 road with w = 2 (seed 000 eq (32)).
+    """Coefficients ``(b_v, a_v)`` of eq (5) for an ISO 8608 road with w = 2 (Ahn et al. 2023 eq
+    (32)).
 
     ``S_v(ν) = G_d(n0)·n0² / (ν² + ν_c²)``, i.e. ``b_v = (G_d(n0)·n0²,)`` and
     ``a_v = (ν_c², 1)`` (m = 0, n = 1). It equals ``G_d(n0)·(ν/n0)^-2`` within
     ``(ν_c/ν)²`` (−0.05 dB at n0 for the default ν_c = 0.011 cycle/m, ISO 8608's lowest band
     frequency) and is flat below ν_c. The resulting filter is first order with pole
-    ``-2π ν_c V`` (rad/s). Seed 001 gives no numerical coefficients (it identifies the filter
-    online, eqs (12)–(24)); this mapping is the link between the shaping filter and a road class.
+    ``-2π ν_c V`` (rad/s). Sohn et al. 2004 gives no numerical coefficients (it identifies the
+    filter online, eqs (12)–(24)); this mapping is the link between the shaping filter and a road
+    class.
     """
     gd = _resolve_gd(road_class, gd_n0_m3, False, None)  # type: ignore[arg-type]
     check_positive("cutoff_cpm", cutoff_cpm)

@@ -2,20 +2,21 @@
 
 Position convention: ``x`` (m) is measured along the road from the *front* wheel's position at
 ``t = 0``. At time ``t`` the front wheels are at ``x = v·t`` and the rear wheels at
-``x = v·t − L_wb``, so the rear wheels see the front track ``Δt = L_wb / v`` later (seed 000,
+``x = v·t − L_wb``, so the rear wheels see the front track ``Δt = L_wb / v`` later (Ahn et al. 2023,
 eq (33)); before that they see the road behind the front axle (never zeros). Wheelbases:
-tractor ``L_wb = L_tf + L_tr`` (seed 000, Table 2: 1.508 + 1.244 m), car ``l_f + l_r``
-(seed 002, Table 1: 1.172 + 1.488 m).
+tractor ``L_wb = L_tf + L_tr`` (Ahn et al. 2023, Table 2: 1.508 + 1.244 m), car ``l_f + l_r``
+(Jeong et al. 2022, Table 1: 1.172 + 1.488 m).
 
 Time grid: ``t_k = k·dt`` for ``k = 0 … n_steps``, ``n_steps = round(duration / dt)``.
 Displacement is sampled on all ``n_steps + 1`` instants; road *velocity* (the tractor plant's road
-input, seed 000 eq (37)) is the forward difference ``(z[k+1] − z[k]) / dt`` on the ``n_steps``
-intervals, so a velocity held constant (zero-order hold) over ``[t_k, t_{k+1})`` integrates
-exactly to the sampled displacement: ``z[k] = z[0] + dt · Σ_{j<k} ż[j]``.
+input, Ahn et al. 2023 eq (37)) is the forward difference ``(z[k+1] − z[k]) / dt`` on the
+``n_steps`` intervals, so a velocity held constant (zero-order hold) over ``[t_k, t_{k+1})``
+integrates exactly to the sampled displacement: ``z[k] = z[0] + dt · Σ_{j<k} ż[j]``.
 
 Wheel order (rows of the arrays): one track → ``("wheel",)`` or, with a wheelbase,
-``("front", "rear")``; two tracks → ``("left", "right")`` or ``("front_left", "front_right",
-"rear_left", "rear_right")``, the corner numbering ①–④ of seed 002 (Fig. 2).
+``("front", "rear")``; two tracks → ``("left", "right")`` or
+``("front_left", "front_right", "rear_left", "rear_right")``, the corner numbering ①–④ of
+Jeong et al. 2022 (Fig. 2).
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ def profile_dx_m(band_cpm: tuple[float, float] = ISO8608_BAND_CPM,
 def wheel_layout(n_tracks: int, wheelbase_m: float | None) -> tuple[np.ndarray, np.ndarray]:
     """Each wheel row's track index and its lag behind the front axle (m), in the order of
     :func:`wheel_names`: the rear wheels run on the front wheels' tracks ``L_wb`` behind
-    (seed 000, eq (33))."""
+    (Ahn et al. 2023, eq (33))."""
     n_tracks = _check_tracks(n_tracks)
     _check_wheelbase(wheelbase_m)
     n_axles = 1 if wheelbase_m is None else 2
@@ -113,13 +114,14 @@ class RoadProfile:
 
 
 def kmh_to_mps(speed_kmh: float) -> float:
-    """Convert a speed in km/h to m/s (e.g. seed 001's 60 km/h, seed 000's 5 km/h)."""
+    """Convert a speed in km/h to m/s (e.g. Sohn et al. 2004's 60 km/h, Ahn et al. 2023's 5
+    km/h)."""
     check_positive("speed_kmh", speed_kmh)
     return speed_kmh / 3.6
 
 
 def wheelbase_delay_s(wheelbase_m: float, speed_mps: float) -> float:
-    """Rear-wheel delay ``Δt = L_wb / v`` (s), seed 000 eq (33)."""
+    """Rear-wheel delay ``Δt = L_wb / v`` (s), Ahn et al. 2023 eq (33)."""
     check_positive("wheelbase_m", wheelbase_m)
     check_positive("speed_mps", speed_mps)
     return wheelbase_m / speed_mps
@@ -278,8 +280,8 @@ def profile_time_series(
     n_tracks: int = 1,
 ) -> RoadTimeSeries:
     """Time series of a closed-form profile ``z = profile(x_m)`` (m), evaluated exactly at the wheel
-    positions (no interpolation), the same on every track (seed 002: "the bump is evenly applied
-    to the left and right wheels")."""
+    positions (no interpolation), the same on every track (Jeong et al. 2022: "the bump is evenly
+    applied to the left and right wheels")."""
     _check_wheelbase(wheelbase_m)
     n_tracks = _check_tracks(n_tracks)
     _, t = _time_grid(speed_mps, duration_s, dt_s)
@@ -367,7 +369,7 @@ def road_time_series(
     rng : numpy.random.Generator
         Source of randomness (e.g. the env's ``self.np_random``).
     wheelbase_m : float, optional
-        Axle distance (m) for the rear-wheel delay, seed 000 eq (33); ``None``: single axle.
+        Axle distance (m) for the rear-wheel delay, Ahn et al. 2023 eq (33); ``None``: single axle.
     n_tracks : {1, 2}
         One track, or left and right tracks (full car).
     track_correlation : float
