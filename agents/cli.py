@@ -76,7 +76,7 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
         if unknown:
             parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
     if getattr(args, "run", None):
-        from agents.zoo import check_run, read_run
+        from agents.run_folder import check_run, read_run
 
         for path in args.run:
             try:
@@ -150,13 +150,13 @@ def _sweep(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
 
 
 def _export_zoo(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:
-    from agents import zoo
+    from agents import run_folder, zoo
 
     try:
-        run = zoo.read_run(args.run_dir)
+        run = run_folder.read_run(args.run_dir)
         if run.layout != "suspension-bench":
             parser.error(f"{args.run_dir} is already an rl-baselines3-zoo run")
-        zoo.check_run(run)
+        run_folder.check_run(run)
         check_writable(args.out, "--out", folder=True)
     except (FileNotFoundError, ValueError) as error:  # ValueError: RunFolderError, OutputError
         parser.error(str(error))

@@ -23,6 +23,9 @@ from typing import Any
 
 import yaml
 
+from agents.ranking import scoring_env_kwargs
+from agents.run_folder import TrainedAgent
+from agents.seeds import shipped_agents
 from baselines.base import spec_of
 from baselines.guard import GuardedPolicy, GuardSetting, _signal_kind
 from baselines.guard_tuning import (
@@ -49,8 +52,6 @@ def guard_applies(env_id: str, env_kwargs: dict[str, Any]) -> bool:
 
 def guarded_policy(run_dir: Path, env: Any, setting: GuardSetting) -> GuardedPolicy:
     """The run's policy with the guard ``setting`` on ``env``."""
-    from agents.training import TrainedAgent
-
     return GuardedPolicy(TrainedAgent.load(run_dir), env, horizon_s=setting.horizon_s,
                          margin=setting.margin)
 
@@ -95,9 +96,6 @@ def tune(run_dir: Path, *, suite: str = "validation",
     """Every grid point of the guard on the run's policy over ``suite`` (never the test suite)
     and the agent unguarded (first row), and the setting :func:`baselines.guard_tuning.choose`
     picks; all grid points run as rows of one vector env per scenario duration."""
-    from agents.leaderboard import scoring_env_kwargs
-    from agents.training import TrainedAgent
-
     if suite == "test":
         raise ValueError("suite must not be 'test': the guard is tuned on validation")
     run_dir = Path(run_dir)
@@ -126,8 +124,6 @@ def write_setting(run_dir: Path, rows: Sequence[TuningRow], setting: GuardSettin
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from agents import leaderboard
-
     parser = argparse.ArgumentParser(prog="python -m agents.guarded", description=(
         "Tune the end-stop guard of each shipped agent (the run each (algorithm, env) ships) "
         "on the validation suite and write it beside the run."))
@@ -138,11 +134,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                         "only the shipped one (the guarded row ships the best guarded seed)")
     args = parser.parse_args(argv)
     for env_id in args.tune:
-        for entry in leaderboard.agent_entries(env_id, guarded=False):
-            if entry.runs[0].relative_to(leaderboard.TRAINED_DIR).parts[0] not in args.algo:
-                continue
-            for run in entry.runs if args.all_seeds else entry.runs[:1]:
-                _tune_and_write(env_id, f"{entry.name}: {run.name}", run, entry.env_kwargs)
+        for agent in shipped_agents(env_id):
+            if agent.algo in args.algo:
+                for run in agent.runs if args.all_seeds else agent.runs[:1]:
+                    _tune_and_write(env_id, f"{agent.algo.upper()} {run.name}", run,
+                                    agent.env_kwargs)
     return 0
 
 

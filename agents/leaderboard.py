@@ -1,16 +1,12 @@
 """The leaderboard: every applicable controller of every env on a frozen suite, ranked by a_w.
 
-The ranking rule (:func:`rank_rows`): a controller is *admissible* on a suite when its end-stop
-contacts, summed over the suite's scenarios, do not exceed those of the env's end-stop reference
-on the same scenarios: the reference hardware (the car the user already has), except on
-Macpherson-v0, whose CVD cannot reproduce the passive damper's force, where it is the CVD held at
-its hardest setting (``SuspensionEnv.endstop_reference_metrics``); comfort reductions stay
-against the reference hardware. Contacts are also shown per hour of driving, with their 95 %
-Poisson interval (:func:`contact_rate`). Admissible controllers are ranked first,
-by ISO 2631 a_w (lowest first), then the inadmissible ones, also by a_w; equal a_w goes to fewer
-end-stop contacts, then to the controller's name. Road holding (the RMS dynamic tyre load ratio)
-is shown beside a_w in the tables and in the trade-off figure, but it does not constrain the
-ranking: a controller is not ranked lower for loading the tyre more than the reference does.
+The ranking rule is :mod:`agents.ranking`'s: admissible controllers (no more end-stop contacts
+over the suite than the env's end-stop reference: the reference hardware, or on Macpherson-v0
+the CVD at its hardest setting, ``SuspensionEnv.endstop_reference_metrics``) first, by ISO 2631
+a_w, then the inadmissible ones, also by a_w. Comfort reductions are against the reference
+hardware. Contacts are also shown per hour of driving, with their 95 % Poisson interval
+(:func:`contact_rate`). Road holding (the RMS dynamic tyre load ratio) is shown beside a_w in the
+tables and in the trade-off figure, but it does not constrain the ranking.
 
 Each row says which suite and how many scenarios produced it. Outputs — ``leaderboard.md``,
 ``leaderboard.json``, ``leaderboard.csv`` and, per env, an a_w bar chart, a trade-off figure
@@ -28,7 +24,7 @@ import io
 import json
 import os
 import sys
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -37,6 +33,8 @@ import numpy as np
 
 import baselines
 import suspension_env
+from agents import seeds
+from agents.ranking import is_admissible, rank_rows, scoring_env_kwargs
 from suspension_env import evaluation
 from suspension_env.results_io import (
     check_writable,
@@ -97,57 +95,21 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
     return entries
 
 
-#: Env arguments of a training config that set the training *distribution* (the speeds drawn,
-#: the random road classes, the randomised vehicle), not the policy's interface: a run is
-#: scored without them, on the suite's own scenarios and the nominal vehicle, as every
-#: baseline is.
-TRAINING_DISTRIBUTION_KWARGS = ("speed_kmh", "road_classes", "randomize")
-
-
-def scoring_env_kwargs(env_kwargs: Mapping[str, Any] | None) -> dict[str, Any]:
-    """A trained run's env arguments as it is scored: ``env_kwargs`` without
-    :data:`TRAINING_DISTRIBUTION_KWARGS`."""
-    return {k: v for k, v in (env_kwargs or {}).items()
-            if k not in TRAINING_DISTRIBUTION_KWARGS}
-
-
-#: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
-#: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
-TRAINED_DIR = Path(__file__).resolve().parent / "trained"
-
-
 def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
-    """The shipped trained agents of ``env_id``: per algorithm, the run folder (with a
-    ``model.zip``) whose policy is best on the validation suite (:func:`agents.seeds.
-    shipped_run`), with the env arguments it is scored with and all its seeds' runs; and,
-    with ``guarded``, that agent with its end-stop guard (``<ALGO>+guard``, :mod:`agents.
-    guarded`) where the shipped run holds a tuned one."""
-    env_dir = env_id.split("/")[1]
-    by_algo: dict[str, list[Path]] = {}
-    for model in sorted(TRAINED_DIR.glob(f"*/{env_dir}/*/model.zip")):  # run folders only
-        by_algo.setdefault(model.parent.relative_to(TRAINED_DIR).parts[0], []).append(
-            model.parent)
+    """The shipped trained agents of ``env_id`` (:func:`agents.seeds.shipped_agents`: per
+    algorithm, the run whose policy is best on the validation suite, then its other seeds) and,
+    with ``guarded``, each with its end-stop guard (``<ALGO>+guard``, :mod:`agents.guarded`)
+    where one of its runs holds a tuned one."""
     entries = []
-    for algo, runs in by_algo.items():
-        import yaml  # the rl extra: needed only when agents are shipped
-
+    for agent in seeds.shipped_agents(env_id):
         from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
-        from agents.seeds import shipped_run
-        from agents.training import TrainedAgent
+        from agents.run_folder import TrainedAgent
 
-        configs = {run: yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
-                   for run in runs}
-        kwargs = {run: scoring_env_kwargs(c["hyperparams"].get("env_kwargs"))
-                  for run, c in configs.items()}
-        if len({repr(sorted(k.items())) for k in kwargs.values()}) > 1:
-            raise ValueError(f"the {algo} runs of {env_id} under {TRAINED_DIR} were trained "
-                             "with different env_kwargs: one agent's seeds must share them")
-        best = shipped_run(env_id, runs, kwargs[runs[0]]) if len(runs) > 1 else runs[0]
-        label = algo.upper() + _seed_suffix(best, len(runs))
-        seeds = (best, *(r for r in runs if r != best))
-        entries.append(Entry(label, kwargs[best], lambda env, r=best: TrainedAgent.load(r),
-                             "agent", runs=seeds))
-        shield = shipped_guarded_run(seeds) if guarded else None
+        best, n = agent.runs[0], len(agent.runs)
+        entries.append(Entry(agent.algo.upper() + _seed_suffix(best, n), agent.env_kwargs,
+                             lambda env, r=best: TrainedAgent.load(r), "agent",
+                             runs=agent.runs))
+        shield = shipped_guarded_run(agent.runs) if guarded else None
         if shield is not None:
             shipped = read_setting(shield)
 
@@ -155,18 +117,18 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
                 # each seed with its own tuned guard, else the shipped guarded run's
                 return guarded_policy(run, env, read_setting(run) or s)
 
-            entries.append(Entry(f"{algo.upper()}+guard{_seed_suffix(shield, len(runs))}",
-                                 kwargs[best],
+            entries.append(Entry(f"{agent.algo.upper()}+guard{_seed_suffix(shield, n)}",
+                                 agent.env_kwargs,
                                  lambda env, r=shield, f=run_policy: f(r, env), "agent",
-                                 runs=(shield, *(r for r in runs if r != shield)),
+                                 runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))
     return entries
 
 
-def _seed_suffix(run: Path, seeds: int) -> str:
+def _seed_suffix(run: Path, n_seeds: int) -> str:
     """An agent row's seed label: ``" (seed1 of 3)"``, ``" (seed0)"`` for a single run."""
-    name = "/".join(run.relative_to(TRAINED_DIR).parts[2:])
-    return f" ({name} of {seeds})" if seeds > 1 else f" ({name})" if name else ""
+    name = "/".join(run.relative_to(seeds.TRAINED_DIR).parts[2:])
+    return f" ({name} of {n_seeds})" if n_seeds > 1 else f" ({name})" if name else ""
 
 
 def user_entry(spec: str) -> Entry:
@@ -198,10 +160,9 @@ def user_entry(spec: str) -> Entry:
 
 def run_entry(path: Path | str) -> Entry:
     """A user's trained run folder — ``suspension-bench train``'s or rl-baselines3-zoo's
-    (:func:`agents.zoo.read_run`) — ranked on its own env with the env arguments it was
+    (:func:`agents.run_folder.read_run`) — ranked on its own env with the env arguments it was
     trained with."""
-    from agents.training import TrainedAgent
-    from agents.zoo import check_run, read_run
+    from agents.run_folder import TrainedAgent, check_run, read_run
 
     run = read_run(path)
     check_run(run)  # a damaged run is refused before any evaluation, naming its folder
@@ -268,7 +229,7 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
 
     results = [result]
     if len(entry.runs) > 1:
-        from agents.training import TrainedAgent
+        from agents.run_folder import TrainedAgent
 
         build = entry.run_policy or (lambda run, env: TrainedAgent.load(run))
         results += [evaluation.evaluate(None, env_id, suite, env_kwargs=entry.env_kwargs,
@@ -281,27 +242,6 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
             "iqm_a_w_ratio_high": high, "seed_a_w": [a["a_w"] for a in aggregates],
             "seed_endstop_contacts": [a["endstop_contacts"] for a in aggregates],
             "seed_admissible": sum(is_admissible(a) for a in aggregates)}
-
-
-def is_admissible(row: Mapping[str, Any]) -> bool:
-    """No more end-stop contacts over the suite than the end-stop reference on it (the
-    reference hardware; Macpherson-v0: the CVD at its hardest setting)."""
-    return bool(row["endstop_contacts"] <= row["endstop_reference_contacts"])
-
-
-def rank_rows(rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
-    """The module doc's rule: copies of ``rows`` with ``admissible`` and ``rank`` (1, 2, …
-    per env), each env's rows together in rank order, envs in order of first appearance."""
-    rows = list(rows)
-    ranked = []
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        env_rows = [{**r, "admissible": is_admissible(r)} for r in rows if r["env_id"] == env_id]
-        env_rows.sort(key=lambda r: (not r["admissible"], r["a_w"], r["endstop_contacts"],
-                                     r["controller"]))
-        for rank, row in enumerate(env_rows, 1):
-            row["rank"] = rank
-        ranked += env_rows
-    return ranked
 
 
 def _by_env(rows: Sequence[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
@@ -352,9 +292,9 @@ def markdown(rows: Sequence[dict[str, Any]]) -> str:
             out.append(f"| {r['rank']} | {r['controller']} | {yes_no(r['admissible'])} | "
                        + " | ".join(f"{r[c]:.4g}" for c in COLUMNS) + f" | {_rate(r)} |")
         out.append("")
-        seeds = seeds_markdown(env_rows)
-        if seeds:
-            out.append("Agents' training seeds (a_w in m/s²):\n\n" + seeds)
+        spread = seeds_markdown(env_rows)
+        if spread:
+            out.append("Agents' training seeds (a_w in m/s²):\n\n" + spread)
     return "\n".join(out)
 
 

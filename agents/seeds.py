@@ -18,10 +18,13 @@ alike.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from agents.ranking import is_admissible, scoring_env_kwargs
 from suspension_env import evaluation
 
 #: Bootstrap resamples of the confidence interval, and the seed of the legacy NumPy generator
@@ -31,11 +34,49 @@ BOOTSTRAP_SEED = 0
 CONFIDENCE = 0.95
 
 
+#: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
+#: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
+TRAINED_DIR = Path(__file__).resolve().parent / "trained"
+
+
+@dataclass(frozen=True)
+class ShippedAgent:
+    """One algorithm's shipped runs on an env: ``runs`` with the run that ships first (best on
+    the validation suite, :func:`shipped_run`), then its other seeds; ``env_kwargs``, what
+    they are scored with (:func:`agents.ranking.scoring_env_kwargs` of their config)."""
+
+    algo: str
+    runs: tuple[Path, ...]
+    env_kwargs: dict[str, Any]
+
+
+def shipped_agents(env_id: str) -> list[ShippedAgent]:
+    """Every algorithm's shipped runs of ``env_id`` under :data:`TRAINED_DIR` (run folders with
+    a ``model.zip``), in algorithm order; ``ValueError`` if one algorithm's seeds were trained
+    with different env arguments."""
+    import yaml  # the rl extra: needed only when agents are shipped
+
+    env_dir, trained_dir = env_id.split("/")[1], TRAINED_DIR
+    by_algo: dict[str, list[Path]] = {}
+    for model in sorted(trained_dir.glob(f"*/{env_dir}/*/model.zip")):  # run folders only
+        by_algo.setdefault(model.parent.relative_to(trained_dir).parts[0], []).append(
+            model.parent)
+    agents = []
+    for algo, runs in by_algo.items():
+        kwargs = [scoring_env_kwargs(yaml.safe_load((run / "config.yml").read_text(
+            encoding="utf-8"))["hyperparams"].get("env_kwargs")) for run in runs]
+        if len({repr(sorted(k.items())) for k in kwargs}) > 1:
+            raise ValueError(f"the {algo} runs of {env_id} under {trained_dir} were trained "
+                             "with different env_kwargs: one agent's seeds must share them")
+        best = shipped_run(env_id, runs, kwargs[0]) if len(runs) > 1 else runs[0]
+        agents.append(ShippedAgent(algo, (best, *(r for r in runs if r != best)), kwargs[0]))
+    return agents
+
+
 def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:
     """The kept policy's validation score of a run folder, as a sort key: ``(inadmissible,
     a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the end-stop
     reference's contacts summed over the validation suite."""
-    from agents.leaderboard import is_admissible  # the rule training selected by
 
     log = np.load(Path(run_dir) / "evaluations.npz")
     keys = [(not is_admissible({"endstop_contacts": n,

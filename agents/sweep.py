@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from agents.leaderboard import is_admissible
+from agents.ranking import is_admissible
 from agents.training import ALGOS, plan_run, train
 from suspension_env._validation import check_choice
 from suspension_env.results_io import write_text_atomic

@@ -10,9 +10,9 @@ benchmark's own metrics, by an SB3 callback) and keeps the best, and writes a ru
 (every setting, the package version, the seed), ``evaluations.npz`` and ``evaluations.png``.
 With a ``cost_limit`` (the YAML key, ``--cost-limit``) the run is a PID-Lagrangian constrained
 PPO/SAC (:mod:`agents.constrained`) and also writes ``constraint.npz``, the multiplier's history.
-:meth:`TrainedAgent.load` loads such a folder as a policy with SB3's ``predict`` on the env's own
-(unstacked, unnormalised) observations, single or batched, so it enters the evaluation and the
-leaderboard like any baseline.
+:meth:`agents.run_folder.TrainedAgent.load` (also importable from here) loads such a folder as
+a policy with SB3's ``predict`` on the env's own (unstacked, unnormalised) observations, single
+or batched, so it enters the evaluation and the leaderboard like any baseline.
 """
 
 from __future__ import annotations
@@ -22,20 +22,25 @@ import inspect
 import shlex
 import sys
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 import yaml
-from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 
 import suspension_env
 from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
-from agents.leaderboard import is_admissible, scoring_env_kwargs
+from agents.ranking import is_admissible, scoring_env_kwargs
+from agents.run_folder import (
+    ALGOS,
+    ObservationNormalization,
+    TrainedAgent,
+    algorithm_class,
+    history_length,
+)
 from agents.vec_env import make_sb3_vec_env
 from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
@@ -47,12 +52,10 @@ from suspension_env.results_io import (
 )
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
-ALGOS = ("ppo", "sac")
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.
 _RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs",
              COST_LIMIT, LAGRANGIAN)
 #: The one env wrapper a trained agent can rebuild around the env's own observations.
-HISTORY_WRAPPER = "suspension_env.wrappers.ObservationHistory"
 #: How a constrained run uses its multiplier, written into its config.
 CONSTRAINT_METHOD = ("PID-Lagrangian (Stooke, Achiam & Abbeel, ICML 2020): reward "
                      "(r - lambda*cost) / (1 + lambda) on the env's raw reward, before "
@@ -68,10 +71,6 @@ def load_hyperparams(algo: str, env_id: str) -> dict[str, Any]:
     return dict(table[env_id])
 
 
-def _algorithm(algo: str) -> type:
-    return {"ppo": PPO, "sac": SAC}[algo]
-
-
 def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any],
              lagrangian: Lagrangian | None = None) -> VecEnv:
     """The training env: ``n_envs`` rows of the batched env (row ``i`` seeded ``seed + i``),
@@ -81,30 +80,6 @@ def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any],
     if lagrangian is not None:
         venv = lagrangian.wrap(venv)
     return wrap_for_training(venv, hp)
-
-
-def history_length(hp: dict[str, Any]) -> int:
-    """The observation history a hyperparameter entry asks for: ``n_frames`` of its
-    ``env_wrapper`` :class:`suspension_env.wrappers.ObservationHistory`, 1 without a wrapper.
-
-    ``ValueError`` for any other wrapper (a trained agent is scored on the env's own
-    observations, and only a history can be rebuilt from them) and for zoo's ``frame_stack``
-    (zoo stacks after ``VecNormalize``, this project before it: one YAML, two pipelines)."""
-    if "frame_stack" in hp:
-        raise ValueError("frame_stack is not supported: rl-zoo3 stacks after VecNormalize (and "
-                         "SAC then fails there); use env_wrapper: [{" + HISTORY_WRAPPER
-                         + ": {n_frames: N}}]")
-    wrappers = hp.get("env_wrapper")
-    if wrappers is None:
-        return 1
-    wrappers = wrappers if isinstance(wrappers, list) else [wrappers]
-    if len(wrappers) == 1:
-        name, kwargs = ((wrappers[0], {}) if isinstance(wrappers[0], str)
-                        else next(iter(wrappers[0].items())))
-        if name == HISTORY_WRAPPER and set(kwargs or {}) == {"n_frames"}:
-            return int(kwargs["n_frames"])
-    raise ValueError(f"env_wrapper must be one {HISTORY_WRAPPER} with n_frames, got "
-                     f"{wrappers!r}")
 
 
 def wrap_for_training(venv: VecEnv, hp: dict[str, Any]) -> VecEnv:
@@ -124,7 +99,7 @@ def parse_overrides(pairs: Sequence[str], algo: str, hp: dict[str, Any]) -> dict
     """rl-baselines3-zoo's ``-params`` as ``KEY:VALUE`` strings: each value read as YAML
     (``0.001``, ``[64, 64]``, ``{net_arch: [32, 32]}``), each key a hyperparameter of the YAML
     entry ``hp`` or an argument of the algorithm's constructor; else ``ValueError``."""
-    valid = set(hp) | set(_RUN_KEYS) | set(inspect.signature(_algorithm(algo)).parameters)
+    valid = set(hp) | set(_RUN_KEYS) | set(inspect.signature(algorithm_class(algo)).parameters)
     valid -= {"self", "env", "seed", "device", "verbose", "tensorboard_log"}
     out = {}
     for pair in pairs:
@@ -277,7 +252,7 @@ def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], times
     lagrangian = None if constraint is None else Lagrangian(constraint)
     venv = _vec_env(env_id, n_envs, seed, hp, lagrangian)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
-    model = _algorithm(algo)(hp["policy"], venv, seed=seed, verbose=max(verbose - 1, 0),
+    model = algorithm_class(algo)(hp["policy"], venv, seed=seed, verbose=max(verbose - 1, 0),
                              device="cpu", tensorboard_log=tensorboard_log and str(
                                  tensorboard_log), **kwargs)
     own = [] if lagrangian is None else [lagrangian.attach(model)]
@@ -384,112 +359,3 @@ def _plot_evaluations(run_dir: Path) -> None:
     # small: 36 runs ship in a folder bounded to 10 MiB (tests/test_shipped_agents.py)
     save_figure_atomic(fig, run_dir / "evaluations.png", dpi=80, colors=32)
 
-
-@dataclass(frozen=True)
-class ObservationNormalization:
-    """``VecNormalize``'s frozen observation statistics, kept as data (``normalization.npz``)
-    rather than a pickle, so loading them runs no code."""
-
-    mean: np.ndarray
-    var: np.ndarray
-    clip_obs: float
-    epsilon: float
-
-    @classmethod
-    def from_vecnormalize(cls, norm: VecNormalize) -> ObservationNormalization:
-        return cls(np.array(norm.obs_rms.mean), np.array(norm.obs_rms.var),
-                   float(norm.clip_obs), float(norm.epsilon))
-
-    def save(self, path: Path | str) -> None:
-        with open(path, "wb") as f:
-            np.savez(f, mean=self.mean, var=self.var, clip_obs=self.clip_obs,
-                     epsilon=self.epsilon)
-
-    @classmethod
-    def load(cls, path: Path) -> ObservationNormalization:
-        with np.load(path, allow_pickle=False) as data:
-            return cls(data["mean"], data["var"], float(data["clip_obs"]),
-                       float(data["epsilon"]))
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        """``x`` normalised as ``VecNormalize.normalize_obs`` does, in float32."""
-        return np.clip((x - self.mean) / np.sqrt(self.var + self.epsilon), -self.clip_obs,
-                       self.clip_obs).astype(np.float32)
-
-
-class TrainedAgent:
-    """A trained run as a policy on the env's raw observations (SB3 ``predict`` signature).
-
-    Re-applies what training wrapped around the env: the observation history (per row,
-    cleared where ``episode_start`` is true, as ``VecFrameStack`` does) and the frozen
-    ``VecNormalize`` observation statistics.
-
-    Security: an SB3 ``model.zip`` holds pickled Python objects, and loading it can run
-    arbitrary code. Load only run folders you trust (the project's own under
-    ``agents/trained/``, or your own).
-    """
-
-    def __init__(self, model: Any, n_stack: int = 1,
-                 normalization: ObservationNormalization | None = None,
-                 config: dict[str, Any] | None = None) -> None:
-        self.model, self.n_stack, self.config = model, n_stack, config or {}
-        self.normalization = normalization
-        self._stack: np.ndarray | None = None
-        model.policy.set_training_mode(False)  # once: nothing of the policy trains here
-
-    @classmethod
-    def load(cls, run_dir: Path | str) -> TrainedAgent:
-        """The policy of a run folder: one written by :func:`train`, or an rl-baselines3-zoo
-        run (``<logs>/<algo>/<env name>_<n>/``, its final model; :func:`agents.zoo.read_run`),
-        checked first (:func:`agents.zoo.check_run`: ``RunFolderError`` naming the folder).
-        See the class's security note: a zoo run's ``vecnormalize.pkl`` is a pickle too."""
-        from agents.zoo import RunFolderError, check_run, load_zoo_normalization, read_run
-
-        run = read_run(run_dir)
-        check_run(run)  # the files belong together, before the model is unpickled
-        hp = run.config["hyperparams"]
-        try:
-            model = _algorithm(run.config["algo"]).load(run.model, device="cpu")
-        except Exception as error:  # whatever SB3's or torch's reader raises
-            raise RunFolderError(f"run folder {run.path}: {run.model.name} cannot be loaded "
-                                 f"({type(error).__name__}: {error})") from error
-        normalization = None
-        if run.normalization is not None:
-            if run.layout == "suspension-bench":
-                normalization = ObservationNormalization.load(run.normalization)
-            else:
-                norm = load_zoo_normalization(run.normalization)
-                if norm.norm_obs:
-                    normalization = ObservationNormalization.from_vecnormalize(norm)
-        return cls(model, history_length(hp), normalization, run.config)
-
-    def predict(self, observation: Any, state: Any = None, episode_start: Any = None,
-                deterministic: bool = True) -> tuple[np.ndarray, Any]:
-        obs = np.asarray(observation, dtype=np.float32)
-        single = obs.ndim == 1
-        batch = obs[None] if single else obs
-        n, d = batch.shape
-        if self._stack is None or self._stack.shape[0] != n:
-            self._stack = np.zeros((n, self.n_stack * d), dtype=np.float32)
-        if episode_start is not None:
-            starts = np.broadcast_to(np.asarray(episode_start, dtype=bool).reshape(-1), (n,))
-            self._stack[starts] = 0.0
-        self._stack = np.roll(self._stack, -d, axis=1)
-        self._stack[:, -d:] = batch
-        x = self._stack if self.normalization is None else self.normalization(self._stack)
-        action = self._act(x, deterministic)
-        return (action[0] if single else action), state
-
-    def _act(self, x: np.ndarray, deterministic: bool) -> np.ndarray:
-        """``model.predict(x)`` for a batch of (float32) observations, the same arithmetic
-        without its per-call set-up (switching every module to eval mode, the observation
-        checks): about 1 ms a call, most of an agent's time in a leaderboard run. SB3's own
-        ``predict`` calls ``_predict`` and post-processes its Box actions so."""
-        policy = self.model.policy
-        with torch.no_grad():
-            action = policy._predict(torch.as_tensor(x, device=policy.device),
-                                     deterministic=deterministic)
-        action = action.cpu().numpy().reshape((-1, *policy.action_space.shape))
-        if policy.squash_output:
-            return policy.unscale_action(action)
-        return np.clip(action, policy.action_space.low, policy.action_space.high)

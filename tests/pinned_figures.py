@@ -80,22 +80,22 @@ def leaderboard_rows(suite: str, agents: bool = True) -> list[dict[str, Any]]:
     """The rows ``suspension-bench leaderboard --suite SUITE --json`` writes, every env;
     without ``agents``, as on a checkout without ``agents/trained/``."""
     import suspension_env
-    from agents import leaderboard
+    from agents import leaderboard, seeds
 
     if agents:
         with one_torch_thread():
             return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite,
                                              progress=False))
     with tempfile.TemporaryDirectory() as empty, \
-            mock.patch.object(leaderboard, "TRAINED_DIR", Path(empty)):
+            mock.patch.object(seeds, "TRAINED_DIR", Path(empty)):
         return json_copy(leaderboard.run(list(suspension_env.ENV_IDS), suite, progress=False))
 
 
 def shipped_runs() -> list[Path]:
     """Every shipped run folder, ``agents/trained/<algo>/<env>/<seed>``, sorted."""
-    from agents import leaderboard
+    from agents import seeds
 
-    return sorted(p.parent for p in leaderboard.TRAINED_DIR.glob("*/*/*/model.zip"))
+    return sorted(p.parent for p in seeds.TRAINED_DIR.glob("*/*/*/model.zip"))
 
 
 def run_key(run: Path) -> str:
@@ -110,7 +110,7 @@ def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
     import yaml
 
     from agents import training
-    from agents.leaderboard import scoring_env_kwargs
+    from agents.ranking import scoring_env_kwargs
     from suspension_env import evaluation
 
     out = {}

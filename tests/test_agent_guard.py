@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from agents import guarded, leaderboard
+from agents import guarded, leaderboard, seeds
 from agents.training import TrainedAgent
 from baselines.guard import GuardedPolicy, GuardSetting
 from suspension_env.evaluation import evaluate
@@ -22,11 +22,11 @@ SETTING = GuardSetting(horizon_s=0.02, margin=0.8)
 @pytest.fixture
 def trained(tmp_path, monkeypatch):
     """A copy of the shipped PPO runs of QuarterCar-v0 as the only shipped agent."""
-    source = leaderboard.TRAINED_DIR / "ppo" / "QuarterCar-v0"
+    source = seeds.TRAINED_DIR / "ppo" / "QuarterCar-v0"
     target = tmp_path / "ppo" / "QuarterCar-v0"
     for run in sorted(source.glob("seed*")):
         shutil.copytree(run, target / run.name, ignore=shutil.ignore_patterns(guarded.GUARD_FILE))
-    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path)
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path)
     return target
 
 

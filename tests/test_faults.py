@@ -336,8 +336,8 @@ def _damage(run: Path, how: str) -> None:
     ("malformed config", "config.yml is not valid YAML"),
 ])
 def test_a_damaged_run_is_refused_when_loaded_naming_its_folder(tmp_path, how, message):
+    from agents.run_folder import RunFolderError
     from agents.training import TrainedAgent
-    from agents.zoo import RunFolderError
 
     run = _copy_run(tmp_path)
     _damage(run, how)
@@ -368,7 +368,7 @@ def test_a_damaged_run_or_a_broken_controller_is_a_usage_error(tmp_path, capsys,
 
 
 def test_the_shipped_run_passes_its_check():
-    from agents.zoo import check_run, read_run
+    from agents.run_folder import check_run, read_run
 
     check_run(read_run(SHIPPED))
     assert "suspension/QuarterCar-v0" in suspension_env.ENV_IDS

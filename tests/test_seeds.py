@@ -82,7 +82,7 @@ def test_an_agents_seeds_enter_the_leaderboard_as_one_row_with_their_spread(tmp_
         cli.main(["train", "ppo", env_id, "--timesteps", "64", "--n-envs", "1", "--seed",
                   str(seed), "--out", str(tmp_path), "--no-progress", "--evaluations", "1",
                   "--selection-suite", "smoke"])
-    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path)
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path)
     runs = sorted((tmp_path / "ppo" / "QuarterCar-v0").iterdir())
     shipped = seeds.shipped_run(env_id, runs)
     [entry] = leaderboard.agent_entries(env_id)

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 import suspension_env
-from agents import leaderboard, training
+from agents import leaderboard, seeds, training
 from baselines.frozen_figures import differences
 from suspension_env import evaluation
 
@@ -26,7 +26,7 @@ def test_a_ppo_and_a_sac_agent_ship_for_every_env():
 
 
 def test_the_shipped_folder_is_under_10_mb():
-    size = sum(f.stat().st_size for f in leaderboard.TRAINED_DIR.rglob("*") if f.is_file())
+    size = sum(f.stat().st_size for f in seeds.TRAINED_DIR.rglob("*") if f.is_file())
     assert size < 10 * 2**20
 
 
@@ -64,7 +64,7 @@ RETRAINED = [pytest.param(run, id=pinned_figures.run_key(run),
                           marks=pytest.mark.skip(reason=NOT_RETRAINED[algo])
                           if algo in NOT_RETRAINED else ())
              for algo in training.ALGOS
-             for run in [leaderboard.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0"]]
+             for run in [seeds.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0"]]
 
 
 @pytest.mark.slow

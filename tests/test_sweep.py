@@ -45,9 +45,9 @@ def test_two_trial_sweep_on_local_ray(local_ray, tmp_path, capsys, monkeypatch):
     assert keys == sorted(keys)
     assert "wrote" in capsys.readouterr().out
     # the trials' run folders feed the leaderboard (ranked without the shipped agents: quicker)
-    from agents import leaderboard
+    from agents import seeds
 
-    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path / "no_shipped_agents")
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path / "no_shipped_agents")
     cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
               *(arg for r in rows for arg in ("--run", r["run_dir"])),
               "--out", str(tmp_path / "board"), "--json", str(tmp_path / "board.json")])

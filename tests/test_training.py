@@ -52,7 +52,7 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
 
     import suspension_env
     from agents.generalisation import UNSEEN_SPEED_KMH, _rougher
-    from agents.leaderboard import TRAINING_DISTRIBUTION_KWARGS, scoring_env_kwargs
+    from agents.ranking import TRAINING_DISTRIBUTION_KWARGS, scoring_env_kwargs
     from suspension_env.roads import ROAD_CLASSES
 
     for algo in training.ALGOS:
@@ -76,12 +76,12 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
 
 
 def test_shipped_agents_enter_the_leaderboard(tmp_path, monkeypatch):
-    from agents import leaderboard
+    from agents import leaderboard, seeds
 
     cli.main(["train", "ppo", "suspension/QuarterCar-v0", "--timesteps", "64", "--n-envs", "1",
               "--out", str(tmp_path), "--no-progress", "--evaluations", "1",
               "--selection-suite", "smoke"])
-    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path)
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path)
     entries = leaderboard.agent_entries("suspension/QuarterCar-v0")
     assert [e.name for e in entries] == ["PPO (seed0)"]
     rows = leaderboard.run(["suspension/QuarterCar-v0"], "smoke", names=["passive"],

@@ -19,13 +19,13 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecFrameStack
 
 import suspension_env  # noqa: F401  (registers the ids)
-from agents import cli, leaderboard, training, zoo
+from agents import cli, run_folder, seeds, training, zoo
 from agents.vec_env import make_sb3_vec_env
 from suspension_env import evaluation
 from suspension_env.wrappers import ObservationHistory
 
 ENV_ID = "suspension/QuarterCar-v0"
-SHIPPED = leaderboard.TRAINED_DIR / "ppo" / "QuarterCar-v0" / "seed0"
+SHIPPED = seeds.TRAINED_DIR / "ppo" / "QuarterCar-v0" / "seed0"
 
 
 def _zoo(module: str, *args: str, cwd: Path) -> str:
@@ -71,10 +71,10 @@ def test_history_wrapper_rejects_bad_arguments():
 
 def test_zoo_frame_stack_and_other_wrappers_are_refused():
     with pytest.raises(ValueError, match="frame_stack is not supported"):
-        training.history_length({"frame_stack": 4})
+        run_folder.history_length({"frame_stack": 4})
     with pytest.raises(ValueError, match="env_wrapper must be one"):
-        training.history_length({"env_wrapper": "gymnasium.wrappers.TimeAwareObservation"})
-    assert training.history_length({}) == 1
+        run_folder.history_length({"env_wrapper": "gymnasium.wrappers.TimeAwareObservation"})
+    assert run_folder.history_length({}) == 1
 
 
 @pytest.fixture(scope="module")
@@ -98,7 +98,7 @@ def test_zoo_run_loads_as_zoo_built_it(zoo_runs, algo):
     env (ObservationHistory + the saved VecNormalize), step by step."""
     from rl_zoo3.utils import create_test_env, get_saved_hyperparams
 
-    run = zoo.read_run(zoo_runs[algo])
+    run = run_folder.read_run(zoo_runs[algo])
     assert (run.layout, run.env_id, run.config["seed"]) == ("rl-zoo3", ENV_ID, 1)
     hp, stats = get_saved_hyperparams(str(run.model.with_suffix("")), test_mode=True)
     zoo_env = create_test_env(ENV_ID, n_envs=1, stats_path=stats, seed=0,
@@ -119,7 +119,7 @@ def test_zoo_run_loads_as_zoo_built_it(zoo_runs, algo):
 
 @pytest.mark.slow
 def test_zoo_run_enters_the_leaderboard(zoo_runs, tmp_path, monkeypatch):
-    monkeypatch.setattr(leaderboard, "TRAINED_DIR", tmp_path / "no_shipped_agents")  # quicker
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path / "no_shipped_agents")  # quicker
     cli.main(["leaderboard", "--env", ENV_ID, "--suite", "smoke", "--controllers", "passive",
               "--run", str(zoo_runs["ppo"]), "--run", str(zoo_runs["sac"]),
               "--out", str(tmp_path / "board"), "--json", str(tmp_path / "rows.json")])
