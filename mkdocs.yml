@@ -65,6 +65,7 @@ nav:
       - FullCar-v0: envs/full-car.md
       - FullCarSemiActive-v0: envs/full-car-semi-active.md
   - Evaluation protocol: evaluation.md
+  - Reference controllers: controllers.md
   - Results:
       - Leaderboard: leaderboard.md
       - Generalisation: generalisation.md

@@ -303,9 +303,10 @@ def yes_no(flag: bool) -> str:
 
 
 def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """One compact table of every env's ranking (the README's): a_w, its reduction against the
-    reference hardware, RMS acceleration, road holding, end-stop contacts beside the end-stop
-    reference's, contacts per hour with their 95 % interval, and admissibility."""
+    """One compact table of every env's ranking (the docs' Leaderboard page): a_w, its
+    reduction against the reference hardware, RMS acceleration, road holding, end-stop contacts
+    beside the end-stop reference's, contacts per hour with their 95 % interval, and
+    admissibility."""
     out = ["| env | rank | controller | kind | a_w (m/s²) | a_w reduction vs reference (%) "
            "| a_w / reference, IQM [95 % CI] over seeds × scenarios | RMS acc (m/s²) "
            "| RMS dynamic tyre load ratio | end-stop contacts (end-stop ref) "
@@ -316,6 +317,24 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
                    f"{r['kind']} | {r['a_w']:.3f} | {r['reduction_a_w']:.1f} | {_iqm(r)} | "
                    f"{r['rms_acc']:.3f} | {r['rms_dynamic_tire_load_ratio']:.3f} | "
                    f"{_contacts(r)} | {_rate(r)} | {yes_no(r['admissible'])} |")
+    return "\n".join(out) + "\n"
+
+
+def best_of_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
+    """Per env, the best admissible classical controller and the best admissible agent of
+    ranked ``rows`` (the README's summary): a_w (m/s²) and, for the agent, whether it rides no
+    worse than that controller; "—" where no row of a kind is admissible."""
+    out = ["| env | best classical controller | a_w | best agent | a_w | agent ≤ classical |",
+           "|---|---|---:|---|---:|---|"]
+    for env_id, env_rows in _by_env(list(rows)).items():
+        best = {kind: next((r for r in env_rows if r["kind"] == kind and r["admissible"]), None)
+                for kind in ("baseline", "agent")}
+        cells = [f"{r['controller']} | {r['a_w']:.3f}" if r else "— | —"
+                 for r in best.values()]
+        classical, agent = best["baseline"], best["agent"]
+        verdict = ("—" if agent is None else "yes" if classical is None
+                   else yes_no(agent["a_w"] <= classical["a_w"]))
+        out.append(f"| {env_id.split('/')[1]} | {cells[0]} | {cells[1]} | {verdict} |")
     return "\n".join(out) + "\n"
 
 

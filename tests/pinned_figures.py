@@ -7,7 +7,8 @@ that writes them again.
 - ``shipped_agents_smoke.json``: every shipped run (``agents/trained/<algo>/<env>/<seed>``) on
   its env's smoke suite (default run);
 - ``leaderboard_test.json``: the rows of ``suspension-bench leaderboard --json``, the test
-  suite with the shipped agents (a slow test; ``.ci/run`` runs it).
+  suite with the shipped agents (a slow test; ``.ci/run`` runs it); writing it also writes the
+  README's summary table (:func:`agents.leaderboard.best_of_markdown` of those rows).
 
 The smoke leaderboard leaves the shipped agents out and ``shipped_agents_smoke.json`` pins
 them run by run instead: choosing which seed ships scores the reference hardware on the
@@ -163,11 +164,35 @@ def report(name: str, moved_keys: Sequence[str]) -> str:
 
 
 def write(name: str, data: Any) -> Path:
-    """Pin ``data`` as ``tests/data/<name>.json`` (written atomically)."""
+    """Pin ``data`` as ``tests/data/<name>.json`` (written atomically); the test leaderboard's
+    rows also become the README's summary table."""
     from suspension_env.results_io import write_text_atomic
 
-    return write_text_atomic(path(name), json.dumps(json_copy(data), indent=1,
-                                                   allow_nan=False) + "\n")
+    written = write_text_atomic(path(name), json.dumps(json_copy(data), indent=1,
+                                                      allow_nan=False) + "\n")
+    if name == "leaderboard_test":
+        from agents import leaderboard
+
+        text = README.read_text(encoding="utf-8")
+        old = readme_summary(text)
+        write_text_atomic(README, text.replace(old, leaderboard.best_of_markdown(
+            json_copy(data)), 1))
+    return written
+
+
+README = Path(__file__).resolve().parents[1] / "README.md"
+#: The README's summary table lies between these lines.
+SUMMARY_MARKERS = (
+    "<!-- summary: written by `python -m tests.pinned_figures leaderboard_test` -->\n",
+    "<!-- /summary -->")
+
+
+def readme_summary(text: str) -> str:
+    """The summary table of the README ``text`` (between :data:`SUMMARY_MARKERS`)."""
+    start, end = SUMMARY_MARKERS
+    if start not in text or end not in text:
+        raise ValueError(f"README.md lacks its summary markers {SUMMARY_MARKERS}")
+    return text[text.index(start) + len(start):text.index(end)]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

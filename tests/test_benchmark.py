@@ -62,7 +62,7 @@ def test_json_has_positive_finite_figures(quick_run):
     assert r["vector"]["num_envs"] == benchmark.NUM_ENVS == 1024
     assert r["bare_update"]["kind"] == "matmul"
     assert r["bare_update"]["n"] == 4 and r["bare_update"]["columns"] == 6
-    # Each verdict follows from the run's own figures and the README's targets (written out
+    # Each verdict follows from the run's own figures and the documented targets (written out
     # here, not read from the module): a timing cannot be pinned, its verdict can be checked.
     cp = data["cartpole"]["steps_per_s"]
     assert r["ratio_step_time_default_vs_cartpole"] == cp / r["single_default"]["steps_per_s"]

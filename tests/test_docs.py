@@ -40,7 +40,14 @@ def test_docs_python_example_runs(name: str, code: str, reason: str | None):
     compiled = compile(code, str(DOCS / name.split("#")[0]), "exec")
     if reason is not None:
         pytest.skip(reason)
-    exec(compiled, {})
+    namespace: dict = {}
+    exec(compiled, namespace)
+    if "frame" in namespace:  # the page's picture is the frame its example draws today
+        import matplotlib.pyplot as plt
+        import numpy as np
+
+        shown = plt.imread(DOCS / "side_view.png")[..., :3]
+        assert np.abs(namespace["frame"] / 255.0 - shown).mean() < 0.01
 
 
 def _hook():
@@ -52,13 +59,11 @@ def _hook():
 
 
 def test_generated_parts_resolve():
-    """Every ``<!-- generated: ... -->`` request of a page resolves (a README heading it names
-    still exists), so a README edit that breaks the site fails here, not only in the build."""
+    """Every ``<!-- generated: ... -->`` request of a page resolves, so a change that breaks
+    the site fails here, not only in the build."""
     hook = _hook()
     for page in sorted(DOCS.rglob("*.md")):
         for m in hook.MARKER.finditer(page.read_text(encoding="utf-8")):
             assert hook._replace(m).strip(), (page.name, m[1])
-    section = hook.readme_section("## Speed")
-    assert "| env |" in section and not section.startswith("#")
     tables = hook.leaderboard_markdown()  # the summary, then each env's table and figures
     assert tables.count("### suspension/") == len({r["env_id"] for r in hook._rows()}) == 6

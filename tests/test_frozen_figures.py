@@ -128,5 +128,6 @@ def test_shipped_agents_on_the_smoke_suites_are_pinned(shipped_agents_smoke) -> 
 
 @pytest.mark.slow
 def test_test_suite_leaderboard_is_pinned() -> None:
-    """The leaderboard the README shows (test suite, agents chosen on validation): minutes."""
+    """The leaderboard the docs and the README show (test suite, agents chosen on validation):
+    minutes."""
     _assert_pinned("leaderboard_test", pinned_figures.PRODUCERS["leaderboard_test"]())

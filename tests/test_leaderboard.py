@@ -33,7 +33,7 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     rows = json.loads((tmp_path / "leaderboard.json").read_text())
     kinds = {r["controller"]: r["kind"] for r in rows}
     # Jeong et al. 2022's quarter-car designs, the best one end-stop guarded, and the passive car
-    # (README's leaderboard), written out rather than asked of the code under test; LQRq
+    # (the docs' leaderboard), written out rather than asked of the code under test; LQRq
     # needs the full state.
     baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3",
                           "LQSOFq2+guard"}

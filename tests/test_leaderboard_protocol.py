@@ -170,3 +170,15 @@ def test_acceleration_figure_writes_a_png_when_a_record_lies_on_the_reference(tm
                                            tmp_path / "acc.png")
     data = path.read_bytes()
     assert data.startswith(PNG_SIGNATURE) and len(data) > 10_000
+
+
+def test_best_of_picks_the_best_admissible_of_each_kind_per_env():
+    other = "suspension/FullCar-v0"
+    ranked = leaderboard.rank_rows([
+        row("cheat", 0.3, 7), row("fair", 0.9, 3), row("harsh", 1.2, 0),
+        {**row("PPO", 0.8, 1), "kind": "agent"}, {**row("SAC", 0.1, 9), "kind": "agent"},
+        row("lone", 0.5, 0, env_id=other), {**row("PPO", 0.2, 8, env_id=other), "kind": "agent"}])
+    lines = leaderboard.best_of_markdown(ranked).splitlines()
+    assert lines[2] == "| QuarterCar-v0 | fair | 0.900 | PPO | 0.800 | yes |"
+    assert lines[3] == "| FullCar-v0 | lone | 0.500 | — | — | — |"  # the agent hits the stops
+    assert len(lines) == 4

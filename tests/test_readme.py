@@ -1,26 +1,31 @@
-"""The README's Python example runs as written."""
+"""The README's Python examples run as written; its summary table is the pinned leaderboard's."""
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
+
+import pinned_figures
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 
 
 def test_readme_python_examples_run():
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), re.S)
-    assert blocks
+    assert len(blocks) >= 3
     for block in blocks:
-        if "ray.rllib" in block:  # tests/test_rllib.py runs it where RLlib is installed
-            continue
         namespace: dict = {}
         exec(compile(block, str(README), "exec"), namespace)
         if "ref" in namespace:  # the reference hardware ran the whole 10 s episode
             assert namespace["ref"]["steps"] == 1000
-        if "frame" in namespace:  # the README's picture is the frame the example draws today
-            import matplotlib.pyplot as plt
-            import numpy as np
 
-            shown = plt.imread(README.parent / "docs" / "side_view.png")[..., :3]
-            assert np.abs(namespace["frame"] / 255.0 - shown).mean() < 0.01
+
+def test_readme_summary_is_the_pinned_test_leaderboards():
+    from agents import leaderboard
+
+    rows = json.loads(pinned_figures.path("leaderboard_test").read_text(encoding="utf-8"))
+    assert pinned_figures.readme_summary(README.read_text(encoding="utf-8")) == (
+        leaderboard.best_of_markdown(rows)), (
+        "README's summary table is not the pinned test leaderboard's: "
+        "python -m tests.pinned_figures leaderboard_test writes it again")

@@ -1,4 +1,4 @@
-"""RLlib trains on the batched env: the README's RLlib example, run where RLlib is installed.
+"""RLlib trains on the batched env: the RLlib example of docs/integrations.md, run with RLlib.
 
 ``ray[rllib]`` pins gymnasium 1.2.2, so it is not in the ``dev`` extra; ``.ci/run`` runs the
 whole suite a second time in a venv with the ``rllib`` extra, where this test runs.
@@ -14,16 +14,16 @@ import pytest
 
 pytest.importorskip("ray.rllib", reason="needs the rllib extra (.ci/run's second venv)")
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+PAGE = Path(__file__).resolve().parents[1] / "docs" / "integrations.md"
 
 
-def test_readme_rllib_example_trains_on_the_vector_env():
+def test_the_docs_rllib_example_trains_on_the_vector_env():
     from suspension_env.envs import QuarterCarVectorEnv
 
-    (block,) = [b for b in re.findall(r"```python\n(.*?)```", README.read_text("utf-8"), re.S)
+    (block,) = [b for b in re.findall(r"```python\n(.*?)```", PAGE.read_text("utf-8"), re.S)
                 if "ray.rllib" in b]
     namespace: dict = {}
-    exec(compile(block, str(README), "exec"), namespace)
+    exec(compile(block, str(PAGE), "exec"), namespace)
     algo, result = namespace["algo"], namespace["result"]
     try:
         # RLlib vectorised nothing itself: its runner steps the env's own batched core.

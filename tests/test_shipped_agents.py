@@ -22,7 +22,7 @@ def test_a_ppo_and_a_sac_agent_ship_for_every_env():
     shipped = {tuple(run.parts[-3:]) for run in RUNS}
     expected = {(algo, env_id.split("/")[1], f"seed{seed}") for algo in ("ppo", "sac")
                 for env_id in suspension_env.ENV_IDS for seed in range(3)}
-    assert shipped == expected  # three training seeds each (README, "Train an agent")
+    assert shipped == expected  # three training seeds each (docs/training.md)
 
 
 def test_the_shipped_folder_is_under_10_mb():

@@ -12,8 +12,6 @@ run, e.g. on GitHub):
   (``tests/test_frozen_figures.py``) holds those rows equal to what the command computes today,
   and a change that moves them writes them again in the same commit
   (``python -m tests.pinned_figures``), so the page follows the code without anyone pasting.
-- ``<!-- generated: README "HEADING" -->``: the README's section under that heading (to the next
-  heading of the same or a higher level), without the heading: the text kept in one place.
 
 An unknown request, a missing file or a missing heading stops the build.
 """
@@ -31,7 +29,6 @@ from mkdocs.structure.files import File, Files
 
 ROOT = Path(__file__).resolve().parents[2]
 PINNED_LEADERBOARD = ROOT / "tests" / "data" / "leaderboard_test.json"
-README = ROOT / "README.md"
 MARKER = re.compile(r"^<!-- generated: (.+?) -->$", re.M)
 #: Where the leaderboard's figures go in the site (beside ``leaderboard.md``).
 FIGURES = "leaderboard-figures"
@@ -70,34 +67,10 @@ def leaderboard_markdown() -> str:
     return "\n".join(parts)
 
 
-def readme_section(heading: str) -> str:
-    """The README's section under ``heading`` (e.g. ``### Generalisation``), heading left out."""
-    lines = README.read_text(encoding="utf-8").split("\n")
-    level = len(heading) - len(heading.lstrip("#"))
-    fence = False
-    start = None
-    for i, line in enumerate(lines):
-        if line.startswith("```"):
-            fence = not fence
-        if fence:
-            continue
-        if start is None:
-            if line.strip() == heading:
-                start = i + 1
-        elif re.match(rf"#{{1,{level}}} ", line):
-            return "\n".join(lines[start:i]).strip() + "\n"
-    if start is None:
-        raise PluginError(f"README.md has no heading {heading!r}")
-    return "\n".join(lines[start:]).strip() + "\n"
-
-
 def _replace(match: re.Match[str]) -> str:
     request = match[1].strip()
     if request == "leaderboard":
         return leaderboard_markdown()
-    readme = re.fullmatch(r'README "(.+)"', request)
-    if readme:
-        return readme_section(readme[1])
     raise PluginError(f"unknown generated part {request!r}")
 
 
