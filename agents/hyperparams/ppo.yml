@@ -22,17 +22,37 @@
 # definition has no damping field: its CVD is the device), the default sensor noise (1).
 #
 # The end-stop is a constraint (cost_limit, agents/constrained.py: PID-Lagrangian, default
-# gains), in contacts per 10 s episode. On this distribution the end-stop reference touches
-# the stops 0 times per episode on the tractor, 0.57 on the quarter cars, 1.16 on the full
-# cars (all of it on class E: 2.8 and 5.7 per class-E episode) and 4.56 on Macpherson (the
-# hardest CVD; 21 per class-E episode), and 0 on every suite but Macpherson's (110 over its 45
-# validation scenarios). The limit is 0.1 (one contact per 100 s of driving, a sixth of the
-# quarter car reference's rate and the small positive floor where the reference has none: with
-# 0 the multiplier could never fall) and 2.0 on Macpherson (under half its reference's rate).
-# The reward's own end-stop term is 0 (reward_weights): the multiplier prices the contacts,
-# and a fixed charge besides it would keep pricing them once the limit holds. Pilot (seed 0,
+# gains), in contacts per 10 s episode. On this distribution, on today's roads, the end-stop
+# reference touches the stops 0 times per episode on the tractor, 0.545 on the quarter cars,
+# 1.02 on the full cars (none on classes A-D; 2.80 and 5.27 per class-E episode) and 4.49 on
+# Macpherson (the hardest CVD; 1.59 per class-D and 21.5 per class-E episode): 1024 episodes
+# per env, endstop_reference_metrics() of gym.make_vec(env_id, num_envs=64, **env_kwargs)
+# reset with seed 10000 + 64 k for k < 16; and 0 on every suite but Macpherson's. The limit
+# is 0.1 (one contact per 100 s of driving, the small positive floor where the reference has
+# none: with 0 the multiplier could never fall) and 2.0 on Macpherson. The reward's own
+# end-stop term is 0 (reward_weights): the multiplier prices the contacts, and a fixed charge
+# besides it would keep pricing them once the limit holds. Pilot (seed 0,
 # QuarterCarSemiActive-v0, 100k steps, limit 0.1): validation a_w 0.965 m/s² and 7 contacts
 # with the term at 0, 0.967 and 7 with it at 10 (λ 52 and 51): no worse without it.
+#
+# Why the limits stay (issue 21: seed 0, 300k steps, today's roads; the curves are in
+# agents/trained/ablations/ppo_cost_limit_*/ and ppo_lambda_max_30/). λ does not settle
+# (100-260 at the end) because the policies' own contact rate on this distribution stays at 4-7
+# per episode (the mean training-episode cost over the last 20 updates of λ), above every
+# limit tried; a limit the reference itself meets on this distribution (its rate) changed
+# neither that rate nor the policy kept on validation:
+# - QuarterCarSemiActive-v0, limit 0.1 / 0.55 (the reference's rate) / 1.0: validation a_w
+#   0.9406 / 0.9388 / 0.9380 m/s² with 8 / 8 / 9 contacts (reference 0), all kept at 60k;
+#   λ at the end 136 / 131 / 123, training cost 3.96 / 4.48 / 4.92;
+# - FullCarSemiActive-v0, 0.1 / 1.0 (the reference's rate): 0.5162 / 0.5159, no contact, kept
+#   at 30k; λ 170 / 135;
+# - TractorCabin-v0, 0.1 / 1.0: 0.6682 / 0.6679, no contact, kept at 30k; λ 206 / 169;
+# - Macpherson-v0, 2.0 / 4.5 (the reference's rate): 0.7000 with 160 contacts / 0.6606 with 182
+#   (the bar: 114), both inadmissible, kept at 300k; λ 180 / 96, training cost 6.89 / 7.34.
+#   2.0 stays: the fewer contacts (the bar is on contacts, a_w only ranks admissible rows).
+# Capping λ at 30 (lambda_max: the comfort term keeps a share of the objective) kept the same
+# early policies (QuarterCarSemiActive-v0 0.9406 with 8, FullCarSemiActive-v0 0.5162,
+# TractorCabin-v0 0.6681) and Macpherson-v0 0.6835 with 171; none better later.
 
 # Timesteps: 600k on QuarterCar-v0, 300k on the others (the round's budget): the constrained
 # runs were trained two at a time on a shared 2-core machine, 17 min per 600k run; QuarterCar-

@@ -7,6 +7,14 @@
 # The training distribution (env_kwargs), the constraint (cost_limit) and the end-stop
 # reward weight are ppo.yml's, for the reasons given there.
 
+# Issue 21: seed 0 trained with this file's command (150k steps, the constraint, the training
+# distribution) on QuarterCar-v0 and FullCar-v0 took 14-15 min per run beside other work (about
+# 170 steps/s) and was still improving when it ended: validation a_w 0.7190 m/s² (kept at 150k;
+# 0.80 at 120k) and 0.5268 (kept at 120k; at 150k 0.50 with 41-45 contacts, λ 45), against the
+# shipped unconstrained runs' best seeds 0.674 and 0.263. So the shipped SAC runs stay the
+# previous round's (their command now trains another run); these two curves are in
+# agents/trained/ablations/sac_constrained_150k/. Longer runs are the next thing to measure.
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.

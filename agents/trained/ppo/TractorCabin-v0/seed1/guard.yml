@@ -1,107 +1,107 @@
-horizon_s: 0.02
+horizon_s: 0.01
 margin: 0.9
 tuned_on: validation
 rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.515553
-  endstop_contacts: 18
+  mean_a_w: 0.908105
+  endstop_contacts: 0
   guard_share: 0.0
-  admissible: false
+  admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.765596
+  mean_a_w: 0.93902
   endstop_contacts: 0
-  guard_share: 0.01481
+  guard_share: 0.005952
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.689309
+  mean_a_w: 0.927172
   endstop_contacts: 0
-  guard_share: 0.009405
+  guard_share: 0.002738
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.61742
+  mean_a_w: 0.912994
   endstop_contacts: 0
-  guard_share: 0.004881
+  guard_share: 0.001286
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.529557
-  endstop_contacts: 1
-  guard_share: 0.002619
-  admissible: false
+  mean_a_w: 0.909594
+  endstop_contacts: 0
+  guard_share: 0.000357
+  admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.740157
+  mean_a_w: 0.940879
   endstop_contacts: 0
-  guard_share: 0.011
+  guard_share: 0.003952
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.67463
+  mean_a_w: 0.925829
   endstop_contacts: 0
-  guard_share: 0.0065
+  guard_share: 0.001976
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.612861
+  mean_a_w: 0.916285
   endstop_contacts: 0
-  guard_share: 0.003405
+  guard_share: 0.000929
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.552524
+  mean_a_w: 0.913924
   endstop_contacts: 0
-  guard_share: 0.001881
+  guard_share: 0.000381
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.780916
+  mean_a_w: 0.944618
   endstop_contacts: 0
-  guard_share: 0.012024
+  guard_share: 0.004167
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.702538
+  mean_a_w: 0.93224
   endstop_contacts: 0
-  guard_share: 0.007548
+  guard_share: 0.001929
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.641977
+  mean_a_w: 0.920426
   endstop_contacts: 0
-  guard_share: 0.004286
+  guard_share: 0.001
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.580449
+  mean_a_w: 0.913429
   endstop_contacts: 0
-  guard_share: 0.002214
+  guard_share: 0.000452
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.883859
+  mean_a_w: 0.947899
   endstop_contacts: 0
-  guard_share: 0.016952
+  guard_share: 0.007048
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.833608
+  mean_a_w: 0.933375
   endstop_contacts: 0
-  guard_share: 0.012119
+  guard_share: 0.00369
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.762111
+  mean_a_w: 0.935594
   endstop_contacts: 0
-  guard_share: 0.00819
+  guard_share: 0.002143
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.68348
+  mean_a_w: 0.92183
   endstop_contacts: 0
-  guard_share: 0.005452
+  guard_share: 0.001071
   admissible: true

@@ -44,7 +44,7 @@ hyperparams:
   cost_limit: 0.1
 overrides: {}
 selection_suite: validation
-selected_at_timestep: 30000
+selected_at_timestep: 270000
 package_version: 0.1.0
 command: suspension-bench train ppo suspension/TractorCabin-v0 --timesteps 300000
   --seed 2 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads

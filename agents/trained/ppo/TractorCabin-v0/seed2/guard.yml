@@ -5,103 +5,103 @@ rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.754112
+  mean_a_w: 0.696697
   endstop_contacts: 0
   guard_share: 0.0
   admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.766556
+  mean_a_w: 0.713295
   endstop_contacts: 0
-  guard_share: 0.001667
+  guard_share: 0.002167
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.757654
+  mean_a_w: 0.704797
   endstop_contacts: 0
-  guard_share: 0.000452
+  guard_share: 0.000905
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.755269
+  mean_a_w: 0.698434
   endstop_contacts: 0
-  guard_share: 0.000119
+  guard_share: 0.000214
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.754781
+  mean_a_w: 0.697572
   endstop_contacts: 0
   guard_share: 4.8e-05
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.785512
+  mean_a_w: 0.721794
   endstop_contacts: 0
-  guard_share: 0.001714
+  guard_share: 0.002048
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.765366
+  mean_a_w: 0.708639
   endstop_contacts: 0
-  guard_share: 0.000524
+  guard_share: 0.000786
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.756632
+  mean_a_w: 0.700688
   endstop_contacts: 0
-  guard_share: 0.000119
+  guard_share: 0.000262
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.755173
+  mean_a_w: 0.697858
   endstop_contacts: 0
   guard_share: 4.8e-05
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.803984
+  mean_a_w: 0.735086
   endstop_contacts: 0
-  guard_share: 0.002452
+  guard_share: 0.002595
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.777861
+  mean_a_w: 0.712351
+  endstop_contacts: 0
+  guard_share: 0.000833
+  admissible: true
+- horizon_s: 0.03
+  margin: 0.8
+  mean_a_w: 0.705312
+  endstop_contacts: 0
+  guard_share: 0.000381
+  admissible: true
+- horizon_s: 0.03
+  margin: 0.9
+  mean_a_w: 0.699643
+  endstop_contacts: 0
+  guard_share: 0.000119
+  admissible: true
+- horizon_s: 0.05
+  margin: 0.6
+  mean_a_w: 0.792619
+  endstop_contacts: 0
+  guard_share: 0.006405
+  admissible: true
+- horizon_s: 0.05
+  margin: 0.7
+  mean_a_w: 0.737394
+  endstop_contacts: 0
+  guard_share: 0.002238
+  admissible: true
+- horizon_s: 0.05
+  margin: 0.8
+  mean_a_w: 0.716586
   endstop_contacts: 0
   guard_share: 0.000857
   admissible: true
-- horizon_s: 0.03
-  margin: 0.8
-  mean_a_w: 0.764441
-  endstop_contacts: 0
-  guard_share: 0.000405
-  admissible: true
-- horizon_s: 0.03
-  margin: 0.9
-  mean_a_w: 0.755902
-  endstop_contacts: 0
-  guard_share: 7.1e-05
-  admissible: true
-- horizon_s: 0.05
-  margin: 0.6
-  mean_a_w: 0.85531
-  endstop_contacts: 0
-  guard_share: 0.004714
-  admissible: true
-- horizon_s: 0.05
-  margin: 0.7
-  mean_a_w: 0.815285
-  endstop_contacts: 0
-  guard_share: 0.002214
-  admissible: true
-- horizon_s: 0.05
-  margin: 0.8
-  mean_a_w: 0.787156
-  endstop_contacts: 0
-  guard_share: 0.000976
-  admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.7736
+  mean_a_w: 0.706968
   endstop_contacts: 0
-  guard_share: 0.0005
+  guard_share: 0.000357
   admissible: true
