@@ -11,6 +11,7 @@ import argparse
 import signal
 import sys
 import threading
+from collections.abc import Sequence
 from pathlib import Path
 from types import FrameType
 
@@ -75,20 +76,8 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
         unknown = [v for v in given or () if v not in valid]
         if unknown:
             parser.error(f"{flag}: unknown {unknown}; valid values: {', '.join(valid)}")
-    if getattr(args, "run", None):
-        from agents.run_folder import check_run, read_run
-
-        for path in args.run:
-            try:
-                run = read_run(path)
-                check_run(run)
-            except (FileNotFoundError, ValueError) as error:
-                parser.error(f"--run: {error}")
-            env_id = run.env_id
-            ranked = args.env or suspension_env.ENV_IDS
-            if env_id not in ranked:
-                parser.error(f"--run: {path} was trained on {env_id}, not among the envs "
-                             f"ranked ({', '.join(ranked)})")
+    for path in getattr(args, "run", None) or ():
+        _check_run_arg(parser, path, args.env or suspension_env.ENV_IDS)
     if args.torch_threads < 1:
         parser.error(f"--torch-threads must be an integer >= 1, got {args.torch_threads}")
     if getattr(args, "controller", None):
@@ -105,6 +94,20 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
             check_writable(args.json, "--json", folder=False)
     except OutputError as error:
         parser.error(str(error))
+
+
+def _check_run_arg(parser: argparse.ArgumentParser, path: Path, ranked: Sequence[str]) -> None:
+    """A usage error unless ``--run path`` is a loadable run trained on one of ``ranked``."""
+    from agents.run_folder import check_run, read_run
+
+    try:
+        run = read_run(path)
+        check_run(run)
+    except (FileNotFoundError, ValueError) as error:
+        parser.error(f"--run: {error}")
+    if run.env_id not in ranked:
+        parser.error(f"--run: {path} was trained on {run.env_id}, not among the envs ranked "
+                     f"({', '.join(ranked)})")
 
 
 def _leaderboard(args: argparse.Namespace, parser: argparse.ArgumentParser) -> None:

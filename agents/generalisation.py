@@ -12,7 +12,8 @@ parameters lie inside the training distribution of the agents trained with
 ``agents/hyperparams/*.yml``'s ``env_kwargs``, the doubled noise outside it):
 
 * ``nominal`` — the suite itself;
-* ``unseen_speed`` — every scenario at :data:`UNSEEN_SPEED_KMH` (above the training range);
+* ``unseen_speed`` — every scenario at the env's declared ``unseen_speed_kmh``
+  (:class:`~suspension_env.registration.EnvDeclaration`: above every suite speed);
 * ``rougher_road`` — every ISO 8608 class one class rougher (A → B, …), Sohn et al. 2004's paved →
   unpaved run on classes one rougher than the env's default; the bump unchanged;
 * ``double_sensor_noise`` — ``sensor_noise = 2`` (twice every sensor's noise);
@@ -35,22 +36,26 @@ import gymnasium as gym
 
 import suspension_env
 from agents import leaderboard
-from suspension_env import evaluation
+from suspension_env import evaluation, registration
 from suspension_env._validation import check_choice
-from suspension_env.envs.core import RANDOMIZE_PREFIXES, randomized_fields
+from suspension_env.envs.config import RANDOMIZE_PREFIXES, randomized_fields
 from suspension_env.results_io import claim_folder, write_text_atomic
 from suspension_env.roads import ROAD_CLASSES
 
 SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
           "parameters_10pct")
-#: The speed of the ``unseen_speed`` shift (km/h), above every speed of each env's suites
-#: (tractor 5 and 10 km/h, Macpherson 60, cars 40 and 80) and its default range.
-UNSEEN_SPEED_KMH = {"suspension/TractorCabin-v0": 15.0, "suspension/Macpherson-v0": 90.0,
-                    "suspension/QuarterCar-v0": 120.0,
-                    "suspension/QuarterCarSemiActive-v0": 120.0,
-                    "suspension/FullCar-v0": 120.0, "suspension/FullCarSemiActive-v0": 120.0}
 #: Relative half-range of the ``parameters_10pct`` shift.
 PARAMETER_SPREAD = 0.1
+
+
+def unseen_speed_kmh(env_id: str) -> float:
+    """The speed of the ``unseen_speed`` shift on ``env_id`` (km/h), as its module declares it;
+    ``ValueError`` for an env that declares none."""
+    speed = registration.declaration(env_id).unseen_speed_kmh
+    if speed is None:
+        raise ValueError(f"{env_id} declares no unseen_speed_kmh (EnvDeclaration): the "
+                         "unseen_speed shift needs one")
+    return speed
 
 
 def _rougher(road_class: str) -> str:
@@ -65,7 +70,7 @@ def shifted(env_id: str, suite: str, shift: str) -> tuple[evaluation.Suite, dict
     base = evaluation.get_suite(env_id, suite)
     scenarios, kwargs = base.scenarios, {}
     if shift == "unseen_speed":
-        speed = UNSEEN_SPEED_KMH[env_id]
+        speed = unseen_speed_kmh(env_id)
         scenarios = tuple(dataclasses.replace(s, speed_kmh=speed) for s in scenarios)
     elif shift == "rougher_road":
         scenarios = tuple(dataclasses.replace(s, road=_rougher(s.road))

@@ -60,7 +60,7 @@ from baselines.lq_controllers import LQRf3, LQSOFq2
 from baselines.lqg_tractor import TractorLQG
 from baselines.observers import velocity_rows
 from suspension_env.envs.spec import ControllerSpec
-from suspension_env.plants import full_car, macpherson
+from suspension_env.plants import macpherson
 
 Array = np.ndarray
 
@@ -132,10 +132,6 @@ TUNED: dict[tuple[str, str], GuardSetting] = {
 
 
 # ================================================================================ signals
-_STROKE_OUTPUTS = {"tractor": ("defl_rear",), "quarter_car": ("stroke",),
-                   "full_car": tuple(f"stroke_{c}" for c in full_car.CORNERS)}
-
-
 class _StateStrokes:
     """Strokes and rates from ``observation="state"``: linear-model rows (Macpherson: the
     strut's nonlinear geometry, as the env's end-stop sees it)."""
@@ -148,7 +144,7 @@ class _StateStrokes:
         self._kinematics = None
         model = spec.linear_model
         labels = list(model.output_labels)
-        idx = [labels.index(name) for name in _STROKE_OUTPUTS[spec.plant]]
+        idx = [labels.index(name) for name in spec.stroke_outputs]
         if np.any(np.asarray(model.D)[idx]):
             raise ValueError("the stroke outputs are not positions of the state")
         self._stroke = np.asarray(model.C)[idx]
@@ -187,7 +183,7 @@ def _signal_kind(spec: ControllerSpec, inner: type[Controller] | None) -> str | 
     ``stroke_estimate`` of ``inner``'s observer), ``"observer"`` (the frozen Sohn et al. 2004
     filter) or ``None``."""
     if spec.observation == "state":
-        return "state" if spec.plant in (*_STROKE_OUTPUTS, "macpherson") else None
+        return "state"  # every plant declares its strokes (ControllerSpec.stroke_outputs)
     if _MeasuredStrokes.columns(spec) is not None:
         return "sensors"
     if inner is not None and hasattr(inner, "stroke_estimate"):

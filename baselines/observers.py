@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from baselines.base import spec_of
-from suspension_env.plants import full_car, macpherson
+from suspension_env.plants import macpherson
 
 Array = np.ndarray
 
@@ -88,45 +88,42 @@ def _rate_rows(model: Any, names: Sequence[str], k: int) -> Array:
 def velocity_rows(env: Any) -> VelocityRows:
     """Sprung/unsprung velocity, stroke rate and sprung acceleration rows of ``env``'s plant.
 
-    Built from the env's ``linear_model`` (named outputs) and its state names, per plant:
-
-    - quarter car (Jeong et al. 2022 eq 4): ``vel_s``, ``vel_u``, ``stroke_rate`` outputs;
-    - full car (Jeong et al. 2022 eqs 13, 38): stroke rate = rate of ``stroke_i``, wheel velocity =
-    rate of
-      ``tire_defl_i`` (+ road), body corner velocity = their sum (``z_si = stroke_i + z_ui``);
-    - tractor (Ahn et al. 2023 eqs 23–27): cabin rear corner velocity ``x4 = ż_cr``, stroke rate =
-    rate of
-      ``defl_rear = x2``, the body under the mount ``ż_br = x4 − ẋ2``;
-    - Macpherson (Sohn et al. 2004 eqs 1–2): ``z_s_dot``; wheel velocity = rate of ``tire_defl``;
-    strut
-      velocity = rate of ``stroke`` (linearised; :class:`StateObserver` uses the exact geometry).
+    Built from the env's ``linear_model`` (named outputs) and what its plant definition declares
+    (``ControllerSpec.stroke_outputs``, ``velocity_signals``): the stroke rate is the rate of
+    each stroke output; the sprung and unsprung velocities are the declared sums of state,
+    output and output-rate rows — e.g. the quarter car's ``vel_s`` and ``vel_u`` outputs
+    (Jeong et al. 2022 eq 4); the full car's wheel as the rate of ``tire_defl_i`` (+ road) and
+    its body corner as ``stroke_i + z_ui`` (eqs 13, 38); the tractor's cabin corner
+    ``x4 = ż_cr`` and the body under the mount ``ż_cr − ẋ2`` (Ahn et al. 2023 eqs 23–27);
+    Macpherson's ``z_s_dot`` and the rate of ``tire_defl`` (Sohn et al. 2004 eqs 1–2; the strut
+    velocity linearised, :class:`StateObserver` uses the exact geometry).
     """
     spec = spec_of(env)
     model = spec.linear_model
     states = list(spec.state_names)
-    n, k = len(states), spec.n_actuators
+    k = spec.n_actuators
     A, B = np.asarray(model.A), np.asarray(model.B)
     B_u, B_r = B[:, :k], B[:, k:]
 
-    def unit(name: str) -> Array:
-        return np.eye(n)[states.index(name)]
+    def rows(terms: Sequence[tuple[float, str, Sequence[str]]]) -> Array:
+        total = None
+        for coefficient, kind, names in terms:
+            if kind == "state":
+                term = np.eye(len(states))[[states.index(name) for name in names]]
+            elif kind == "output":
+                term = _rows(model, names)[0]
+            elif kind == "rate":
+                term = _rate_rows(model, names, k)
+            else:
+                raise ValueError(f"velocity_signals kind must be 'state', 'output' or 'rate', "
+                                 f"got {kind!r}")
+            term = term if coefficient == 1.0 else coefficient * term
+            total = term if total is None else total + term
+        return total
 
-    if spec.plant == "quarter_car":
-        sprung, _ = _rows(model, ["vel_s"])
-        unsprung, _ = _rows(model, ["vel_u"])
-        rate, _ = _rows(model, ["stroke_rate"])
-    elif spec.plant == "full_car":
-        rate = _rate_rows(model, [f"stroke_{c}" for c in full_car.CORNERS], k)
-        unsprung = _rate_rows(model, [f"tire_defl_{c}" for c in full_car.CORNERS], k)
-        sprung = rate + unsprung
-    elif spec.plant == "tractor":
-        sprung = unit("x4")[None]
-        rate = _rate_rows(model, ["defl_rear"], k)
-        unsprung = sprung - rate
-    else:
-        sprung = unit("z_s_dot")[None]
-        unsprung = _rate_rows(model, ["tire_defl"], k)
-        rate = _rate_rows(model, ["stroke"], k)
+    sprung = rows(spec.velocity_signals["sprung"])
+    unsprung = rows(spec.velocity_signals["unsprung"])
+    rate = _rate_rows(model, spec.stroke_outputs, k)
     # The sprung acceleration is the rate of the sprung velocity when the road does not enter it.
     acc_x = acc_u = None
     if np.allclose(sprung @ B_r, 0.0):
@@ -209,7 +206,7 @@ class SensorObserver:
             if not self._gyro:
                 self.available.add("acc")  # the body accelerometer is the corner's
         self._geometry = None
-        if spec.plant == "full_car":
+        if self._gyro:  # a body with roll and pitch: corners from heave, roll and pitch
             model = spec.linear_model
             rows = velocity_rows(env).sprung
             basis, _ = _rows(model, ["heave_vel", "roll_rate", "pitch_rate"])

@@ -30,10 +30,8 @@ from baselines.classic import Skyhook, conventional_skyhook
 from baselines.lq_controllers import LQRfq, LQRq, LQSOFfq4, LQSOFfq6
 from baselines.lqg_tractor import (
     TABLE3_SENSOR_NOISE,
-    TABLE3_SIGNALS,
-    observer_accuracy,
-    ride_comparison,
 )
+from baselines.lqg_tractor_studies import TABLE3_SIGNALS, observer_accuracy, ride_comparison
 from suspension_env import evaluation, metrics
 from suspension_env.envs.definitions import MacphersonDefinition
 from suspension_env.results_io import save_figure_atomic, write_text_atomic

@@ -61,7 +61,10 @@ class EnvDeclaration:
     suite being one 2 s class C scenario at the first block's first speed (an env without blocks
     has no suites: :func:`suspension_env.evaluation.get_suite` refuses it); ``kwargs``: default
     keyword arguments of ``gym.make`` (e.g. ``speed_kmh``); ``order``: position in
-    :data:`suspension_env.ENV_IDS` (ties keep the order of registration).
+    :data:`suspension_env.ENV_IDS` (ties keep the order of registration);
+    ``unseen_speed_kmh``: a speed above every speed of the suites and of the env's default
+    range, where the generalisation's ``unseen_speed`` shift drives them
+    (:mod:`agents.generalisation`; ``None``: that shift is refused on this env).
     """
 
     id: str
@@ -70,6 +73,7 @@ class EnvDeclaration:
     suites: tuple[ScenarioGrid, ...] = ()
     kwargs: Mapping[str, Any] = field(default_factory=dict)
     order: int = 1000
+    unseen_speed_kmh: float | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.id, str) or "/" not in self.id or not self.id.split("/")[-1]:
@@ -85,6 +89,10 @@ class EnvDeclaration:
                 isinstance(g, ScenarioGrid) for g in self.suites):
             raise TypeError(f"EnvDeclaration.suites must be a tuple of ScenarioGrid, got "
                             f"{self.suites!r}")
+        fastest = max((s for grid in self.suites for s in grid.speeds_kmh), default=0.0)
+        if self.unseen_speed_kmh is not None and not self.unseen_speed_kmh > fastest:
+            raise ValueError(f"EnvDeclaration.unseen_speed_kmh must lie above every suite speed "
+                             f"(> {fastest} km/h), got {self.unseen_speed_kmh!r}")
         object.__setattr__(self, "kwargs", MappingProxyType(dict(self.kwargs)))
 
 

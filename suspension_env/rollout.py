@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.envs.registration import load_env_creator
 
-from suspension_env.envs.core import make_config
+from suspension_env.envs.config import make_config
 
 Array = np.ndarray
 

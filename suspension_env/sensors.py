@@ -11,13 +11,12 @@ multiplies the documented default noise (1 = default, 0 = ideal sensor), the env
 Sources
 -------
 * Ahn et al. 2023 section 2.2 and Fig. 5 step (1): the rear mount deflection is measured by an LVDT
-with
-  additive sensor noise ``v`` (eq 38), and the rear relative velocity is obtained by
+  with additive sensor noise ``v`` (eq 38), and the rear relative velocity is obtained by
   differentiating the measured deflection through a low-pass filter.
 * Sohn et al. 2004 introduction and conclusions: one sprung-mass accelerometer per quarter car.
 * Jeong et al. 2022 section II.C: sprung-mass vertical acceleration, suspension stroke (LVDT or
-laser) and
-  its filtered derivative, roll and pitch rates from an IMU (outputs eqs 23–25, 38, 48–49).
+  laser) and its filtered derivative, roll and pitch rates from an IMU (outputs eqs 23–25, 38,
+  48–49).
 
 None of the papers states noise levels or filter corners; the defaults below are stated
 assumptions, justified where they are defined.

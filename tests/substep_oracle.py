@@ -19,7 +19,9 @@ import functools
 import numpy as np
 
 from suspension_env import metrics
-from suspension_env.envs.core import COMFORT_CAP, SuspensionCore, endstop_force
+from suspension_env.envs.config import COMFORT_CAP
+from suspension_env.envs.core import SuspensionCore
+from suspension_env.envs.plant_definition import endstop_force
 from suspension_env.roads import interpolate_profile
 
 

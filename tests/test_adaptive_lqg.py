@@ -32,6 +32,7 @@ from conftest import sohn2004_run_env
 import baselines
 import suspension_env  # noqa: F401 - registers the envs
 from baselines import adaptive_lqg as alqg
+from baselines import road_estimation
 from suspension_env.plants import macpherson
 from suspension_env.roads.iso8608 import ROAD_CLASSES, iso8608
 
@@ -60,14 +61,14 @@ def _grs_by_feedback(lin: control.StateSpace) -> control.StateSpace:
     """Road → acceleration with u = −c_p · strut_vel, by python-control's feedback()."""
     i_vel = lin.output_labels.index("strut_vel")
     k = np.zeros((2, 4))
-    k[0, i_vel] = alqg.PASSIVE_DAMPING_N_S_M  # u = r_u − c_p · strut_vel (negative feedback)
+    k[0, i_vel] = road_estimation.PASSIVE_DAMPING_N_S_M  # u = r_u − c_p · strut_vel
     gain = control.ss(np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((2, 0)), k)
     closed = control.feedback(lin, gain, sign=-1)
     return closed[lin.output_labels.index("acc"), 1]
 
 
 def test_grs_matches_python_control_feedback(lin: control.StateSpace) -> None:
-    ours = alqg.road_rate_transfer(lin)
+    ours = road_estimation.road_rate_transfer(lin)
     ref = _grs_by_feedback(lin)
     w = 2 * np.pi * np.array([0.3, 1.0, 3.0, 10.0, 30.0])
     np.testing.assert_allclose(ours(1j * w).ravel(), ref(1j * w).ravel(), rtol=1e-8)
@@ -84,11 +85,11 @@ def test_printed_eq21_has_a_right_half_plane_zero() -> None:
 def test_road_inverse_recovers_band_limited_road(lin: control.StateSpace) -> None:
     """inverse(z) · G_rs(jω) = HP(jω) · LP(jω) · e^{-jω dt/2} up to 3 Hz (the ZOH of a filter fed
     with samples delays by half a sample; eq (22)'s road is read at f0 = n0 V = 1.67 Hz)."""
-    inv = alqg.road_inverse_filter(lin, DT)
+    inv = road_estimation.road_inverse_filter(lin, DT)
     assert np.all(np.abs(inv.poles()) < 1.0)
     grs = _grs_by_feedback(lin)
-    wh = 2 * math.pi * alqg.ROAD_HIGHPASS_HZ
-    wl = 2 * math.pi * alqg.ROAD_LOWPASS_HZ
+    wh = 2 * math.pi * road_estimation.ROAD_HIGHPASS_HZ
+    wl = 2 * math.pi * road_estimation.ROAD_LOWPASS_HZ
     for f in (0.5, 1.0, 1.67, 3.0):
         s = 2j * math.pi * f
         target = s**2 / (s + wh) ** 2 * wl / (s + wl) * np.exp(-s * DT / 2)
@@ -98,8 +99,8 @@ def test_road_inverse_recovers_band_limited_road(lin: control.StateSpace) -> Non
 
 def test_road_inverse_removes_the_force_path(lin: control.StateSpace) -> None:
     """A force beyond the passive loop (input v) must not appear in the road estimate."""
-    inv = alqg.road_inverse_filter(lin, DT)
-    A_p, B1, _, C_p, D, _ = alqg.passive_loop(lin)
+    inv = road_estimation.road_inverse_filter(lin, DT)
+    A_p, B1, _, C_p, D, _ = road_estimation.passive_loop(lin)
     w_force = control.ss(A_p, B1[:, None], C_p[None], [[D[0]]])  # W'(s), independent
     for f in (1.0, 3.0):
         s = 2j * math.pi * f
@@ -115,7 +116,7 @@ def test_els_identifies_a_known_arma_model() -> None:
     rng = np.random.default_rng(0)
     eps = rng.standard_normal(6000)
     z = scipy.signal.lfilter([1.0, *theta_true[2:]], [1.0, *theta_true[:2]], eps)
-    els = alqg.ExtendedLeastSquares(2, forgetting=1.0)
+    els = road_estimation.ExtendedLeastSquares(2, forgetting=1.0)
     for value in z:
         theta, _ = els.update(np.array([value, value]))
     np.testing.assert_allclose(theta[0], theta_true, atol=0.05)
@@ -129,7 +130,7 @@ def test_els_forgetting_tracks_a_parameter_change() -> None:
     eps = rng.standard_normal(1200)
     z = np.concatenate([scipy.signal.lfilter([1.0], [1.0, -0.9], eps[:600]),
                         scipy.signal.lfilter([1.0], [1.0, 0.5], eps[600:])])
-    els = alqg.ExtendedLeastSquares(1)
+    els = road_estimation.ExtendedLeastSquares(1)
     a1 = []
     for value in z:
         theta, _ = els.update(np.array([value]))
@@ -141,15 +142,15 @@ def test_els_forgetting_tracks_a_parameter_change() -> None:
 
 def test_els_validates_and_resets() -> None:
     with pytest.raises(ValueError, match="forgetting"):
-        alqg.ExtendedLeastSquares(1, forgetting=0.0)
+        road_estimation.ExtendedLeastSquares(1, forgetting=0.0)
     with pytest.raises(ValueError, match="p0"):
-        alqg.ExtendedLeastSquares(1, p0=-1.0)
-    els = alqg.ExtendedLeastSquares(2)
+        road_estimation.ExtendedLeastSquares(1, p0=-1.0)
+    els = road_estimation.ExtendedLeastSquares(2)
     for v in (0.1, -0.2, 0.3, 0.05):
         els.update(np.array([v, 2 * v]))
     els.reset(np.array([True, False]))
     assert np.all(els.theta[0] == 0) and np.any(els.theta[1] != 0)
-    np.testing.assert_array_equal(els.P[0], np.eye(4) * alqg.ELS_P0)
+    np.testing.assert_array_equal(els.P[0], np.eye(4) * road_estimation.ELS_P0)
 
 
 def test_arma_psd_matches_scipy_freqz() -> None:
@@ -157,7 +158,8 @@ def test_arma_psd_matches_scipy_freqz() -> None:
     f = 3.0
     _, h = scipy.signal.freqz([1.0, 0.3, -0.1], [1.0, -1.2, 0.5], worN=[2 * np.pi * f * DT])
     expected = 2 * 0.7 * DT * abs(h[0]) ** 2
-    assert alqg.arma_psd(theta, np.array([0.7]), f, DT)[0] == pytest.approx(expected, rel=1e-12)
+    psd = road_estimation.arma_psd(theta, np.array([0.7]), f, DT)[0]
+    assert psd == pytest.approx(expected, rel=1e-12)
 
 
 def test_roughness_of_iso_roads_orders_classes() -> None:
@@ -169,11 +171,11 @@ def test_roughness_of_iso_roads_orders_classes() -> None:
         dx = 0.05
         z = iso8608(cls, SPEED * t[-1] + 1.0, dx, rng)
         road = np.interp(SPEED * t, dx * np.arange(z.size), z)
-        els = alqg.ExtendedLeastSquares(1)
+        els = road_estimation.ExtendedLeastSquares(1)
         g = []
         for value in road:
             theta, _ = els.update(np.array([value]))
-            g.append(alqg.arma_roughness(theta, els.sigma2, SPEED, DT, 1.0)[0])
+            g.append(road_estimation.arma_roughness(theta, els.sigma2, SPEED, DT, 1.0)[0])
         g = np.asarray(g[100:])
         g = g[np.isfinite(g) & (g > 0)]
         estimates[cls] = math.exp(np.mean(np.log(g)))

@@ -220,8 +220,10 @@ def test_two_trains_of_one_run_never_both_succeed_and_sigterm_leaves_nothing(tmp
         assert exit_info.value.code == 2
         assert "seed0 is being written by another process" in capsys.readouterr().err
         first.send_signal(signal.SIGTERM)  # what timeout and job schedulers send
-        assert first.wait(120) == 128 + signal.SIGTERM
-        assert "interrupted by signal 15" in first.stderr.read()
+        code = first.wait(120)
+        stderr = first.stderr.read()
+        assert code == 128 + signal.SIGTERM, f"rc {code}; the run's stderr:\n{stderr[-4000:]}"
+        assert "interrupted by signal 15" in stderr
     assert list(runs.iterdir()) == []  # handled as SIGINT: no partial run, no lock
 
 

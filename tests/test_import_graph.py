@@ -1,4 +1,4 @@
-"""The packages' import graph has no cycle.
+"""The packages' import graph has no cycle, and no module outgrows one responsibility.
 
 Every ``import`` counts, at module level or inside a function (a deferred import hides a cycle
 from the interpreter, not from a reader), except those under ``if TYPE_CHECKING:``.
@@ -9,8 +9,12 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("suspension_env", "baselines", "agents")
+#: Lines a module may hold (issue "A house a newcomer can live in").
+MAX_MODULE_LINES = 600
 
 
 def _module_name(path: Path) -> str:
@@ -81,3 +85,9 @@ def test_the_import_graph_has_no_cycle():
 def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": set()}) == ["a", "b", "c", "a"]
     assert _cycle({"a": {"b"}, "b": set()}) is None
+
+
+@pytest.mark.parametrize("name", sorted(MODULES))
+def test_no_module_is_over_600_lines(name: str):
+    lines = MODULES[name].read_text(encoding="utf-8").count("\n")
+    assert lines <= MAX_MODULE_LINES, f"{MODULES[name].relative_to(ROOT)}: {lines} lines"

@@ -20,7 +20,6 @@ from baselines.lqg_tractor import (
     DEFAULT_WEIGHTS,
     ROAD_FILTER_ORDER,
     TABLE3_SENSOR_NOISE,
-    TABLE3_SIGNALS,
     LQRWeights,
     TractorLQG,
     TractorLQR,
@@ -28,10 +27,10 @@ from baselines.lqg_tractor import (
     design_observer,
     discretize_with_noise,
     lqr_cost_matrices,
-    observer_accuracy,
     road_velocity_filter,
     road_velocity_intensity,
 )
+from baselines.lqg_tractor_studies import TABLE3_SIGNALS, observer_accuracy
 from suspension_env.devices import tractor_rear_damper
 from suspension_env.plants.tractor import OUTPUTS, TractorParams, linear_model
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, iso8608

@@ -1,9 +1,11 @@
 """A seventh env needs nothing but its own module: registration, suites, baselines, leaderboard.
 
-A temporary module (written under ``tmp_path``, imported from ``sys.path``) declares a trivial
-variant of the semi-active quarter car — a spring 20 % softer and its own suite — and registers
-it through the public route, :func:`suspension_env.register_env`. Everything that iterates over
-the registered ids must then offer it, from its declaration and its controller spec alone.
+Temporary modules (written under ``tmp_path``, imported from ``sys.path``) register through the
+public route, :func:`suspension_env.register_env`: a variant of the semi-active quarter car (a
+spring 20 % softer, its own suite), and a plant the package does not hold — a quarter car with a
+seat and driver (3 DOF), its parameters, state-space model, observer signals, unseen speed and
+suites declared in the module alone. Everything that iterates over the registered ids must then
+offer them, from their declarations and controller specs alone, and nothing else is edited.
 """
 
 from __future__ import annotations
@@ -65,6 +67,112 @@ MODULE = textwrap.dedent(f'''
 ''')
 
 
+SEAT_ID = "test/SeatQuarterCar-v0"
+SEAT_MODULE = textwrap.dedent(f'''
+    """A quarter car with a seat and driver on the body (3 DOF), a semi-active suspension damper.
+
+    Body and wheel: Jeong et al. 2022 Table 1 (the quarter car). Seat and driver (assumptions):
+    80 kg on a cushion of 50 kN/m and 1 kN·s/m — a 4 Hz seat mode, damping ratio 0.25. The
+    comfort output ``acc`` is the driver's vertical acceleration.
+    """
+
+    from dataclasses import dataclass
+    from types import MappingProxyType
+
+    import numpy as np
+
+    from suspension_env.envs.definitions import QuarterCarSemiActiveDefinition
+    from suspension_env.envs.batched_plant import LinearBatchedPlant
+    from suspension_env.envs.quarter_car import (
+        QuarterCarSemiActiveEnv,
+        QuarterCarSemiActiveVectorEnv,
+    )
+    from suspension_env.registration import EnvDeclaration, ScenarioGrid
+
+    STATES = ("z_s", "z_u", "z_p", "vel_s", "vel_u", "vel_p")
+    INPUTS = ("u", "z_r")
+    OUTPUTS = ("acc", "stroke", "tire_defl", "stroke_rate", "vel_s", "vel_u")
+
+
+    @dataclass(frozen=True)
+    class SeatQuarterCarParams:
+        m_q: float = 487.5  # body (kg)
+        m_u: float = 62.0  # wheel (kg)
+        m_p: float = 80.0  # seat and driver (kg)
+        k_s: float = 35_000.0  # suspension spring (N/m)
+        b_s: float = 3_500.0  # suspension damper (N·s/m); the semi-active damper replaces it
+        k_t: float = 391_961.0  # tyre (N/m)
+        k_p: float = 50_000.0  # seat cushion (N/m)
+        c_p: float = 1_000.0  # seat damping (N·s/m)
+
+
+    def state_matrices(p, controlled):
+        b = 0.0 if controlled else p.b_s
+        m = np.array([p.m_q, p.m_u, p.m_p])
+        # stiffness and damping between the masses (body–wheel, body–seat), tyre to the road
+        K = np.array([[p.k_s + p.k_p, -p.k_s, -p.k_p], [-p.k_s, p.k_s + p.k_t, 0.0],
+                      [-p.k_p, 0.0, p.k_p]])
+        C = np.array([[b + p.c_p, -b, -p.c_p], [-b, b, 0.0], [-p.c_p, 0.0, p.c_p]])
+        A = np.block([[np.zeros((3, 3)), np.eye(3)], [-K / m[:, None], -C / m[:, None]]])
+        B = np.array([[0.0], [0.0], [0.0], [1.0 / p.m_q], [-1.0 / p.m_u], [0.0]])
+        L = np.array([[0.0], [0.0], [0.0], [0.0], [p.k_t / p.m_u], [0.0]])
+        e = np.eye(6)
+        rows = {{"acc": (A[5], 0.0, 0.0), "stroke": (e[0] - e[1], 0.0, 0.0),
+                "tire_defl": (e[1], 0.0, -1.0), "stroke_rate": (e[3] - e[4], 0.0, 0.0),
+                "vel_s": (e[3], 0.0, 0.0), "vel_u": (e[4], 0.0, 0.0)}}
+        return {{"A": A, "B": B, "L": L, "C": np.vstack([rows[n][0] for n in OUTPUTS]),
+                "D_u": np.array([[rows[n][1]] for n in OUTPUTS]),
+                "D_r": np.array([[rows[n][2]] for n in OUTPUTS])}}
+
+
+    class SeatQuarterCarDefinition(QuarterCarSemiActiveDefinition):
+        env_id = "{SEAT_ID}"
+        plant_name = "seat_quarter_car"
+        params_type = SeatQuarterCarParams
+        reference_name = "the passive damper b_s"
+        velocity_signals = MappingProxyType({{"sprung": ((1.0, "output", ("vel_s",)),),
+                                             "unsprung": ((1.0, "output", ("vel_u",)),)}})
+
+        def _matrices(self, hardware, params=None):
+            return state_matrices(params or self.params, hardware == "controlled")
+
+        def make_plant(self, hardware, params=None):
+            return LinearBatchedPlant(
+                self._matrices(hardware, params), OUTPUTS,
+                {{"acc": ["acc"], "stroke": ["stroke"], "stroke_rate": ["stroke_rate"],
+                 "tire_defl": ["tire_defl"]}}, STATES, "displacement", self.config.physics_dt)
+
+        def linear_model(self):
+            import control
+
+            m = self._matrices("controlled")
+            return control.ss(m["A"], np.hstack([m["B"], m["L"]]), m["C"],
+                              np.hstack([m["D_u"], m["D_r"]]), states=list(STATES),
+                              inputs=list(INPUTS), outputs=list(OUTPUTS), name="seat_quarter_car")
+
+        def static_tire_loads(self):
+            p = self.params
+            return np.array([(p.m_q + p.m_u + p.m_p) * 9.80665])
+
+
+    class SeatEnv(QuarterCarSemiActiveEnv):
+        definition_type = SeatQuarterCarDefinition
+
+
+    class SeatVectorEnv(QuarterCarSemiActiveVectorEnv):
+        definition_type = SeatQuarterCarDefinition
+
+
+    ENV_SPECS = (
+        EnvDeclaration(
+            id="{SEAT_ID}",
+            entry_point=f"{{__name__}}:SeatEnv",
+            vector_entry_point=f"{{__name__}}:SeatVectorEnv",
+            suites=(ScenarioGrid(("B", "C"), (50.0,), seeds_per_cell=2),),
+            unseen_speed_kmh=100.0),
+    )
+''')
+
 def _tree_state() -> str:
     """Every tracked file's content hash and every untracked file outside ``tmp_path``."""
     out = subprocess.run(["git", "status", "--porcelain", "--untracked-files=all"], cwd=REPO,
@@ -74,21 +182,31 @@ def _tree_state() -> str:
     return out + diff
 
 
-@pytest.fixture()
-def soft_env(tmp_path, monkeypatch):
-    """The variant's module in ``tmp_path``, registered publicly; removed again afterwards."""
+def _registered(tmp_path, monkeypatch, name: str, text: str):
+    """The module ``text`` as ``tmp_path/<name>.py``, its one env registered publicly; removed
+    again afterwards, and nothing outside ``tmp_path`` edited."""
     before = _tree_state()
-    (tmp_path / "soft_quarter_car.py").write_text(MODULE)
+    (tmp_path / f"{name}.py").write_text(text)
     monkeypatch.syspath_prepend(str(tmp_path))
-    module = importlib.import_module("soft_quarter_car")
+    module = importlib.import_module(name)
     (declaration,) = module.ENV_SPECS
     suspension_env.register_env(declaration)
     try:
         yield module
     finally:
-        suspension_env.unregister_env(NEW_ID)
-        sys.modules.pop("soft_quarter_car", None)
+        suspension_env.unregister_env(declaration.id)
+        sys.modules.pop(name, None)
         assert _tree_state() == before  # nothing outside the temporary module was edited
+
+
+@pytest.fixture()
+def soft_env(tmp_path, monkeypatch):
+    yield from _registered(tmp_path, monkeypatch, "soft_quarter_car", MODULE)
+
+
+@pytest.fixture()
+def seat_env(tmp_path, monkeypatch):
+    yield from _registered(tmp_path, monkeypatch, "seat_quarter_car", SEAT_MODULE)
 
 
 def test_a_seventh_env_is_its_own_module(soft_env):
@@ -142,6 +260,63 @@ def test_a_seventh_env_is_its_own_module(soft_env):
     assert sorted(r["rank"] for r in rows if r["admissible"]) == list(
         range(1, sum(r["admissible"] for r in rows) + 1))
     json.dumps(rows)
+
+
+def test_a_new_plant_is_its_own_module(seat_env):
+    """A 3-DOF plant the package does not hold: made, checked, observed, ranked, shifted."""
+    import control
+    from gymnasium.utils.env_checker import check_env
+
+    import agents.generalisation
+    import agents.leaderboard
+    import baselines
+    from baselines.observers import velocity_rows
+
+    env = gym.make(SEAT_ID)
+    check_env(env.unwrapped, skip_render_check=True)
+    spec = suspension_env.controller_spec(env)
+    assert spec.plant == "seat_quarter_car" and spec.state_names[:6] == seat_env.STATES
+
+    # The env's model is the seat car's: an independent assembly, M ẍ + C ẋ + K x = F.
+    p = seat_env.SeatQuarterCarParams()
+    M = np.diag([p.m_q, p.m_u, p.m_p])
+    K = np.array([[p.k_s + p.k_p, -p.k_s, -p.k_p], [-p.k_s, p.k_s + p.k_t, 0.0],
+                  [-p.k_p, 0.0, p.k_p]])
+    C = np.array([[p.c_p, 0.0, -p.c_p], [0.0, 0.0, 0.0], [-p.c_p, 0.0, p.c_p]])  # b_s replaced
+    A = np.block([[np.zeros((3, 3)), np.eye(3)],
+                  [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]])
+    assert np.allclose(spec.linear_model.A, A, rtol=1e-12)
+    seat_mode = np.sqrt(p.k_p / p.m_p) / (2 * np.pi)  # ≈ 4 Hz, the undamped seat alone
+    modes = np.abs(control.poles(control.ss(A, np.zeros((6, 1)), np.eye(6), 0))) / (2 * np.pi)
+    assert np.min(np.abs(modes - seat_mode)) < 0.5  # the seat's mode is among the plant's
+
+    # Single = vector env, bit for bit; the observer's body velocity is the state's.
+    vec = gym.make_vec(SEAT_ID, num_envs=2, vectorization_mode="vector_entry_point")
+    obs, _ = env.reset(seed=3)
+    vobs, _ = vec.reset(seed=[3, 4])
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        a = rng.uniform(-1, 1, (1,)).astype(np.float32)
+        obs, *_ = env.step(a)
+        vobs, *_ = vec.step(np.stack([a, a]))
+        np.testing.assert_array_equal(vobs[0], obs)
+    state_env = gym.make(SEAT_ID, observation="state")
+    x, _ = state_env.reset(seed=0)
+    for _ in range(30):
+        x, *_ = state_env.step(np.array([0.3], dtype=np.float32))
+    rows = velocity_rows(state_env)
+    assert rows.sprung @ x[:6] == pytest.approx(x[3]) and rows.rate @ x[:6] == pytest.approx(
+        x[3] - x[4])
+
+    # The semi-active laws apply from its spec; the leaderboard ranks them on its suite.
+    offered = baselines.available(SEAT_ID)
+    assert {"constant", "skyhook", "groundhook"} <= set(offered)
+    rows = agents.leaderboard.run([SEAT_ID], "smoke", progress=False)
+    assert {r["controller"] for r in rows} >= set(offered) and all(
+        r["env_id"] == SEAT_ID for r in rows)
+    assert sorted(r["rank"] for r in rows) == list(range(1, len(rows) + 1))
+    suite, _ = agents.generalisation.shifted(SEAT_ID, "test", "unseen_speed")
+    assert {s.speed_kmh for s in suite.scenarios} == {100.0}
 
 
 def test_the_registration_is_removed_again(soft_env):

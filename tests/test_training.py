@@ -51,7 +51,7 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
     import gymnasium as gym
 
     import suspension_env
-    from agents.generalisation import UNSEEN_SPEED_KMH, _rougher
+    from agents.generalisation import _rougher, unseen_speed_kmh
     from agents.ranking import TRAINING_DISTRIBUTION_KWARGS, scoring_env_kwargs
     from suspension_env.roads import ROAD_CLASSES
 
@@ -63,7 +63,7 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
             scenarios = [s for suite in ("validation", "test")
                          for s in evaluation.get_suite(env_id, suite).scenarios]
             speeds = [s.speed_kmh for s in scenarios if s.road in ROAD_CLASSES]
-            assert low < min(speeds) and max([*speeds, UNSEEN_SPEED_KMH[env_id]]) < high
+            assert low < min(speeds) and max([*speeds, unseen_speed_kmh(env_id)]) < high
             classes = {s.road for s in scenarios if s.road in ROAD_CLASSES}
             assert classes | {_rougher(c) for c in classes} <= set(kwargs["road_classes"])
             assert set(kwargs["randomize"].values()) == {0.1}

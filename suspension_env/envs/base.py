@@ -18,7 +18,9 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from suspension_env.envs.core import PlantDefinition, SuspensionCore, make_config
+from suspension_env.envs.config import make_config
+from suspension_env.envs.core import SuspensionCore
+from suspension_env.envs.plant_definition import PlantDefinition
 from suspension_env.envs.spec import ControllerSpec, build_spec
 from suspension_env.envs.stability import check_substep_stability
 

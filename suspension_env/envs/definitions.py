@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -32,7 +33,7 @@ from suspension_env.envs.batched_plant import (
     LinearBatchedPlant,
     MacphersonBatchedPlant,
 )
-from suspension_env.envs.core import PlantDefinition
+from suspension_env.envs.plant_definition import PlantDefinition
 from suspension_env.plants import full_car, macpherson, quarter_car, tractor
 from suspension_env.sensors import LVDT, Accelerometer, Gyroscope
 
@@ -115,6 +116,11 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
     env_id = "suspension/TractorCabin-v0"
     reference_name = "the rubber rear mount (k_rr, c_rr, Table 2)"
     plant_name = "tractor"  # ControllerSpec.plant
+    stroke_outputs = ("defl_rear",)
+    # cabin rear corner x4 = ż_cr (eqs 23–27); the body under the mount ż_cr − ẋ2
+    velocity_signals = MappingProxyType({
+        "sprung": ((1.0, "state", ("x4",)),),
+        "unsprung": ((1.0, "state", ("x4",)), (-1.0, "rate", ("defl_rear",)))})
 
     params_type = tractor.TractorParams
     damper = tractor_rear_damper(rule="hold")  # eq (31)
@@ -187,6 +193,11 @@ class MacphersonDefinition(PlantDefinition):
     endstop_reference_setting = 1.0
     endstop_reference_name = "the CVD held at its hardest setting (h = 1, Table 3)"
     plant_name = "macpherson"
+    stroke_outputs = ("stroke",)
+    # the linearised strut (baselines.observers.StateObserver reads the exact geometry)
+    velocity_signals = MappingProxyType({
+        "sprung": ((1.0, "state", ("z_s_dot",)),),
+        "unsprung": ((1.0, "rate", ("tire_defl",)),)})
     device_kind = "cvd"
 
     params_type = macpherson.MacphersonParams
@@ -261,6 +272,10 @@ class MacphersonDefinition(PlantDefinition):
 # ---------------------------------------------------------------------------- quarter car
 class _QuarterCarBase(PlantDefinition):
     plant_name = "quarter_car"  # ControllerSpec.plant
+    stroke_outputs = ("stroke",)
+    velocity_signals = MappingProxyType({  # Jeong et al. 2022 eq 4's ż_s and ż_u
+        "sprung": ((1.0, "output", ("vel_s",)),),
+        "unsprung": ((1.0, "output", ("vel_u",)),)})
     params_type = quarter_car.QuarterCarParams
     random_road_classes = ("A", "B", "C", "D")  # public roads
     default_speed_kmh = (30.0, 90.0)
@@ -357,6 +372,12 @@ _CORNER_OUTPUTS = {
 
 class _FullCarBase(PlantDefinition):
     plant_name = "full_car"  # ControllerSpec.plant
+    stroke_outputs = tuple(_CORNER_OUTPUTS["stroke"])
+    # the wheel: rate of tire_defl_i (+ road); the body corner z_si = stroke_i + z_ui (eq 13)
+    velocity_signals = MappingProxyType({
+        "unsprung": ((1.0, "rate", tuple(_CORNER_OUTPUTS["tire_defl"])),),
+        "sprung": ((1.0, "rate", stroke_outputs),
+                   (1.0, "rate", tuple(_CORNER_OUTPUTS["tire_defl"])))})
     params_type = full_car.FullCarParams
     random_road_classes = ("A", "B", "C", "D")
     default_speed_kmh = (30.0, 90.0)

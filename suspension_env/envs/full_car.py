@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, FullCarSemiActiveDefinition
-from suspension_env.envs.quarter_car import CAR_SUITES
+from suspension_env.envs.quarter_car import CAR_SUITES, CAR_UNSEEN_SPEED_KMH
 from suspension_env.registration import EnvDeclaration
 
 _COMMON = """
@@ -111,10 +111,10 @@ ENV_SPECS = (
         id=FullCarDefinition.env_id,
         entry_point=f"{__name__}:FullCarEnv",
         vector_entry_point=f"{__name__}:FullCarVectorEnv",
-        suites=CAR_SUITES, order=4),
+        suites=CAR_SUITES, order=4, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
     EnvDeclaration(
         id=FullCarSemiActiveDefinition.env_id,
         entry_point=f"{__name__}:FullCarSemiActiveEnv",
         vector_entry_point=f"{__name__}:FullCarSemiActiveVectorEnv",
-        suites=CAR_SUITES, order=5),
+        suites=CAR_SUITES, order=5, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
 )

@@ -130,7 +130,7 @@ def wheel_heights(profile: Array, x0: Array, dx: float, speed: Array, wheel_trac
 
 # ------------------------------------------------------------------------------- the kernel
 @njit(cache=True)
-def advance(
+def advance(  # noqa: C901 - one loop over rows × substeps; its branches are the plant kinds
     # the rows' state, advanced in place
     x: Array, v_prev: Array, stroke: Array, rate: Array, t: Array,
     # the step's inputs: held settings; the episode road: profiles (N, n_tracks, L) at

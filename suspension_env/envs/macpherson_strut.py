@@ -94,5 +94,5 @@ ENV_SPECS = (
         suites=(ScenarioGrid(("A", "B", "C", "D"), (60.0,), seeds_per_cell=10),
                 ScenarioGrid(("paved_unpaved",), (60.0,), seeds_per_cell=5, seed_offset=100,
                              duration_s=30.0)),
-        order=1),
+        order=1, unseen_speed_kmh=90.0),  # km/h: the generalisation's speed, 1.5 × the suites'
 )

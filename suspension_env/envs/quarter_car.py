@@ -108,6 +108,9 @@ class QuarterCarSemiActiveVectorEnv(SuspensionVectorEnv):
 CAR_SUITES = (ScenarioGrid(("A", "B", "C", "D"), (40.0, 80.0), seeds_per_cell=5),
               ScenarioGrid(("bump",), (30.0,), seeds_per_cell=5, seed_offset=100,
                            duration_s=5.0))
+#: km/h, the cars' unseen speed (the generalisation shift): motorway speed, above the suites'
+#: 80 km/h and the default 30–90 km/h.
+CAR_UNSEEN_SPEED_KMH = 120.0
 
 #: The registration of this module's envs (:mod:`suspension_env.registration`).
 ENV_SPECS = (
@@ -115,10 +118,10 @@ ENV_SPECS = (
         id=QuarterCarDefinition.env_id,
         entry_point=f"{__name__}:QuarterCarEnv",
         vector_entry_point=f"{__name__}:QuarterCarVectorEnv",
-        suites=CAR_SUITES, order=2),
+        suites=CAR_SUITES, order=2, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
     EnvDeclaration(
         id=QuarterCarSemiActiveDefinition.env_id,
         entry_point=f"{__name__}:QuarterCarSemiActiveEnv",
         vector_entry_point=f"{__name__}:QuarterCarSemiActiveVectorEnv",
-        suites=CAR_SUITES, order=3),
+        suites=CAR_SUITES, order=3, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
 )

@@ -25,6 +25,7 @@ from suspension_env import registration
 from suspension_env.devices import CVDParams, SemiActiveDamperParams
 
 #: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
+#: The built-in plants (:attr:`ControllerSpec.plant`; a plant of your own names itself).
 PLANTS = ("tractor", "macpherson", "quarter_car", "full_car")
 #: Values of :attr:`ControllerSpec.device`: Ahn et al. 2023's semi-active damper (eqs 29–31),
 #: Sohn et al. 2004's continuously variable damper (Table 3, eq 55), or an active force within
@@ -36,8 +37,8 @@ DEVICES = ("semi_active", "cvd", "active")
 class ControllerSpec:
     """The env as a controller sees it (SI units; names as the env reports them).
 
-    Identity: ``env_id``, ``plant`` (one of :data:`PLANTS`), ``device`` (one of :data:`DEVICES`),
-    ``n_actuators``.
+    Identity: ``env_id``, ``plant`` (its definition's name: one of :data:`PLANTS` built in),
+    ``device`` (one of :data:`DEVICES`), ``n_actuators``.
 
     Signals: ``state_names`` (the plant state, the head of an ``observation="state"``
     observation), ``observation_names`` (every observation entry, with unit, the previous actions
@@ -58,7 +59,10 @@ class ControllerSpec:
     Plant: ``params`` (the nominal parameter dataclass), ``randomize`` (the domain randomisation,
     category → relative half-range), ``linear_model`` (continuous ``control.StateSpace`` with named
     states, inputs and outputs; the Macpherson strut linearised), ``travel_limit_m`` (± stroke
-    beyond which the end-stop acts).
+    beyond which the end-stop acts), ``stroke_outputs`` (each actuator's stroke among the
+    model's outputs) and ``velocity_signals`` (how each actuator's sprung and unsprung velocity
+    follow from the model; :func:`baselines.observers.velocity_rows`), both declared by the
+    plant definition.
 
     Scenario: ``road`` and ``speed_kmh`` (low, high), what ``reset`` draws;
     ``reward_weights`` and ``comfort_weighting`` as configured.
@@ -88,6 +92,8 @@ class ControllerSpec:
     randomize: Mapping[str, float]
     linear_model: Any
     travel_limit_m: float
+    stroke_outputs: tuple[str, ...]
+    velocity_signals: Mapping[str, tuple[tuple[float, str, tuple[str, ...]], ...]]
     road: str
     speed_kmh: tuple[float, float]
     reward_weights: Mapping[str, float]
@@ -132,7 +138,7 @@ class ControllerSpec:
 
 
 #: The fields held as read-only mappings.
-_MAPPINGS = ("randomize", "reward_weights")
+_MAPPINGS = ("randomize", "reward_weights", "velocity_signals")
 
 
 def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
@@ -151,6 +157,8 @@ def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
         duration_s=config.duration_s, n_steps=config.n_steps, params=config.params,
         randomize=MappingProxyType(dict(config.randomize)),
         linear_model=definition.linear_model(), travel_limit_m=float(definition.travel_limit_m),
+        stroke_outputs=tuple(definition.stroke_outputs),
+        velocity_signals=MappingProxyType(dict(definition.velocity_signals)),
         road=config.road, speed_kmh=tuple(config.speed_kmh),
         reward_weights=MappingProxyType(dict(config.reward_weights)),
         comfort_weighting=config.comfort_weighting)

@@ -43,7 +43,8 @@ from typing import Any
 
 import numpy as np
 
-from suspension_env.envs.core import PlantDefinition, randomized_fields
+from suspension_env.envs.config import randomized_fields
+from suspension_env.envs.plant_definition import PlantDefinition
 
 Array = np.ndarray
 

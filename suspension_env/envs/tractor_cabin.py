@@ -133,5 +133,5 @@ ENV_SPECS = (
         vector_entry_point=f"{__name__}:TractorCabinVectorEnv",
         suites=(ScenarioGrid(("A", "B", "C", "D", "E"), (5.0,), seeds_per_cell=6),
                 ScenarioGrid(("B", "D"), (10.0,), seeds_per_cell=6, seed_offset=100)),
-        order=0),
+        order=0, unseen_speed_kmh=15.0),  # km/h: the generalisation's, above the 3–10 default
 )

@@ -1,13 +1,12 @@
 """Deterministic road events and the mixed-surface run of Sohn et al. 2004.
 
 * :func:`one_minus_cos_bump` — single bump of Jeong et al. 2022 (Fig. 8, CarMaker, 30 km/h). The
-paper only
-  shows the bump in a figure; its height and length here are stated assumptions (arguments).
+  paper only shows the bump in a figure; its height and length here are stated assumptions
+  (arguments).
 * :func:`sine_sweep_bump` — Jeong et al. 2022's "sine-sweep bump" (Fig. 11), "a bump profile [that]
-can
-  generate a wide range of frequencies", used for frequency responses. Defined here as a train of
-  1 − cos bumps of constant height whose spatial frequency sweeps linearly with distance (so also
-  linearly in time at constant speed).
+  can generate a wide range of frequencies", used for frequency responses. Defined here as a train
+  of 1 − cos bumps of constant height whose spatial frequency sweeps linearly with distance (so
+  also linearly in time at constant speed).
 * :func:`paved_unpaved_paved` — Sohn et al. 2004, Section 5: "driven on a paved road for 10 sec, a
   standard unpaved road for 10 sec, and again on a paved road for 10 sec, sequentially, at the
   speed of 60 km/h".

@@ -12,8 +12,8 @@ The filter ``G_r(s) = z_r / ε`` with ``S_r = |G_r|² S_ε`` (eq (8)) is, eq (9)
 
     G_r(s) = sqrt((2πV)^(2n-2m-1) · b_vm / a_vn) · Π_{j=1}^{m} (s - z_j) / Π_{i=1}^{n} (s - p_i),
 
-with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Sohn et al. 2004 uses m = 1, n
-= 2.
+with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Sohn et al. 2004 uses
+m = 1, n = 2.
 
 Conventions (the paper leaves them implicit): ``S_v`` is one-sided over ν ≥ 0 like ISO 8608's
 ``G_d`` (variance = ∫_0^∞ S_v dν), hence ``S_r`` is one-sided over ω ≥ 0, and the "normalised"
