@@ -48,7 +48,7 @@ from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvStepReturn
 
-from suspension_env._validation import check_nonnegative, check_positive
+from suspension_env.validation import check_nonnegative, check_positive
 
 #: The hyperparameter-entry keys of a constrained run (run keys, not constructor arguments).
 COST_LIMIT, LAGRANGIAN = "cost_limit", "lagrangian"

@@ -37,10 +37,10 @@ import gymnasium as gym
 import suspension_env
 from agents import leaderboard
 from suspension_env import evaluation, registration
-from suspension_env._validation import check_choice
 from suspension_env.envs.config import RANDOMIZE_PREFIXES, randomized_fields
 from suspension_env.results_io import claim_folder, write_text_atomic
 from suspension_env.roads import ROAD_CLASSES
+from suspension_env.validation import check_choice
 
 SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
           "parameters_10pct")

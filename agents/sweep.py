@@ -30,8 +30,8 @@ import yaml
 
 from agents.ranking import is_admissible
 from agents.training import ALGOS, plan_run, train
-from suspension_env._validation import check_choice
 from suspension_env.results_io import write_text_atomic
+from suspension_env.validation import check_choice
 
 #: The results table's fixed columns (the grid's keys come after ``seed``).
 COLUMNS = ("trial", "seed", "run_dir", "status", "a_w", "endstop_contacts",

@@ -42,7 +42,6 @@ from agents.run_folder import (
     history_length,
 )
 from agents.vec_env import make_sb3_vec_env
-from suspension_env._validation import check_choice
 from suspension_env.evaluation import evaluate
 from suspension_env.results_io import (
     claim_folder,
@@ -50,6 +49,7 @@ from suspension_env.results_io import (
     write_file_atomic,
     write_text_atomic,
 )
+from suspension_env.validation import check_choice
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.

@@ -98,7 +98,7 @@ def zoo_hyperparams(algo: str) -> dict[str, dict[str, Any]]:
     from agents.constrained import COST_LIMIT, LAGRANGIAN
     from agents.run_folder import ALGOS
     from agents.training import HYPERPARAMS_DIR
-    from suspension_env._validation import check_choice
+    from suspension_env.validation import check_choice
 
     check_choice("algo", algo, ALGOS)
     table = yaml.safe_load((HYPERPARAMS_DIR / f"{algo}.yml").read_text(encoding="utf-8"))

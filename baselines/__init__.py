@@ -19,7 +19,7 @@ from baselines.classic import CONTROLLERS as _CLASSIC
 from baselines.guard import GUARDED as _GUARDED
 from baselines.lq_controllers import LQ_CONTROLLERS as _LQ
 from baselines.lqg_tractor import TractorLQG, TractorLQR
-from suspension_env._validation import check_choice
+from suspension_env.validation import check_choice
 
 REGISTRY: dict[str, type[Controller]] = {
     **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR,

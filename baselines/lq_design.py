@@ -38,10 +38,10 @@ import control
 import numpy as np
 import scipy.linalg
 
-from suspension_env._validation import check_choice, check_positive, resolve_params
 from suspension_env.plants import full_car, quarter_car
 from suspension_env.plants.full_car import FullCarParams
 from suspension_env.plants.quarter_car import QuarterCarParams
+from suspension_env.validation import check_choice, check_positive, resolve_params
 
 Array = np.ndarray
 

@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from suspension_env._validation import check_choice, check_positive
+from suspension_env.validation import check_choice, check_positive
 
 if TYPE_CHECKING:  # types only: the devices import this module
     from suspension_env.devices import ActuatorOutput, CVDParams, SemiActiveDamperParams

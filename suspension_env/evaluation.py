@@ -23,8 +23,8 @@ import numpy as np
 
 import suspension_env
 from suspension_env import metrics, registration
-from suspension_env._validation import check_choice
 from suspension_env.rollout import make_env, rollout
+from suspension_env.validation import check_choice
 
 #: Seed ranges (evaluation seeds disjoint from training: docs/evaluation.md).
 TRAINING_SEEDS = range(0, 10_000)

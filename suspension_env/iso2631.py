@@ -40,7 +40,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_choice, check_positive
+from suspension_env.validation import check_choice, check_positive
 
 Array = np.ndarray
 Weighting = Literal["Wk", "Wd"]

@@ -26,8 +26,6 @@ import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_nonnegative, check_positive
-
 # The weightings, re-exported: ``metrics`` is where users find every ride quantity.
 from suspension_env.iso2631 import ISO_WEIGHTINGS as ISO_WEIGHTINGS
 from suspension_env.iso2631 import LOWPASS_MIN_FS_RATIO as LOWPASS_MIN_FS_RATIO
@@ -38,6 +36,7 @@ from suspension_env.iso2631 import iso_weighting_response as iso_weighting_respo
 from suspension_env.iso2631 import iso_weighting_sos as iso_weighting_sos
 from suspension_env.iso2631 import lowpass_included as lowpass_included
 from suspension_env.iso2631 import sos_sample as sos_sample
+from suspension_env.validation import check_nonnegative, check_positive
 
 Array = np.ndarray
 

@@ -29,8 +29,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_nonnegative, check_positive
 from suspension_env.constants import STANDARD_GRAVITY_M_S2  # for µg conversions
+from suspension_env.validation import check_nonnegative, check_positive
 
 Array = np.ndarray
 

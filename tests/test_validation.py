@@ -1,6 +1,6 @@
 """The shared input checks name the parameter and the accepted range.
 
-``suspension_env._validation`` is private to the package (its public functions raise what it
+``suspension_env.validation`` is private to the package (its public functions raise what it
 raises); the module itself is under test here, so its names are the contract.
 """
 
@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from suspension_env._validation import (
+from suspension_env.validation import (
     check_choice,
     check_dataclass_fields,
     check_nonnegative,
@@ -65,9 +65,9 @@ def test_check_dataclass_fields_names_class_and_field():
 
 
 def test_resolve_params_defaults_and_rejects_another_type():
-    from suspension_env._validation import resolve_params
     from suspension_env.plants.quarter_car import QuarterCarParams
     from suspension_env.plants.tractor import TractorParams, linear_model
+    from suspension_env.validation import resolve_params
 
     assert resolve_params(None, TractorParams) == TractorParams()
     with pytest.raises(TypeError, match="params must be a TractorParams, got QuarterCarParams"):

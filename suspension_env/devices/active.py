@@ -10,7 +10,6 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_positive
 from suspension_env.devices.base import (
     ActuatorDynamics,
     ActuatorOutput,
@@ -20,6 +19,7 @@ from suspension_env.devices.base import (
     batch_shape,
     row_mask,
 )
+from suspension_env.validation import check_positive
 
 
 class ActiveActuator:

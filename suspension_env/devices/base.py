@@ -30,7 +30,7 @@ from typing import Any, ClassVar, Literal, NamedTuple, Protocol, runtime_checkab
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from suspension_env._validation import check_nonnegative, check_positive
+from suspension_env.validation import check_nonnegative, check_positive
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]

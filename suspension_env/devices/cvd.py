@@ -15,7 +15,6 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_range
 from suspension_env.action_maps import CVD_SPAN_EPS, cvd_hardness, project_force
 from suspension_env.devices.base import (
     ActuatorOutput,
@@ -25,6 +24,7 @@ from suspension_env.devices.base import (
     SettingDevice,
     batch_shape,
 )
+from suspension_env.validation import check_range
 
 __all__ = ["CVD", "CVD_SPAN_EPS", "CVD_V_FIT_HIGH", "CVD_V_FIT_LOW", "CVDParams", "cvd_curves",
            "cvd_force_bounds", "cvd_paper_curves", "cvd_project"]

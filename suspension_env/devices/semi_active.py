@@ -17,7 +17,6 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_choice, check_nonnegative, check_positive
 from suspension_env.action_maps import semi_active_coefficient
 from suspension_env.devices.base import (
     ActuatorOutput,
@@ -27,6 +26,7 @@ from suspension_env.devices.base import (
     SettingDevice,
     batch_shape,
 )
+from suspension_env.validation import check_choice, check_nonnegative, check_positive
 
 SEMI_ACTIVE_RULES = ("hold", "clip")
 

@@ -16,16 +16,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from suspension_env._validation import (
-    check_choice,
-    check_nonnegative,
-    check_positive,
-    check_range,
-)
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
     ROAD_CLASSES,
     max_speed_mps,
+)
+from suspension_env.validation import (
+    check_choice,
+    check_nonnegative,
+    check_positive,
+    check_range,
 )
 
 if TYPE_CHECKING:

@@ -16,10 +16,6 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from suspension_env._validation import (
-    check_choice,
-    check_positive,
-)
 from suspension_env.devices import ActuatorOutput, Device
 from suspension_env.envs.batched_plant import BatchedPlant
 from suspension_env.roads import (
@@ -33,6 +29,10 @@ from suspension_env.roads import (
     paved_unpaved_paved_profile,
     profile_dx_m,
     sine_sweep_bump,
+)
+from suspension_env.validation import (
+    check_choice,
+    check_positive,
 )
 
 if TYPE_CHECKING:

@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from suspension_env._validation import check_positive
+from suspension_env.validation import check_positive
 
 Array = np.ndarray
 

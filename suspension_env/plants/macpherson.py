@@ -61,7 +61,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numba import njit
 
-from suspension_env._validation import check_dataclass_fields, check_finite, resolve_params
+from suspension_env.validation import check_dataclass_fields, check_finite, resolve_params
 
 if TYPE_CHECKING:
     import control

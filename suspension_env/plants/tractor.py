@@ -33,8 +33,8 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from suspension_env._validation import check_choice, check_dataclass_fields, resolve_params
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+from suspension_env.validation import check_choice, check_dataclass_fields, resolve_params
 
 if TYPE_CHECKING:
     import control

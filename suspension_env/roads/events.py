@@ -18,7 +18,6 @@ import math
 
 import numpy as np
 
-from suspension_env._validation import check_nonnegative, check_positive, check_range
 from suspension_env.roads.iso8608 import (
     ISO8608_BAND_CPM,
     N0_CPM,
@@ -26,6 +25,7 @@ from suspension_env.roads.iso8608 import (
     iso8608,
 )
 from suspension_env.roads.timing import RoadTimeSeries, auto_dx_m, tracks_time_series
+from suspension_env.validation import check_nonnegative, check_positive, check_range
 
 #: Sohn et al. 2004's speed for the paved → unpaved → paved run (m/s): 60 km/h.
 SOHN2004_SPEED_MPS: float = 60.0 / 3.6

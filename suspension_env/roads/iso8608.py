@@ -19,7 +19,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from suspension_env._validation import (
+from suspension_env.validation import (
     check_choice,
     check_positive,
     check_range,

@@ -34,8 +34,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from suspension_env._validation import check_positive
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM, _resolve_gd
+from suspension_env.validation import check_positive
 
 if TYPE_CHECKING:
     import control

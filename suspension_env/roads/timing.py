@@ -27,8 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from suspension_env._validation import check_positive, check_range
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM, iso8608
+from suspension_env.validation import check_positive, check_range
 
 #: Spatial samples per shortest wavelength of the band when ``dx_m`` is chosen automatically; with
 #: linear interpolation the amplitude error at the band edge is below 0.5 %.

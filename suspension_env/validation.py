@@ -1,4 +1,5 @@
-"""Input checks shared by every module: each error names the parameter and the accepted range."""
+"""Argument checks shared by the package, the baselines and the agents: each error names the
+parameter and the accepted range (``check_positive``, ``check_choice``, ``check_range``, …)."""
 
 from __future__ import annotations
 
