@@ -35,6 +35,7 @@ from suspension_env.envs.batched_plant import (
 )
 from suspension_env.envs.plant_definition import PlantDefinition
 from suspension_env.plants import full_car, macpherson, quarter_car, tractor
+from suspension_env.plants.state_space import state_space
 from suspension_env.sensors import LVDT, Accelerometer, Gyroscope
 
 if TYPE_CHECKING:
@@ -318,13 +319,8 @@ class _QuarterCarBase(PlantDefinition):
         return np.stack([acc, stroke, rate], axis=1)
 
     def linear_model(self) -> control.StateSpace:
-        import control
-
-        m = self._matrices("controlled")
-        return control.ss(m["A"], np.hstack([m["B"], m["L"]]), m["C"],
-                          np.hstack([m["D_u"], m["D_r"]]), states=list(quarter_car.STATES),
-                          inputs=list(quarter_car.INPUTS), outputs=list(quarter_car.OUTPUTS),
-                          name="quarter_car")
+        return state_space(self._matrices("controlled"), quarter_car.STATES, quarter_car.INPUTS,
+                           quarter_car.OUTPUTS, "quarter_car")
 
     def static_tire_loads(self) -> Array:
         return np.array([quarter_car.static_tire_load(self.params)])
@@ -433,13 +429,8 @@ class _FullCarBase(PlantDefinition):
         return np.hstack([acc[:, None], stroke, rate, rates])
 
     def linear_model(self) -> control.StateSpace:
-        import control
-
-        m = self._matrices("controlled")
-        return control.ss(m["A"], np.hstack([m["B"], m["L"]]), m["C"],
-                          np.hstack([m["D_u"], m["D_r"]]), states=list(full_car.STATES),
-                          inputs=list(full_car.INPUTS), outputs=list(full_car.OUTPUTS),
-                          name="full_car")
+        return state_space(self._matrices("controlled"), full_car.STATES, full_car.INPUTS,
+                           full_car.OUTPUTS, "full_car")
 
     def static_tire_loads(self) -> Array:
         return full_car.static_tire_loads(self.params)

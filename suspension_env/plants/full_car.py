@@ -49,6 +49,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+from suspension_env.plants.state_space import state_space
 from suspension_env.validation import check_dataclass_fields, resolve_params
 
 if TYPE_CHECKING:
@@ -229,13 +230,7 @@ def linear_model(params: FullCarParams | None = None) -> control.StateSpace:
         positive extends the suspension) then ``z_r_fl, z_r_fr, z_r_rl, z_r_rr`` (road
         displacements, m); outputs :data:`OUTPUTS`.
     """
-    import control
-
-    m = state_matrices(params)
-    return control.ss(
-        m["A"], np.hstack([m["B"], m["L"]]), m["C"], np.hstack([m["D_u"], m["D_r"]]),
-        states=list(STATES), inputs=list(INPUTS), outputs=list(OUTPUTS), name="full_car",
-    )
+    return state_space(state_matrices(params), STATES, INPUTS, OUTPUTS, "full_car")
 
 
 def stroke_matrix(params: FullCarParams | None = None) -> np.ndarray:

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+from suspension_env.plants.state_space import state_space
 from suspension_env.validation import check_dataclass_fields, resolve_params
 
 if TYPE_CHECKING:
@@ -124,13 +125,7 @@ def linear_model(params: QuarterCarParams | None = None) -> control.StateSpace:
         displacement ``z_r`` (m) — and outputs :data:`OUTPUTS`. ``acc`` has a direct feed-through
         ``1 / m_q`` from ``u``; ``tire_defl`` one of ``−1`` from ``z_r``.
     """
-    import control
-
-    m = state_matrices(params)
-    return control.ss(
-        m["A"], np.hstack([m["B"], m["L"]]), m["C"], np.hstack([m["D_u"], m["D_r"]]),
-        states=list(STATES), inputs=list(INPUTS), outputs=list(OUTPUTS), name="quarter_car",
-    )
+    return state_space(state_matrices(params), STATES, INPUTS, OUTPUTS, "quarter_car")
 
 
 def stroke_rate_row() -> np.ndarray:

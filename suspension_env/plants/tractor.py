@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from suspension_env.constants import STANDARD_GRAVITY_M_S2
+from suspension_env.plants.state_space import state_space
 from suspension_env.validation import check_choice, check_dataclass_fields, resolve_params
 
 if TYPE_CHECKING:
@@ -192,14 +193,8 @@ def linear_model(
     control.StateSpace
         States ``x1 … x8`` (module docstring), outputs :data:`OUTPUTS`; ``acc`` is eq (34).
     """
-    import control
-
     m = state_matrices(params, rear_mount)
-    if rear_mount == "semi_active":
-        B = np.hstack([m["B"], m["L"]])
-        D = np.hstack([m["D_u"], m["D_r"]])
-        inputs = ["u", *ROAD_INPUTS]
-    else:
-        B, D, inputs = m["L"], m["D_r"], list(ROAD_INPUTS)
-    return control.ss(m["A"], B, m["C"], D, states=list(STATES), inputs=inputs,
-                      outputs=list(OUTPUTS), name=f"tractor_{rear_mount}")
+    inputs = ["u", *ROAD_INPUTS] if rear_mount == "semi_active" else list(ROAD_INPUTS)
+    if rear_mount != "semi_active":  # no force input: the rubber mount is inside A
+        m = {**m, "B": m["B"][:, :0], "D_u": m["D_u"][:, :0]}
+    return state_space(m, STATES, inputs, OUTPUTS, f"tractor_{rear_mount}")
