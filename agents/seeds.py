@@ -77,7 +77,6 @@ def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, floa
     """The kept policy's validation score of a run folder, as a sort key: ``(inadmissible,
     a_w)`` of its best point in ``evaluations.npz``; ``reference_contacts`` are the end-stop
     reference's contacts summed over the validation suite."""
-
     log = np.load(Path(run_dir) / "evaluations.npz")
     keys = [(not is_admissible({"endstop_contacts": n,
                                 "endstop_reference_contacts": reference_contacts}), float(a_w))

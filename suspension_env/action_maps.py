@@ -277,6 +277,9 @@ class CoefficientMap(_ActionMap):
         """
         if self.mode == "force":
             return self.force_action(f_des)
+        if v_rel is None:
+            raise ValueError("v_rel must be given in the 'damping' action mode (the coefficient "
+                             "of a force depends on the stroke rate)")
         c = clipped_optimal_coefficient(f_des, v_rel, self.damper)
         return np.asarray(self.action_for_setting(c), dtype=float)
 
@@ -335,6 +338,9 @@ class HardnessMap(_ActionMap):
         """
         if self.mode == "force":
             return self.force_action(f_des)
+        if v_rel is None:
+            raise ValueError("v_rel must be given in the 'damping' action mode (the hardness "
+                             "of a force depends on the stroke rate)")
         f_hard, f_soft = self.cvd.curves(v_rel)
         h = cvd_hardness(f_des, f_hard, f_soft, 0.0)
         h = np.where(f_des * v_rel < 0, np.clip(h, 0.0, 1.0), 0.0)

@@ -38,8 +38,9 @@ def simulate_rubber_mount(
     _, y, _ = scipy.signal.dlsim((Ad, Bd, sys.C, sys.D, PHYSICS_DT_S), road.velocity_mps.T)
     acc = y[:, tractor.OUTPUTS.index("acc")]
     fs = 1.0 / PHYSICS_DT_S
-    return {"rms": metrics.rms(acc), "peak": metrics.peak(acc),
-            "a_w": metrics.weighted_rms(acc, fs, "Wk"), "vdv": metrics.vdv(acc, fs, "Wk")}
+    return {"rms": float(metrics.rms(acc)), "peak": float(metrics.peak(acc)),
+            "a_w": float(metrics.weighted_rms(acc, fs, "Wk")),
+            "vdv": float(metrics.vdv(acc, fs, "Wk"))}
 
 
 def _positive(text: str) -> float:

@@ -16,7 +16,7 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -313,7 +313,7 @@ def _hardware_metrics(run: _HardwareRun, env_id: str, scenarios: Sequence[Scenar
                 while len(_HARDWARE_CACHE) >= _HARDWARE_CACHE_SIZE:  # the oldest goes first
                     del _HARDWARE_CACHE[next(iter(_HARDWARE_CACHE))]
                 _HARDWARE_CACHE[(run, env_id, s, key)] = m
-    return [dict(found[s]) for s in scenarios]
+    return [dict(cast("Mapping[str, float]", found[s])) for s in scenarios]  # each one ran
 
 
 def _hashable(kwargs: Mapping[str, Any]) -> Hashable | None:

@@ -123,8 +123,9 @@ def _analog_sections(
     # a–v transition: (1 + s/ω3) / (1 + s/(Q4 ω4) + s²/ω4²), multiplied through by ω4².
     zero = 0.0 if p.f3_hz is None else w4**2 / (2 * math.pi * p.f3_hz)
     sections.append(((0.0, zero, w4**2), (1.0, w4 / p.q4, w4**2), p.f4_hz))
-    if p.f5_hz is not None:
-        # Upward step: (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²) (unity gain at high f).
+    if p.f5_hz is not None and p.q5 is not None and p.f6_hz is not None and p.q6 is not None:
+        # Upward step: (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²) (unity gain at high f); its
+        # four parameters are all set or all None (ISOWeightingParameters checks).
         w5, w6 = 2 * math.pi * p.f5_hz, 2 * math.pi * p.f6_hz
         sections.append(
             ((1.0, w5 / p.q5, w5**2), (1.0, w6 / p.q6, w6**2), math.sqrt(p.f5_hz * p.f6_hz))

@@ -32,8 +32,9 @@ def episode_steps(env_id: str, **env_kwargs: Any) -> int:
     """Control steps of an episode of ``env_id`` made with ``env_kwargs``: its ``duration_s``
     at its ``control_dt`` (defaults included, the env's own rounding,
     ``round(duration_s / control_dt)``), where the env truncates itself."""
-    definition = load_env_creator(gym.spec(env_id).entry_point).definition_type
-    return make_config(definition, **env_kwargs).n_steps
+    entry = gym.spec(env_id).entry_point
+    env_class: Any = load_env_creator(entry) if isinstance(entry, str) else entry
+    return make_config(env_class.definition_type, **env_kwargs).n_steps
 
 
 def make_env(env_id: str, num_envs: int | None = None, **env_kwargs: Any) -> Any:

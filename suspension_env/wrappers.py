@@ -75,7 +75,8 @@ class CostTuple(gym.Wrapper):
         env: a suspension-env environment (single), possibly wrapped.
     """
 
-    def step(self, action: Any) -> tuple[Any, SupportsFloat, float, bool, bool, dict[str, Any]]:
+    def step(  # type: ignore[override]  # the safe-RL six-tuple, by design
+            self, action: Any) -> tuple[Any, SupportsFloat, float, bool, bool, dict[str, Any]]:
         obs, reward, terminated, truncated, info = self.env.step(action)
         if "cost" not in info:
             raise KeyError(f"CostTuple needs an env whose step info has 'cost'; {self.env} "

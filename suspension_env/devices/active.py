@@ -99,7 +99,7 @@ class ActiveActuator:
         """The held force, N (a copy): the active actuator's setting is its force."""
         return self._force.copy()
 
-    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+    def force_at(self, v_rel: ArrayLike, rows: np.ndarray | None = None) -> FloatArray:
         """Force (N) of the last step of every row or of the rows selected by ``rows``: an
         active force does not depend on the stroke rate.
 

@@ -102,7 +102,7 @@ class Device(Protocol):
         hardness 0) or no force at all. What a reference run holds."""
         ...
 
-    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+    def force_at(self, v_rel: ArrayLike, rows: np.ndarray | None = None) -> FloatArray:
         """Force (N) at stroke rate ``v_rel`` with the held setting, of every row or of
         ``rows``; ``v_rel`` may carry leading axes (substeps)."""
         ...
@@ -219,8 +219,9 @@ class ActuatorDynamics:
         self.delay_s = float(delay_s)
         self.dt_s = None if dt_s is None else float(dt_s)
         self.shape = tuple(int(s) for s in shape)
-        self.delay_steps = 0 if delay_s == 0 else math.floor(delay_s / dt_s + 0.5)
-        self.alpha = 0.0 if lag_s == 0 else math.exp(-dt_s / lag_s)
+        step = self.dt_s or 0.0  # 0 only where neither a lag nor a delay needs it (checked)
+        self.delay_steps = 0 if delay_s == 0 else math.floor(delay_s / step + 0.5)
+        self.alpha = 0.0 if lag_s == 0 else math.exp(-step / lag_s)
         self._buffer = np.zeros((self.delay_steps, *self.shape))
         self._head = np.zeros(1, dtype=np.int64)  # an array: the compiled step advances it
         self._y = np.zeros(self.shape)
@@ -229,7 +230,7 @@ class ActuatorDynamics:
     @property
     def effective_delay_s(self) -> float:
         """The delay actually implemented, ``delay_steps · dt_s``, in s."""
-        return 0.0 if self.delay_steps == 0 else self.delay_steps * self.dt_s
+        return 0.0 if self.delay_steps == 0 else self.delay_steps * (self.dt_s or 0.0)
 
     @property
     def output(self) -> FloatArray:
@@ -362,7 +363,7 @@ class SettingDevice(ABC):
         return ActuatorOutput(self._force(at_rate, self._setting), self._setting.copy(),
                               violation, saturated)
 
-    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+    def force_at(self, v_rel: ArrayLike, rows: np.ndarray | None = None) -> FloatArray:
         """Force (N) at stroke rate ``v_rel`` with the held setting, of every row or of the rows
         selected by ``rows``.
 

@@ -231,6 +231,7 @@ def _resolve_gd(
             raise ValueError("within_class=True needs road_class, not gd_n0_m3")
         return float(gd_n0_m3)
     check_choice("road_class", road_class, ROAD_CLASSES)
+    road_class = str(road_class)  # one of ROAD_CLASSES, checked
     return draw_gd_n0(road_class, rng) if within_class else ROAD_CLASSES[road_class].mean_m3
 
 

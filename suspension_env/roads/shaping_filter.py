@@ -78,7 +78,7 @@ def temporal_psd(omega_rad_s: np.ndarray | float, b_v: Sequence[float], a_v: Seq
     w2 = np.asarray(omega_rad_s, dtype=float) ** 2
     num = sum(bj * c ** (-2 * j - 1) * w2**j for j, bj in enumerate(b))
     den = sum(ai * c ** (-2 * i) * w2**i for i, ai in enumerate(a))
-    return num / den
+    return np.asarray(num / den)
 
 
 def _lhp_roots(coeffs: np.ndarray, scale: float) -> np.ndarray:
