@@ -276,7 +276,7 @@ def design_lqg(lin: control.StateSpace, dt_s: float, gd_n0_m3: float, speed_mps:
         control.ss(Aa, Bu[:, None], np.eye(n), np.zeros((n, 1))), dt_s,
         noise_intensity=force_error_std_n**2 * dt_s)
     c_z, d_z, c_s = m["c_z"], m["d_z"], m["c_s"] / travel_m
-    chosen = None
+    chosen: tuple[float, Array, Array] | None = None
     for q_s in STROKE_WEIGHT_GRID:
         Q = np.outer(c_z, c_z) + q_s * np.outer(c_s, c_s)
         K, _, _ = control.dlqr(Ad, Bd[:, None], Q, [[d_z**2 + rho**2]], (c_z * d_z)[:, None])
@@ -286,6 +286,8 @@ def design_lqg(lin: control.StateSpace, dt_s: float, gd_n0_m3: float, speed_mps:
         chosen = (q_s, K, rms)
         if rms[0] <= travel_m / STROKE_SIGMAS:
             break
+    if chosen is None:
+        raise ValueError("STROKE_WEIGHT_GRID must hold at least one weight")
     q_s, K, rms = chosen
     # Kalman filter on the accelerometer y = c_acc x + d_acc u + v.
     if acc_noise_std is None:

@@ -15,6 +15,7 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
+from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.spec import ControllerSpec, default_spec
 from suspension_env.rollout import episode_steps  # noqa: F401  (re-exported, public name)
@@ -37,6 +38,14 @@ def spec_of(env: Any) -> ControllerSpec:
     if isinstance(env, ControllerSpec):
         return env
     return suspension_env_of(env).controller_spec
+
+
+def damper_of(spec: ControllerSpec) -> SemiActiveDamperParams:
+    """The coefficient damper of ``spec``'s env (its range and passivity rule); ``ValueError``
+    naming the env where it has none (an active car, the Macpherson CVD)."""
+    if spec.damper is None:
+        raise ValueError(f"{spec.env_id} has no coefficient damper (device {spec.device!r})")
+    return spec.damper
 
 
 class Controller(ABC):
@@ -165,6 +174,6 @@ class Controller(ABC):
         if episode_start is not None:
             starts = np.asarray(episode_start, dtype=bool).reshape(-1)
             if starts.any():
-                self._reset_rows(np.broadcast_to(starts, (self._batch,)))
+                self._reset_rows(np.broadcast_to(starts, (len(batch),)))
         action = np.clip(self.act(batch), -1.0, 1.0).astype(np.float32)
         return (action[0] if single else action), state

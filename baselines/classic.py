@@ -65,7 +65,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from baselines.base import Controller, spec_of, suspension_env_of
+from baselines.base import Controller, damper_of, spec_of, suspension_env_of
 from baselines.env_ids import (  # re-exported: the shipped ids by hardware
     ACTIVE_IDS,
     FULL_CAR,
@@ -221,17 +221,18 @@ class ConstantDamper(_ClassicController):
             raise ValueError("the Macpherson CVD is set by hardness in [0, 1], not coefficient")
         if not cvd and hardness is not None:
             raise ValueError(f"{self.env_id} has a coefficient damper: give coefficient (N·s/m)")
-        if coefficient is None and hardness is None:
+        given = hardness if hardness is not None else coefficient
+        if given is None:
             result = self.tune(self.env_id, seeds=seeds, **self.spec.env_kwargs)
             setting = result.best
         else:
-            setting = float(hardness if cvd else coefficient)
+            setting = float(given)
         if cvd:
             if not 0.0 <= setting <= 1.0 or not math.isfinite(setting):
                 raise ValueError(f"hardness must lie in [0, 1], got {setting!r}")
             action = self.spec.action_map.action_for_setting(setting)
         else:
-            p = self.spec.damper
+            p = damper_of(self.spec)
             if not p.c_min <= setting <= p.c_max:
                 raise ValueError(f"coefficient must lie in [c_min, c_max] = [{p.c_min}, "
                                  f"{p.c_max}] N·s/m, got {setting!r}")
@@ -336,12 +337,12 @@ class AccelerationDrivenDamper(_TwoStateLaw):
 
     def _allocate(self, n: int) -> None:
         super()._allocate(n)
-        p = self.hardware.damper
+        p = damper_of(self.spec)
         self._c = np.full((n, self.n_actuators), math.sqrt(p.c_min * p.c_max))
 
     def _reset_rows(self, rows: Array) -> None:
         super()._reset_rows(rows)
-        p = self.hardware.damper
+        p = damper_of(self.spec)
         self._c[rows] = math.sqrt(p.c_min * p.c_max)  # the env device's c_initial (definitions)
 
     def act(self, observation: Array) -> Array:
@@ -393,7 +394,7 @@ def default_gain(env: Any) -> float:
     spec = spec_of(env)
     if spec.device == "cvd":
         return 6700.0  # N·s/m, Sohn et al. 2004 Table 3, −0.1 < Δl̇ < 0: 6700 Δl̇ + … (hard curve)
-    return float(spec.damper.c_max)
+    return float(damper_of(spec).c_max)
 
 
 class Skyhook(_ContinuousLaw):

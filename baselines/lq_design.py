@@ -32,6 +32,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import cast
 
 import cma
 import control
@@ -570,15 +571,21 @@ def design(name: str, params: QuarterCarParams | FullCarParams | None = None,
     """Any of :data:`ALL_DESIGNS` by name (quarter-car designs take
     :class:`QuarterCarParams`, the others :class:`FullCarParams`)."""
     check_choice("name", name, ALL_DESIGNS)
-    if name == "LQRq":
-        return lqr_quarter(params, limits)
-    if name in QUARTER_SOF:
-        return design_quarter_sof(name, params, limits, seed)
+    quarter = name == "LQRq" or name in QUARTER_SOF
+    expected = QuarterCarParams if quarter else FullCarParams
+    if params is not None and not isinstance(params, expected):
+        raise ValueError(f"params of {name} must be {expected.__name__}, got "
+                         f"{type(params).__name__}")
+    if quarter:
+        qp = cast("QuarterCarParams | None", params)
+        return lqr_quarter(qp, limits) if name == "LQRq" else design_quarter_sof(
+            name, qp, limits, seed)
+    fp = cast("FullCarParams | None", params)
     if name == "LQRfq":
-        return lqr_per_corner(params, limits)
+        return lqr_per_corner(fp, limits)
     if name in FULL_LQR_OBJECTIVE:
-        return lqr_full(name, params, limits)
-    return design_full_sof(name, params, limits, seed)
+        return lqr_full(name, fp, limits)
+    return design_full_sof(name, fp, limits, seed)
 
 
 def table3_comparison(names: tuple[str, ...] = tuple(TABLE3_PUBLISHED), seed: int = 1

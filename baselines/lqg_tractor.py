@@ -104,7 +104,7 @@ import control
 import numpy as np
 import scipy.linalg
 
-from baselines.base import Controller
+from baselines.base import Controller, damper_of
 from suspension_env.action_maps import semi_active_coefficient
 from suspension_env.devices import SemiActiveDamperParams
 from suspension_env.envs.spec import ControllerSpec
@@ -433,7 +433,7 @@ class TractorLQG(Controller):
                                         LVDT_NOISE_STD_M * config.sensor_noise, road_model,
                                         force_error_std_n)
         self.c_rel_vel = np.asarray(self.model.C)[_REL_VEL]
-        self.damper: SemiActiveDamperParams = self.spec.damper
+        self.damper: SemiActiveDamperParams = damper_of(self.spec)
         self.force_scale_n = float(self.spec.force_scale_n)
         self._c_initial = math.sqrt(self.damper.c_min * self.damper.c_max)  # the env's start
         self._allocate(1)

@@ -41,8 +41,8 @@ def observer_accuracy(road: str = "A", seed: int = 0, *, speed_kmh: float = 5.0,
     ``info["acc_substeps"]``). Holding the estimate over the step and scoring it at every
     physics substep would measure the zero-order hold, not the observer.
     """
-    kwargs = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s,
-              "action_mode": action_mode, "sensor_noise": sensor_noise}
+    kwargs: dict[str, Any] = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s,
+                              "action_mode": action_mode, "sensor_noise": sensor_noise}
     env = make_env(ENV_ID, **kwargs)
     ctrl = TractorLQG(env, **controller_kwargs)
     C = np.asarray(ctrl.model.C)
@@ -60,8 +60,8 @@ def observer_accuracy(road: str = "A", seed: int = 0, *, speed_kmh: float = 5.0,
         true[3, k] = run.records["acc"][k]
         # The filtered estimate at t_{k+1} comes with y_{k+1}, in the next predict.
         est[:, k] = estimates.values[k + 1]
-    return dict(zip(TABLE3_SIGNALS, (float(a) for a in metrics.accuracy_index(true, est)),
-                    strict=True))
+    accuracy = np.atleast_1d(metrics.accuracy_index(true, est))
+    return dict(zip(TABLE3_SIGNALS, (float(a) for a in accuracy), strict=True))
 
 
 class _EstimateRecorder:
@@ -98,7 +98,7 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
     * ``"c_min"`` / ``"c_mid"`` — the semi-active mount held at its softest and at its
       mid-range coefficient (damping-mode actions −1 and 0).
     """
-    common = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s}
+    common: dict[str, Any] = {"road": road, "speed_kmh": speed_kmh, "duration_s": duration_s}
     rubber = []
     for i in range(num_envs):
         env = make_env(ENV_ID, **common)
@@ -125,6 +125,6 @@ def ride_comparison(road: str = "A", seed: int = 0, *, num_envs: int = 4, speed_
                        **build).info
         out[name] = {k: np.asarray(info["metrics"][k]) for k in keys}
         for index in ("rms", "peak"):
-            out[name][f"{index}_reduction"] = metrics.reduction_ratio(
-                out["rubber"][f"{index}_acc"], out[name][f"{index}_acc"])
+            out[name][f"{index}_reduction"] = np.asarray(metrics.reduction_ratio(
+                out["rubber"][f"{index}_acc"], out[name][f"{index}_acc"]))
     return out

@@ -106,7 +106,9 @@ def velocity_rows(env: Any) -> VelocityRows:
     B_u, B_r = B[:, :k], B[:, k:]
 
     def rows(terms: Sequence[tuple[float, str, Sequence[str]]]) -> Array:
-        total = None
+        if not terms:
+            raise ValueError(f"{spec.env_id}: every velocity signal needs at least one term")
+        total: Array | None = None
         for coefficient, kind, names in terms:
             if kind == "state":
                 term = np.eye(len(states))[[states.index(name) for name in names]]
@@ -119,7 +121,7 @@ def velocity_rows(env: Any) -> VelocityRows:
                                  f"got {kind!r}")
             term = term if coefficient == 1.0 else coefficient * term
             total = term if total is None else total + term
-        return total
+        return np.asarray(total)
 
     sprung = rows(spec.velocity_signals["sprung"])
     unsprung = rows(spec.velocity_signals["unsprung"])
@@ -165,6 +167,9 @@ class StateObserver:
 
     def acceleration(self, obs: Array, force: Array) -> Array:
         """Sprung acceleration at each damper (m/s²) with damper forces ``force`` (N)."""
+        if self.rows.acc_x is None or self.rows.acc_u is None:
+            raise ValueError("the sprung acceleration is not a state signal here: the road "
+                             "enters it")
         x = obs[:, : self.n_states]
         return x @ self.rows.acc_x.T + force @ self.rows.acc_u.T
 

@@ -18,7 +18,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -26,6 +26,7 @@ import numpy as np
 import suspension_env  # noqa: F401  (registers the environments)
 from baselines import lq_design
 from baselines.adaptive_lqg import AdaptiveLQG
+from baselines.base import Controller, suspension_env_of
 from baselines.classic import Skyhook, conventional_skyhook
 from baselines.lq_controllers import LQRfq, LQRq, LQSOFfq4, LQSOFfq6
 from baselines.lqg_tractor import (
@@ -33,6 +34,7 @@ from baselines.lqg_tractor import (
 )
 from baselines.lqg_tractor_studies import TABLE3_SIGNALS, observer_accuracy, ride_comparison
 from suspension_env import evaluation, metrics
+from suspension_env.envs.base import SuspensionEnv
 from suspension_env.envs.definitions import MacphersonDefinition
 from suspension_env.results_io import save_figure_atomic, write_text_atomic
 from suspension_env.rollout import ConstantPolicy, make_env, rollout
@@ -175,8 +177,9 @@ RUN_CLASSES = {"": MacphersonDefinition.default_paved_unpaved_classes, "_EF": ("
 
 
 def _macpherson_env(budget: Budget, classes: tuple[str, str]) -> gym.Env:
-    kwargs = {"road": "paved_unpaved", "speed_kmh": 60.0, "duration_s": budget.macpherson_s,
-              "action_mode": "force", "paved_unpaved_classes": classes}
+    kwargs: dict[str, Any] = {"road": "paved_unpaved", "speed_kmh": 60.0,
+                              "duration_s": budget.macpherson_s, "action_mode": "force",
+                              "paved_unpaved_classes": classes}
     return make_env("suspension/Macpherson-v0", **kwargs)
 
 
@@ -193,7 +196,9 @@ def _passive_run(budget: Budget, classes: tuple[str, str]) -> Array:
     """The same record for the passive damper c_p = 2000 N·s/m (the env's reference)."""
     env = _macpherson_env(budget, classes)
     env.reset(seed=REPORT_SEED)
-    return env.unwrapped.reference_episode()["acc"]
+    single = suspension_env_of(env)
+    assert isinstance(single, SuspensionEnv)  # made by make_env: a single env
+    return single.reference_episode()["acc"]
 
 
 def sohn2004_run(budget: Budget = FULL) -> list[Row]:
@@ -276,16 +281,17 @@ CONTROL_PERIODS: dict[str, dict[str, float]] = {
     "": {}, "/1ms": {"control_dt": 0.001, "physics_dt": 0.001}}
 #: Jeong et al. 2022's state-feedback LQR on each active car for the random-road rows: LQRq (eq 7)
 #: on the quarter car, its full-car form LQRfq (eq 37).
-SUITE_CONTROLLERS: dict[str, type] = {"QuarterCar-v0": LQRq, "FullCar-v0": LQRfq}
+SUITE_CONTROLLERS: dict[str, type[Controller]] = {"QuarterCar-v0": LQRq, "FullCar-v0": LQRfq}
 
 
 def jeong2022_table3(budget: Budget = FULL) -> list[Row]:
     """Table 3 gains: published vs our designs (Table 1 parameters, Table 2 weights)."""
     rows = []
     for r in lq_design.table3_comparison():
-        key = f"jeong2022/table3/{TABLE3_NAMES[r['name']]}"
+        key = f"jeong2022/table3/{TABLE3_NAMES[str(r['name'])]}"
         rows.append(Row(key, _number(r["published"]), _number(r["ours"])))
-        rows.append(Row(f"{key}/cost", float(r["published_cost"]), float(r["our_cost"])))
+        rows.append(Row(f"{key}/cost", float(cast(float, r["published_cost"])),
+                        float(cast(float, r["our_cost"]))))
     return rows
 
 
@@ -410,8 +416,8 @@ def markdown(rows: Sequence[Row]) -> str:
     """One Markdown table of every row: key, published, ours, ratio where both are scalars."""
     lines = ["| key | published | ours | ours / published |", "|---|---:|---:|---:|"]
     for r in rows:
-        scalar = isinstance(r.published, float) and isinstance(r.ours, float)
-        ratio = f"{r.ours / r.published:.3f}" if scalar and r.published else "–"
+        ratio = (f"{r.ours / r.published:.3f}" if isinstance(r.published, float)
+                 and isinstance(r.ours, float) and r.published else "–")
         lines.append(f"| `{r.key}` | {_fmt(r.published)} | {_fmt(r.ours)} | {ratio} |")
     return "\n".join(lines) + "\n"
 
