@@ -16,15 +16,15 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
 
 import suspension_env
 from suspension_env import metrics, registration
-from suspension_env._validation import check_choice
 from suspension_env.rollout import make_env, rollout
+from suspension_env.validation import check_choice
 
 #: Seed ranges (evaluation seeds disjoint from training: docs/evaluation.md).
 TRAINING_SEEDS = range(0, 10_000)
@@ -313,7 +313,7 @@ def _hardware_metrics(run: _HardwareRun, env_id: str, scenarios: Sequence[Scenar
                 while len(_HARDWARE_CACHE) >= _HARDWARE_CACHE_SIZE:  # the oldest goes first
                     del _HARDWARE_CACHE[next(iter(_HARDWARE_CACHE))]
                 _HARDWARE_CACHE[(run, env_id, s, key)] = m
-    return [dict(found[s]) for s in scenarios]
+    return [dict(cast("Mapping[str, float]", found[s])) for s in scenarios]  # each one ran
 
 
 def _hashable(kwargs: Mapping[str, Any]) -> Hashable | None:

@@ -10,7 +10,6 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension_env._validation import check_positive
 from suspension_env.devices.base import (
     ActuatorDynamics,
     ActuatorOutput,
@@ -20,6 +19,7 @@ from suspension_env.devices.base import (
     batch_shape,
     row_mask,
 )
+from suspension_env.validation import check_positive
 
 
 class ActiveActuator:
@@ -99,7 +99,7 @@ class ActiveActuator:
         """The held force, N (a copy): the active actuator's setting is its force."""
         return self._force.copy()
 
-    def force_at(self, v_rel: ArrayLike, rows: ArrayLike | None = None) -> FloatArray:
+    def force_at(self, v_rel: ArrayLike, rows: np.ndarray | None = None) -> FloatArray:
         """Force (N) of the last step of every row or of the rows selected by ``rows``: an
         active force does not depend on the stroke rate.
 

@@ -19,7 +19,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from suspension_env._validation import (
+from suspension_env.validation import (
     check_choice,
     check_positive,
     check_range,
@@ -231,6 +231,7 @@ def _resolve_gd(
             raise ValueError("within_class=True needs road_class, not gd_n0_m3")
         return float(gd_n0_m3)
     check_choice("road_class", road_class, ROAD_CLASSES)
+    road_class = str(road_class)  # one of ROAD_CLASSES, checked
     return draw_gd_n0(road_class, rng) if within_class else ROAD_CLASSES[road_class].mean_m3
 
 

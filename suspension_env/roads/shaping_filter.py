@@ -12,8 +12,8 @@ The filter ``G_r(s) = z_r / ε`` with ``S_r = |G_r|² S_ε`` (eq (8)) is, eq (9)
 
     G_r(s) = sqrt((2πV)^(2n-2m-1) · b_vm / a_vn) · Π_{j=1}^{m} (s - z_j) / Π_{i=1}^{n} (s - p_i),
 
-with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Sohn et al. 2004 uses m = 1, n
-= 2.
+with ``p_i``, ``z_j`` the left-half-plane roots of eqs (10) and (11). Sohn et al. 2004 uses
+m = 1, n = 2.
 
 Conventions (the paper leaves them implicit): ``S_v`` is one-sided over ν ≥ 0 like ISO 8608's
 ``G_d`` (variance = ∫_0^∞ S_v dν), hence ``S_r`` is one-sided over ω ≥ 0, and the "normalised"
@@ -34,8 +34,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from suspension_env._validation import check_positive
 from suspension_env.roads.iso8608 import ISO8608_BAND_CPM, N0_CPM, _resolve_gd
+from suspension_env.validation import check_positive
 
 if TYPE_CHECKING:
     import control
@@ -78,7 +78,7 @@ def temporal_psd(omega_rad_s: np.ndarray | float, b_v: Sequence[float], a_v: Seq
     w2 = np.asarray(omega_rad_s, dtype=float) ** 2
     num = sum(bj * c ** (-2 * j - 1) * w2**j for j, bj in enumerate(b))
     den = sum(ai * c ** (-2 * i) * w2**i for i, ai in enumerate(a))
-    return num / den
+    return np.asarray(num / den)
 
 
 def _lhp_roots(coeffs: np.ndarray, scale: float) -> np.ndarray:
