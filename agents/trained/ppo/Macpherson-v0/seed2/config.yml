@@ -1,10 +1,10 @@
 algo: ppo
 env_id: suspension/Macpherson-v0
 seed: 2
-timesteps: 600000
+timesteps: 300000
 n_envs: 8
 hyperparams:
-  n_timesteps: 600000
+  n_timesteps: 300000
   policy: MlpPolicy
   n_envs: 8
   normalize: true
@@ -24,10 +24,37 @@ hyperparams:
     - 64
     - 64
     log_std_init: -1.0
-  env_kwargs: {}
+  env_kwargs:
+    speed_kmh:
+    - 40.0
+    - 100.0
+    road_classes:
+    - A
+    - B
+    - C
+    - D
+    - E
+    randomize:
+      mass: 0.1
+      stiffness: 0.1
+    reward_weights:
+      endstop: 0
+  cost_limit: 2.0
+overrides: {}
 selection_suite: validation
-selected_at_timestep: 240000
+selected_at_timestep: 301056
 package_version: 0.1.0
-command: suspension-bench train ppo suspension/Macpherson-v0 --timesteps 600000 --seed
+command: suspension-bench train ppo suspension/Macpherson-v0 --timesteps 300000 --seed
   2 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads 1
 python: 3.11.7
+constraint:
+  cost_limit: 2.0
+  kp: 1.0
+  ki: 1.0
+  kd: 0.0
+  lambda_init: 0.0
+  lambda_max: 1000.0
+  method: 'PID-Lagrangian (Stooke, Achiam & Abbeel, ICML 2020): reward (r - lambda*cost)
+    / (1 + lambda) on the env''s raw reward, before VecNormalize; lambda updated from
+    the mean episode sum of info[''cost''] of the episodes finished since its last
+    update'

@@ -43,7 +43,7 @@ hyperparams:
   cost_limit: 0.1
 overrides: {}
 selection_suite: validation
-selected_at_timestep: 480000
+selected_at_timestep: 420000
 package_version: 0.1.0
 command: suspension-bench train ppo suspension/QuarterCar-v0 --timesteps 600000 --seed
   1 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads 1

@@ -5,103 +5,103 @@ rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
   margin: null
-  mean_a_w: 0.734948
+  mean_a_w: 0.76756
   endstop_contacts: 0
   guard_share: 0.0
   admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.861713
+  mean_a_w: 0.917976
   endstop_contacts: 0
-  guard_share: 0.008222
+  guard_share: 0.009444
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.794246
+  mean_a_w: 0.851606
   endstop_contacts: 0
-  guard_share: 0.0032
+  guard_share: 0.004022
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 0.74086
+  mean_a_w: 0.772926
   endstop_contacts: 0
-  guard_share: 0.000556
+  guard_share: 0.0006
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 0.736312
+  mean_a_w: 0.769767
   endstop_contacts: 0
-  guard_share: 0.000133
+  guard_share: 0.000244
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.888555
+  mean_a_w: 0.940012
   endstop_contacts: 0
-  guard_share: 0.010867
+  guard_share: 0.0116
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.822829
+  mean_a_w: 0.884171
   endstop_contacts: 0
-  guard_share: 0.004867
+  guard_share: 0.006311
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 0.749199
+  mean_a_w: 0.781634
   endstop_contacts: 0
-  guard_share: 0.001222
+  guard_share: 0.001244
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 0.740716
+  mean_a_w: 0.774672
   endstop_contacts: 0
-  guard_share: 0.000467
+  guard_share: 0.000533
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.936456
+  mean_a_w: 0.975784
   endstop_contacts: 0
-  guard_share: 0.017244
+  guard_share: 0.017
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 0.869622
+  mean_a_w: 0.921185
   endstop_contacts: 0
-  guard_share: 0.0086
+  guard_share: 0.008867
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 0.774939
+  mean_a_w: 0.802424
   endstop_contacts: 0
-  guard_share: 0.002667
+  guard_share: 0.002689
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 0.748564
+  mean_a_w: 0.783017
   endstop_contacts: 0
-  guard_share: 0.001022
+  guard_share: 0.001244
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 1.079669
+  mean_a_w: 1.076869
   endstop_contacts: 0
-  guard_share: 0.035089
+  guard_share: 0.030422
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.991258
+  mean_a_w: 1.016005
   endstop_contacts: 0
-  guard_share: 0.021156
+  guard_share: 0.019267
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 0.906375
+  mean_a_w: 0.94418
   endstop_contacts: 0
-  guard_share: 0.011578
+  guard_share: 0.010956
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 0.803628
+  mean_a_w: 0.830064
   endstop_contacts: 0
-  guard_share: 0.005267
+  guard_share: 0.004711
   admissible: true

@@ -43,7 +43,7 @@ hyperparams:
   cost_limit: 0.1
 overrides: {}
 selection_suite: validation
-selected_at_timestep: 301056
+selected_at_timestep: 210000
 package_version: 0.1.0
 command: suspension-bench train ppo suspension/QuarterCarSemiActive-v0 --timesteps
   300000 --seed 2 --n-envs 8 --evaluations 10 --selection-suite validation --torch-threads
