@@ -58,6 +58,12 @@ def unseen_speed_kmh(env_id: str) -> float:
     return speed
 
 
+def _unwrapped(env_id: str) -> Any:
+    """The env ``env_id`` at its defaults (its configuration and parameters), closed."""
+    with gym.make(env_id) as env:
+        return env.unwrapped
+
+
 def _rougher(road_class: str) -> str:
     classes = list(ROAD_CLASSES)
     return classes[min(classes.index(road_class) + 1, len(classes) - 1)]
@@ -68,7 +74,7 @@ def shifted(env_id: str, suite: str, shift: str) -> tuple[evaluation.Suite, dict
     arguments the shift adds."""
     check_choice("shift", shift, SHIFTS)
     base = evaluation.get_suite(env_id, suite)
-    scenarios, kwargs = base.scenarios, {}
+    scenarios, kwargs = base.scenarios, dict[str, Any]()
     if shift == "unseen_speed":
         speed = unseen_speed_kmh(env_id)
         scenarios = tuple(dataclasses.replace(s, speed_kmh=speed) for s in scenarios)
@@ -76,12 +82,12 @@ def shifted(env_id: str, suite: str, shift: str) -> tuple[evaluation.Suite, dict
         scenarios = tuple(dataclasses.replace(s, road=_rougher(s.road))
                           if s.road in ROAD_CLASSES else s for s in scenarios)
         if any(s.road == "paved_unpaved" for s in scenarios):
-            default = gym.make(env_id).unwrapped.config.paved_unpaved_classes
+            default = _unwrapped(env_id).config.paved_unpaved_classes
             kwargs["paved_unpaved_classes"] = tuple(_rougher(c) for c in default)
     elif shift == "double_sensor_noise":
         kwargs["sensor_noise"] = 2.0
     elif shift == "parameters_10pct":
-        params = gym.make(env_id).unwrapped.params
+        params = _unwrapped(env_id).params
         kwargs["randomize"] = {c: PARAMETER_SPREAD for c in RANDOMIZE_PREFIXES
                                if randomized_fields(params, c)}
     name = base.name if shift == "nominal" else f"{base.name}+{shift}"

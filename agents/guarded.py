@@ -74,6 +74,8 @@ def validation_key(run_dir: Path) -> tuple[bool, float]:
     admissible, mean a_w)`` of the chosen setting's grid point in :data:`GUARD_FILE` (a file
     without that point sorts last)."""
     setting = read_setting(run_dir)
+    if setting is None:
+        return (True, math.inf)
     data = yaml.safe_load((Path(run_dir) / GUARD_FILE).read_text(encoding="utf-8"))
     for row in data.get("grid") or ():
         if (row["horizon_s"], row["margin"]) == (setting.horizon_s, setting.margin):

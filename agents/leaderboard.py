@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import csv
 import datetime
+import functools
 import importlib
 import io
 import json
@@ -90,7 +91,7 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
                 label = name if observation == "sensors" else f"{name} (state)"
                 kwargs = cls.tuned_kwargs(env_id)
                 entries.append(Entry(label, {"observation": observation, "action_mode": modes[0]},
-                                     lambda env, n=name, k=kwargs: baselines.make(n, env, **k)))
+                                     functools.partial(_make_baseline, name, kwargs)))
                 break
     return entries
 
@@ -103,12 +104,10 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     entries = []
     for agent in seeds.shipped_agents(env_id):
         from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
-        from agents.run_folder import TrainedAgent
 
         best, n = agent.runs[0], len(agent.runs)
         entries.append(Entry(agent.algo.upper() + _seed_suffix(best, n), agent.env_kwargs,
-                             lambda env, r=best: TrainedAgent.load(r), "agent",
-                             runs=agent.runs))
+                             functools.partial(load_run, best), "agent", runs=agent.runs))
         shield = shipped_guarded_run(agent.runs) if guarded else None
         if shield is not None:
             shipped = read_setting(shield)
@@ -118,11 +117,22 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
                 return guarded_policy(run, env, read_setting(run) or s)
 
             entries.append(Entry(f"{agent.algo.upper()}+guard{_seed_suffix(shield, n)}",
-                                 agent.env_kwargs,
-                                 lambda env, r=shield, f=run_policy: f(r, env), "agent",
+                                 agent.env_kwargs, functools.partial(run_policy, shield), "agent",
                                  runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))
     return entries
+
+
+def _make_baseline(name: str, kwargs: dict[str, Any], env: Any) -> Any:
+    return baselines.make(name, env, **kwargs)
+
+
+def load_run(run: Path, env: Any = None) -> Any:
+    """A run folder's policy (:meth:`agents.run_folder.TrainedAgent.load`; ``env`` unused: the
+    run applies to any env of its own id)."""
+    from agents.run_folder import TrainedAgent  # torch, only when agents are ranked
+
+    return TrainedAgent.load(run)
 
 
 def _seed_suffix(run: Path, n_seeds: int) -> str:
@@ -162,13 +172,13 @@ def run_entry(path: Path | str) -> Entry:
     """A user's trained run folder — ``suspension-bench train``'s or rl-baselines3-zoo's
     (:func:`agents.run_folder.read_run`) — ranked on its own env with the env arguments it was
     trained with."""
-    from agents.run_folder import TrainedAgent, check_run, read_run
+    from agents.run_folder import check_run, read_run
 
     run = read_run(path)
     check_run(run)  # a damaged run is refused before any evaluation, naming its folder
     return Entry(f"{run.config['algo'].upper()} ({run.path})",
-                 scoring_env_kwargs(run.env_kwargs),
-                 lambda env: TrainedAgent.load(run.path), "user", env_id=run.env_id)
+                 scoring_env_kwargs(run.env_kwargs), functools.partial(load_run, run.path),
+                 "user", env_id=run.env_id)
 
 
 def entries(env_id: str, names: Sequence[str] | None = None, extra: Sequence[Entry] = ()
@@ -205,7 +215,7 @@ def contact_rate(result: evaluation.EvaluationResult) -> dict[str, float]:
     from suspension_env.metrics import event_rate_per_hour
 
     hours = sum(s.duration_s for s in result.scenarios) / 3600.0
-    rate, low, high = event_rate_per_hour(result.aggregate["endstop_contacts"], hours)
+    rate, low, high = event_rate_per_hour(round(result.aggregate["endstop_contacts"]), hours)
     return {"endstop_contacts_per_hour": rate, "endstop_contacts_per_hour_low": low,
             "endstop_contacts_per_hour_high": high, "driving_h": hours}
 
@@ -228,13 +238,10 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
     from agents.seeds import a_w_ratios, iqm_with_ci
 
     results = [result]
-    if len(entry.runs) > 1:
-        from agents.run_folder import TrainedAgent
-
-        build = entry.run_policy or (lambda run, env: TrainedAgent.load(run))
-        results += [evaluation.evaluate(None, env_id, suite, env_kwargs=entry.env_kwargs,
-                                        make_policy=lambda env, r=run: build(r, env))
-                    for run in entry.runs[1:]]
+    build = entry.run_policy or load_run
+    results += [evaluation.evaluate(None, env_id, suite, env_kwargs=entry.env_kwargs,
+                                    make_policy=functools.partial(build, run))
+                for run in entry.runs[1:]]
     iqm, low, high = iqm_with_ci(np.stack([a_w_ratios(r) for r in results]))
     aggregates = [r.aggregate for r in results]
     return {"seeds": len(results), "seed_runs": [run.name for run in entry.runs],
@@ -320,7 +327,7 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
     return "\n".join(out) + "\n"
 
 
-def best_of_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
+def best_of_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Per env, the best admissible classical controller and the best admissible agent of
     ranked ``rows`` (the README's summary): a_w (m/s²) and, for the agent, whether it rides no
     worse than that controller; "—" where no row of a kind is admissible."""
@@ -510,7 +517,8 @@ def acceleration_figure(records: Mapping[str, np.ndarray], duration_s: float, ti
     it."""
     plt = _pyplot()
     fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(9, 7.5), layout="constrained")
-    low, high, peak, rates = PSD_BAND_HZ[0], PSD_BAND_HZ[1], 0.0, set()
+    low, high, peak = PSD_BAND_HZ[0], PSD_BAND_HZ[1], 0.0
+    rates: set[str] = set()
     labels = sorted(records, key=lambda label: label == "reference")  # stable: others first
     for i, label in enumerate(labels):
         acc = np.asarray(records[label], dtype=float)

@@ -29,6 +29,7 @@ import numpy as np
 import torch
 import yaml
 from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.vec_env import VecNormalize
 
 #: ``suspension-bench train``'s files in a run folder.
@@ -158,7 +159,8 @@ def check_run(run: RunFolder) -> None:
     try:
         n_frames = history_length(run.config["hyperparams"])
         with gym.make(run.env_id, **run.env_kwargs) as env:
-            expected = (env.observation_space.shape[0] * n_frames,), env.action_space.shape
+            expected = ((gym.spaces.flatdim(env.observation_space) * n_frames,),
+                        env.action_space.shape)
     except (TypeError, ValueError) as error:
         raise refuse(f"its env or env_kwargs are refused: {error}") from None
     if (observed, acted) != expected:
@@ -167,7 +169,7 @@ def check_run(run: RunFolder) -> None:
                      f"{expected[0]} and acts {expected[1]}: the config and the model are "
                      "not from one run")
     if run.normalization is not None:
-        mean, var = _normalization_statistics(run, refuse)
+        mean, var = _normalization_statistics(run, run.normalization, refuse)
         if mean.shape != observed or var.shape != observed:
             raise refuse(f"{run.normalization.name} holds statistics of shape {mean.shape}, "
                          f"the model observes {observed}")
@@ -180,7 +182,7 @@ def _model_spaces(model: Path, refuse: Any) -> tuple[tuple[int, ...], tuple[int,
     try:
         with zipfile.ZipFile(model) as archive:
             bad = archive.testzip()
-            data = None if bad else json.loads(archive.read("data"))
+            data: Any = None if bad else json.loads(archive.read("data"))
     except (zipfile.BadZipFile, OSError, KeyError, ValueError, EOFError) as error:
         raise refuse(f"{model.name} is not a readable stable-baselines3 model "
                      f"({type(error).__name__}: {error})") from None
@@ -193,17 +195,17 @@ def _model_spaces(model: Path, refuse: Any) -> tuple[tuple[int, ...], tuple[int,
         raise refuse(f"{model.name} records no observation or action space") from None
 
 
-def _normalization_statistics(run: RunFolder, refuse: Any) -> tuple[np.ndarray, np.ndarray]:
-    """The observation mean and variance of the run's normalisation file."""
+def _normalization_statistics(run: RunFolder, path: Path, refuse: Any
+                              ) -> tuple[np.ndarray, np.ndarray]:
+    """The observation mean and variance of the run's normalisation file ``path``."""
     try:
         if run.layout == "suspension-bench":
-            stats = ObservationNormalization.load(run.normalization)
+            stats = ObservationNormalization.load(path)
             return np.asarray(stats.mean), np.asarray(stats.var)
-        norm = load_zoo_normalization(run.normalization)
+        norm = load_zoo_normalization(path)
         return np.asarray(norm.obs_rms.mean), np.asarray(norm.obs_rms.var)
     except Exception as error:  # a damaged file fails anywhere in numpy's or pickle's reader
-        raise refuse(f"{run.normalization.name} cannot be read ({type(error).__name__}: "
-                     f"{error})") from None
+        raise refuse(f"{path.name} cannot be read ({type(error).__name__}: {error})") from None
 
 
 def load_zoo_normalization(path: Path) -> Any:
@@ -213,9 +215,10 @@ def load_zoo_normalization(path: Path) -> Any:
         return pickle.load(f)
 
 
-def algorithm_class(algo: str) -> type:
+def algorithm_class(algo: str) -> type[PPO] | type[SAC]:
     """The stable-baselines3 class of ``algo`` (one of :data:`ALGOS`)."""
-    return {"ppo": PPO, "sac": SAC}[algo]
+    algorithms: dict[str, type[PPO] | type[SAC]] = {"ppo": PPO, "sac": SAC}
+    return algorithms[algo]
 
 
 def history_length(hp: dict[str, Any]) -> int:
@@ -236,7 +239,8 @@ def history_length(hp: dict[str, Any]) -> int:
     if len(wrappers) == 1:
         name, kwargs = ((wrappers[0], {}) if isinstance(wrappers[0], str)
                         else next(iter(wrappers[0].items())))
-        if name == HISTORY_WRAPPER and set(kwargs or {}) == {"n_frames"}:
+        kwargs = dict(kwargs or {})
+        if name == HISTORY_WRAPPER and set(kwargs) == {"n_frames"}:
             return int(kwargs["n_frames"])
     raise ValueError(f"env_wrapper must be one {HISTORY_WRAPPER} with n_frames, got "
                      f"{wrappers!r}")
@@ -254,8 +258,11 @@ class ObservationNormalization:
 
     @classmethod
     def from_vecnormalize(cls, norm: VecNormalize) -> ObservationNormalization:
-        return cls(np.array(norm.obs_rms.mean), np.array(norm.obs_rms.var),
-                   float(norm.clip_obs), float(norm.epsilon))
+        rms = norm.obs_rms
+        if not isinstance(rms, RunningMeanStd):  # a Dict observation space: not these envs'
+            raise ValueError("VecNormalize of a Box observation expected, got per-key statistics")
+        return cls(np.array(rms.mean), np.array(rms.var), float(norm.clip_obs),
+                   float(norm.epsilon))
 
     def save(self, path: Path | str) -> None:
         with open(path, "wb") as f:

@@ -136,8 +136,9 @@ def sweep(algo: str, env_id: str, *, seeds: Sequence[int] = (0,),
         run_config=tune.RunConfig(name=f"{algo}_{env_id.split('/')[1]}",
                                   storage_path=str(out / "tune"), verbose=verbose))
     results = tuner.fit()
-    rows = results_table([(r.config, r.metrics or {}, r.error) for r in results], grid, algo,
-                         env_id, out)
+    trials = [results[i] for i in range(len(results))]  # a ResultGrid indexes its trials
+    rows = results_table([(r.config or {}, r.metrics or {}, r.error) for r in trials], grid,
+                         algo, env_id, out)
     assert len(rows) == len(configs)
     write_results(rows, list(grid), out)
     return rows

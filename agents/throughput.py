@@ -52,6 +52,7 @@ def ppo_steps_per_s(env_id: str, backend: str, n_envs: int = 8, timesteps: int =
     ``hp_env_id`` (default ``env_id``)."""
     hp = load_hyperparams("ppo", hp_env_id or env_id)
     env_kwargs = dict(hp.get("env_kwargs") or {}) if hp_env_id is None else {}
+    base: VecEnv
     if backend == "adapter":
         base = make_sb3_vec_env(env_id, n_envs, seed, env_kwargs)
     elif backend == "make_vec_env":
@@ -67,7 +68,9 @@ def ppo_steps_per_s(env_id: str, backend: str, n_envs: int = 8, timesteps: int =
     start = time.perf_counter()
     model.learn(total_timesteps=timesteps)
     elapsed = time.perf_counter() - start
-    model.get_env().close()
+    venv = model.get_env()
+    if venv is not None:
+        venv.close()
     return model.num_timesteps / elapsed, timer.seconds / elapsed
 
 
@@ -78,7 +81,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--timesteps", type=int, default=4096)
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args(argv)
-    runs = {(args.env, backend): [] for backend in BACKENDS}
+    runs: dict[tuple[str, str], list[tuple[float, float]]] = {
+        (args.env, backend): [] for backend in BACKENDS}
     runs[(REFERENCE_ENV_ID, "make_vec_env")] = []
     for _ in range(args.repeats):
         for (env_id, backend), results in runs.items():

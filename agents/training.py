@@ -253,8 +253,8 @@ def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], times
     venv = _vec_env(env_id, n_envs, seed, hp, lagrangian)
     kwargs = {k: v for k, v in hp.items() if k not in _RUN_KEYS}
     model = algorithm_class(algo)(hp["policy"], venv, seed=seed, verbose=max(verbose - 1, 0),
-                             device="cpu", tensorboard_log=tensorboard_log and str(
-                                 tensorboard_log), **kwargs)
+                             device="cpu", tensorboard_log=None if tensorboard_log is None
+                             else str(tensorboard_log), **kwargs)
     own = [] if lagrangian is None else [lagrangian.attach(model)]
     scoring = _SuiteEvaluation(env_id, suite, hp, run_dir,
                                every=max(timesteps // (evaluations * n_envs), 1),
@@ -268,7 +268,7 @@ def _train_into(run_dir: Path, algo: str, env_id: str, hp: dict[str, Any], times
     return scoring.best_timestep
 
 
-def _savez(path: str, arrays: Mapping[str, np.ndarray]) -> None:
+def _savez(path: str, arrays: dict[str, Any]) -> None:
     with open(path, "wb") as f:
         np.savez(f, **arrays)
 
@@ -291,7 +291,7 @@ class _SuiteEvaluation(BaseCallback):
         self._scored = list(self.curve)[1:]
         if lagrangian is not None:
             self.curve.update({k: [] for k in lagrangian.curve_point()})
-        self.best_key: tuple[float, float] | None = None
+        self.best_key: tuple[bool, float] | None = None
         self.best_timestep = 0
 
     def _on_step(self) -> bool:
@@ -317,17 +317,17 @@ class _SuiteEvaluation(BaseCallback):
         curve = {k: np.array(v) for k, v in self.curve.items()}
         write_file_atomic(self.run_dir / "evaluations.npz", lambda tmp: _savez(tmp, curve),
                           ".npz")
-        key = (not is_admissible(score), score["a_w"])
+        rank = (not is_admissible(score), float(score["a_w"]))
         if self.verbose:
             print(f"{self.num_timesteps} steps: {self.suite} a_w {score['a_w']:.4f} m/s², "
                   f"{score['endstop_contacts']:.0f} end-stop contacts (end-stop reference "
                   f"{score['endstop_reference_contacts']:.0f})"
                   + ("" if self.lagrangian is None else
                      f"; λ {self.lagrangian.multiplier.value:.3g}")
-                  + ("; kept" if self.best_key is None or key < self.best_key else ""),
+                  + ("; kept" if self.best_key is None or rank < self.best_key else ""),
                   flush=True)
-        if self.best_key is None or key < self.best_key:
-            self.best_key, self.best_timestep = key, self.num_timesteps
+        if self.best_key is None or rank < self.best_key:
+            self.best_key, self.best_timestep = rank, self.num_timesteps
             write_file_atomic(self.run_dir / "model.zip", self.model.save, ".zip")
             if normalization is not None:
                 write_file_atomic(self.run_dir / "normalization.npz", normalization.save,

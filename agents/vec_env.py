@@ -83,7 +83,7 @@ class SuspensionSB3VecEnv(VecEnv):
         """Monitor counters and ``reset_infos`` of rows that just started an episode."""
         self._returns[rows] = 0.0
         self._lengths[rows] = 0
-        for i in np.flatnonzero(rows):
+        for i in map(int, np.flatnonzero(rows)):
             scenario = self.venv.row_scenario(i)
             self.reset_infos[i] = {"road_profile": scenario.road,
                                    "speed_kmh": scenario.speed_kmh}
@@ -97,7 +97,7 @@ class SuspensionSB3VecEnv(VecEnv):
             raise RuntimeError("call step_async() before step_wait()")
         if self.venv.row_scenario(0) is None:
             raise RuntimeError("call reset() before step()")
-        action = _check_actions(self._actions, (self.num_envs, *self.action_space.shape))
+        action = _check_actions(self._actions, (self.num_envs, *(self.action_space.shape or ())))
         self._actions = None
         obs, reward, truncated, info = self.venv.step_rows(action)
         obs = obs.astype(np.float32)
@@ -108,7 +108,7 @@ class SuspensionSB3VecEnv(VecEnv):
             row["TimeLimit.truncated"] = bool(truncated[i])
         if truncated.any():
             now = time.time()
-            for i in np.flatnonzero(truncated):
+            for i in map(int, np.flatnonzero(truncated)):
                 row = infos[i]
                 row["metrics"] = self.venv.episode_metrics(i)
                 row["episode"] = {"r": round(float(self._returns[i]), 6),
@@ -161,7 +161,10 @@ def make_sb3_vec_env(env_id: str, n_envs: int = 1, seed: int | None = None,
     kwargs = dict(env_kwargs or {})
     venv = gym.make_vec(env_id, num_envs=n_envs, vectorization_mode="vector_entry_point",
                         **kwargs)
-    env = SuspensionSB3VecEnv(venv)
+    if not isinstance(venv.unwrapped, SuspensionVectorEnv):
+        raise ValueError(f"{env_id} is not a suspension-env id (its vector env is "
+                         f"{type(venv.unwrapped).__name__})")
+    env = SuspensionSB3VecEnv(venv.unwrapped)
     if seed is not None:
         env.action_space.seed(seed)
     env.seed(seed)

@@ -36,6 +36,7 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
     ``logs``: ``<logs>/<algo>/<env name>_<n>/`` with the next free ``n``, which
     ``python -m rl_zoo3.enjoy --algo <algo> --env <env id> --gym-packages suspension_env -f
     <logs> --exp-id <n>`` runs. Returns that folder."""
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from suspension_env.wrappers import ObservationHistory
@@ -68,8 +69,10 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
             norm = VecNormalize(venv, training=False, norm_reward=False,
                                 clip_obs=stats.clip_obs, epsilon=stats.epsilon,
                                 gamma=hp.get("gamma", 0.99))
-            norm.obs_rms.mean, norm.obs_rms.var = np.array(stats.mean), np.array(stats.var)
-            norm.save(params / "vecnormalize.pkl")
+            rms = norm.obs_rms
+            assert isinstance(rms, RunningMeanStd)  # a Box observation (every env's)
+            rms.mean, rms.var = np.array(stats.mean), np.array(stats.var)
+            norm.save(str(params / "vecnormalize.pkl"))
             venv.close()
             written.append(params / "vecnormalize.pkl")
         return written
