@@ -47,6 +47,7 @@ written atomically). The speed targets live here, never in the unit tests.
 from __future__ import annotations
 
 import argparse
+import functools
 import gc
 import json
 import math
@@ -91,7 +92,7 @@ _WARM_UP_SCRIPT = ("import time; t = time.perf_counter(); import gymnasium as gy
 _IMPORT_SCRIPT = ("import time, numpy; t = time.perf_counter(); import suspension_env; "
                   "print(time.perf_counter() - t)")
 #: The one-substep configuration: control_dt = physics_dt = 1 ms, 1 s (1000-step) episodes.
-ONE_SUBSTEP_KWARGS = {"control_dt": 0.001, "physics_dt": 0.001, "duration_s": 1.0}
+ONE_SUBSTEP_KWARGS: dict[str, Any] = {"control_dt": 0.001, "physics_dt": 0.001, "duration_s": 1.0}
 CARTPOLE_ID = "CartPole-v1"
 
 TARGETS = (
@@ -125,7 +126,7 @@ QUICK = Budget(cartpole_steps=1_000, single_steps=30, vector_steps=2, bare_min_t
 
 
 # ------------------------------------------------------------------------------- timing
-def _timed(fn: Callable[[], None]) -> float:
+def _timed(fn: Callable[[], object]) -> float:
     """Seconds one call of ``fn`` takes, the garbage collector off."""
     enabled = gc.isenabled()
     gc.disable()
@@ -169,7 +170,7 @@ def cartpole_steps_per_s(budget: Budget, seed: int = 0) -> dict[str, Any]:
 def single_steps_per_s(env_id: str, budget: Budget, seed: int = 0, **kwargs: Any
                        ) -> dict[str, Any]:
     """Steps/s of the unwrapped single env ``env_id`` made with ``kwargs``."""
-    env = gym.make(env_id, **kwargs).unwrapped
+    env: Any = gym.make(env_id, **kwargs).unwrapped
     shape = env.action_space.shape
     actions = list(np.random.default_rng(seed).uniform(-1.0, 1.0, (budget.single_steps, *shape))
                    .astype(np.float32))
@@ -196,7 +197,7 @@ def single_steps_per_s(env_id: str, budget: Budget, seed: int = 0, **kwargs: Any
 def vector_env_steps_per_s(env_id: str, budget: Budget, num_envs: int = NUM_ENVS,
                            seed: int = 0) -> dict[str, Any]:
     """Env-steps/s (``num_envs`` × vector steps/s) of the batched NumPy vector env."""
-    envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
+    envs: Any = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
     core = envs.unwrapped.core
     total = budget.vector_steps * budget.repeats
     if total >= core.horizon:
@@ -223,10 +224,10 @@ def vector_env_steps_per_s(env_id: str, budget: Budget, num_envs: int = NUM_ENVS
 
 def single_reset_ms(env_id: str, budget: Budget, seed: int = 0) -> float:
     """Mean time (ms) of a single env's ``reset(seed=…)`` over ``budget.repeats`` seeds."""
-    env = gym.make(env_id).unwrapped
+    env: Any = gym.make(env_id).unwrapped
     env.reset(seed=seed)  # the first reset builds caches; time the steady state
-    times = [_timed(lambda s=s: env.reset(seed=s)) for s in range(seed + 1,
-                                                                   seed + 1 + budget.repeats)]
+    times = [_timed(functools.partial(env.reset, seed=s))
+             for s in range(seed + 1, seed + 1 + budget.repeats)]
     env.close()
     return 1e3 * sum(times) / len(times)
 
@@ -238,7 +239,8 @@ def vector_memory_mb(env_id: str, num_envs: int = NUM_ENVS, seed: int = 0, steps
     gc.collect()
     tracemalloc.start()
     try:
-        envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
+        envs: Any = gym.make_vec(env_id, num_envs=num_envs,
+                                 vectorization_mode="vector_entry_point")
         envs.reset(seed=seed)
         actions = np.zeros(envs.action_space.shape, dtype=np.float32)
         for _ in range(steps):
@@ -306,7 +308,10 @@ def max_ratios(env_id: str) -> tuple[float, float]:
     """Targets 1 and 2 of ``env_id``: its single-env step time / CartPole-v1's at the default
     configuration and at one substep, declared by its plant definition
     (``PlantDefinition.benchmark_max_ratios``)."""
-    return tuple(gym.make(env_id).unwrapped.definition.benchmark_max_ratios)
+    env: Any = gym.make(env_id).unwrapped
+    low, high = env.definition.benchmark_max_ratios
+    env.close()
+    return float(low), float(high)
 
 
 def fresh_process_s(script: str, cold_cache: bool = False) -> float:
