@@ -328,10 +328,17 @@ def main(argv: list[str] | None = None) -> None:
             signal.signal(signal.SIGTERM, previous)
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled as SIGINT is: every partial output is removed on the way out.
+
+    A type of its own because CPython exits by SIGINT, whatever exit code follows, once a plain
+    ``KeyboardInterrupt`` has left a code string being ``exec``-ed (a dataclass or a compiled
+    function being built when the signal came): the run then ended with -2, not 143."""
+
+
 def _interrupt(signum: int, frame: FrameType | None) -> None:
-    """SIGTERM (what ``timeout`` and job schedulers send) as SIGINT: ``KeyboardInterrupt``,
-    so every partial output is removed on the way out."""
-    raise KeyboardInterrupt(signum)
+    """SIGTERM (what ``timeout`` and job schedulers send) as SIGINT (:class:`Terminated`)."""
+    raise Terminated(signum)
 
 
 if __name__ == "__main__":
