@@ -83,3 +83,4 @@ nav:
       - suspension_env.wrappers: api/wrappers.md
       - baselines: api/baselines.md
       - agents.training: api/training.md
+      - agents.run_folder: api/run_folder.md
