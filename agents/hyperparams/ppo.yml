@@ -37,7 +37,7 @@
 #
 # Why the limits stay (issue 21: seed 0, 300k steps, today's roads; the curves are in
 # agents/trained/ablations/ppo_cost_limit_*/ and ppo_lambda_max_30/). λ does not settle
-# (100-260 at the end) because the policies' own contact rate on this distribution stays at 4-7
+# (96-206 at the end) because the policies' own contact rate on this distribution stays at 4-7
 # per episode (the mean training-episode cost over the last 20 updates of λ), above every
 # limit tried; a limit the reference itself meets on this distribution (its rate) changed
 # neither that rate nor the policy kept on validation:
@@ -54,10 +54,13 @@
 # early policies (QuarterCarSemiActive-v0 0.9406 with 8, FullCarSemiActive-v0 0.5162,
 # TractorCabin-v0 0.6681) and Macpherson-v0 0.6835 with 171; none better later.
 
-# Timesteps: 600k on QuarterCar-v0, 300k on the others (the round's budget): the constrained
-# runs were trained two at a time on a shared 2-core machine, 17 min per 600k run; QuarterCar-
-# v0's seeds 0 and 1 came within 3 % of their best validation a_w (0.770 at 600k, 0.806 at
-# 480k) by 360k (evaluations.npz).
+# Timesteps: 600k on QuarterCar-v0, 300k on the others (the round's budget). Issue 21 trained
+# every run on today's roads two at a time on a shared 2-core machine: 4.6-9.9 min per 600k
+# run, 1.4-10.5 min per 300k run (3.7k steps/s quiet, under 500 beside two test suites,
+# validation scorings included). The kept policies came at 420k-540k on QuarterCar-v0, at the
+# last scoring (300k) on FullCar-v0 (still improving: more steps is the next thing to measure
+# there) and at 30k-60k on FullCarSemiActive-v0 and on two of the tractor's three seeds, where
+# comfort got worse as λ rose (evaluations.npz).
 
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
