@@ -5,7 +5,8 @@ Pure design functions, no environment: Bryson weights (eq 6, Table 2), the LQ ob
 quarter car (eq 5) and the full car (eqs 18, 20, 21), the LQRs LQRq (eq 7), LQRf1–f3 (eq 19) and
 LQRfq (eq 37), and the LQ SOF designs found by CMA-ES (Hansen et al. 2003, the paper's [49]):
 LQSOFq1–q3 (eqs 22–29), LQSOFfq4 (eqs 38–44), LQSOFfq5 / fr5 (eqs 45–47) and LQSOFfq6 / fr6
-(eqs 48–53). :func:`table3_comparison` puts the published Table 3 gains next to ours.
+(eqs 48–53). :func:`baselines.reproduce.table3_comparison` puts the published Table 3 gains next
+to ours.
 
 Sign conventions (the paper's):
 
@@ -32,7 +33,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import cast
+from typing import Any
 
 import cma
 import control
@@ -572,35 +573,16 @@ def design(name: str, params: QuarterCarParams | FullCarParams | None = None,
     :class:`QuarterCarParams`, the others :class:`FullCarParams`)."""
     check_choice("name", name, ALL_DESIGNS)
     quarter = name == "LQRq" or name in QUARTER_SOF
-    expected = QuarterCarParams if quarter else FullCarParams
-    if params is not None and not isinstance(params, expected):
-        raise ValueError(f"params of {name} must be {expected.__name__}, got "
-                         f"{type(params).__name__}")
+    car = QuarterCarParams if quarter else FullCarParams
+    if params is not None and not isinstance(params, car):
+        raise ValueError(f"params of {name} must be {car.__name__}, got {type(params).__name__}")
+    p: Any = params  # of the design's own car (checked)
+    if name == "LQRq":
+        return lqr_quarter(p, limits)
     if quarter:
-        qp = cast("QuarterCarParams | None", params)
-        return lqr_quarter(qp, limits) if name == "LQRq" else design_quarter_sof(
-            name, qp, limits, seed)
-    fp = cast("FullCarParams | None", params)
+        return design_quarter_sof(name, p, limits, seed)
     if name == "LQRfq":
-        return lqr_per_corner(fp, limits)
+        return lqr_per_corner(p, limits)
     if name in FULL_LQR_OBJECTIVE:
-        return lqr_full(name, fp, limits)
-    return design_full_sof(name, fp, limits, seed)
-
-
-def table3_comparison(names: tuple[str, ...] = tuple(TABLE3_PUBLISHED), seed: int = 1
-                      ) -> list[dict[str, object]]:
-    """Rows ``{name, published, ours, rel_diff, published_cost, our_cost}`` for the report.
-
-    ``published`` is Table 3 (PUBLISHED); ``ours`` the same free parameters from our design with
-    Table 1 / Table 2; ``rel_diff`` = ours / published − 1 element-wise; costs by eq (29) / (47)
-    / (53) on our model (``inf`` = the published gain does not stabilise it).
-    """
-    rows = []
-    for name in names:
-        pub = TABLE3_PUBLISHED[name]
-        ours = design(name, seed=seed)
-        rows.append({"name": name, "published": pub.copy(), "ours": ours.free.copy(),
-                     "rel_diff": ours.free / pub - 1.0, "published_cost": published_cost(name),
-                     "our_cost": ours.cost})
-    return rows
+        return lqr_full(name, p, limits)
+    return design_full_sof(name, p, limits, seed)

@@ -284,10 +284,28 @@ CONTROL_PERIODS: dict[str, dict[str, float]] = {
 SUITE_CONTROLLERS: dict[str, type[Controller]] = {"QuarterCar-v0": LQRq, "FullCar-v0": LQRfq}
 
 
+def table3_comparison(names: tuple[str, ...] = tuple(lq_design.TABLE3_PUBLISHED), seed: int = 1
+                      ) -> list[dict[str, object]]:
+    """Rows ``{name, published, ours, rel_diff, published_cost, our_cost}`` for the report.
+
+    ``published`` is Table 3 (PUBLISHED); ``ours`` the same free parameters from our design with
+    Table 1 / Table 2; ``rel_diff`` = ours / published − 1 element-wise; costs by eq (29) / (47)
+    / (53) on our model (``inf`` = the published gain does not stabilise it).
+    """
+    rows = []
+    for name in names:
+        pub = lq_design.TABLE3_PUBLISHED[name]
+        ours = lq_design.design(name, seed=seed)
+        rows.append({"name": name, "published": pub.copy(), "ours": ours.free.copy(),
+                     "rel_diff": ours.free / pub - 1.0,
+                     "published_cost": lq_design.published_cost(name), "our_cost": ours.cost})
+    return rows
+
+
 def jeong2022_table3(budget: Budget = FULL) -> list[Row]:
     """Table 3 gains: published vs our designs (Table 1 parameters, Table 2 weights)."""
     rows = []
-    for r in lq_design.table3_comparison():
+    for r in table3_comparison():
         key = f"jeong2022/table3/{TABLE3_NAMES[str(r['name'])]}"
         rows.append(Row(key, _number(r["published"]), _number(r["ours"])))
         rows.append(Row(f"{key}/cost", float(cast(float, r["published_cost"])),

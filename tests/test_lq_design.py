@@ -299,7 +299,9 @@ def test_lqsof_fr5_fq6_fr6_designs():
 
 
 def test_table3_comparison_rows():
-    rows = lq.table3_comparison(("LQRq", "LQSOFq3"))
+    from baselines.reproduce import table3_comparison
+
+    rows = table3_comparison(("LQRq", "LQSOFq3"))
     assert [r["name"] for r in rows] == ["LQRq", "LQSOFq3"]
     np.testing.assert_array_equal(rows[0]["published"], K_Q_TABLE3)
     np.testing.assert_array_equal(rows[1]["published"], K_SOF3_TABLE3)
