@@ -73,7 +73,7 @@ def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:
     c, d, ep, plant = core.config, core.definition, core.ep, core.plant
     n_rows, S = core.num_envs, c.substeps
     road, core._road_now[...] = oracle_road(core)
-    limit, k_stop, half_dt = d.travel_limit_m, d.endstop_stiffness_n_m, 0.5 * c.physics_dt
+    limit, k_stop, half_dt = d.travel_limit_m, core._k_stop[:, None], 0.5 * c.physics_dt
     x, v_prev, stroke, rate = core.x, core._v_prev, core._stroke, core._rate
     peak = np.zeros_like(stroke)
     acc, tire, strokes, forces, rates = [], [], [], [], []
@@ -106,7 +106,7 @@ def oracle_advance(core: SuspensionCore, setting: np.ndarray) -> bool:
     core._sums[:, 0] = np.minimum((comfort / core._comfort_scale[:, None]) ** 2,
                                   COMFORT_CAP).sum(axis=1)
     core._sums[:, 1] = (strokes ** 2).sum(axis=(1, 2))
-    core._sums[:, 2] = ((np.stack(tire, axis=1) * core._tire_ratio) ** 2).sum(axis=(1, 2))
+    core._sums[:, 2] = ((np.stack(tire, axis=1) * core._tire_ratio[:, None]) ** 2).sum(axis=(1, 2))
     core._sums[:, 3] = (forces ** 2).sum(axis=(1, 2))
     core._contact[...] = np.any(peak > limit, axis=1)
     ep.max_stroke[...] = np.maximum(ep.max_stroke, np.abs(strokes).max(axis=(1, 2)))

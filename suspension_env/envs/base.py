@@ -95,8 +95,7 @@ class _Common:
         check_memory(self.core)
         self.config = config
         k = self.core.n_actuators
-        obs_dim = (len(self.core.plant.state_names) if config.observation == "state"
-                   else len(self.definition.sensor_names)) + k
+        obs_dim = len(self.observation_names)
         self.single_action_space = gym.spaces.Box(-1.0, 1.0, (k,), dtype=np.float32)
         # Physical signals have no hard bound: the largest float32, as Gymnasium's CartPole
         # bounds its velocities (an infinite bound is a warning of Gymnasium's env checker).
@@ -166,7 +165,8 @@ class _Common:
         """Name (with unit) of each observation entry."""
         head = (self.core.plant.state_names if self.config.observation == "state"
                 else self.definition.sensor_names)
-        return (*head, *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
+        return (*head, *self.core.extra_names,
+                *(f"previous_action_{i}" for i in range(self.core.n_actuators)))
 
     def _reference_episodes(self) -> tuple[Array, list[dict[str, float]]]:
         """The reference hardware's episode on every row's current road, speed and sensor
@@ -204,9 +204,9 @@ class _Common:
         hardware.ep._at_steps = None
         hardware.ep.scenarios = list(core.ep.scenarios)
         hardware.ep.params = list(core.ep.params)
-        if self.config.randomize:  # the same (randomised) vehicle with this hardware
-            for row, params in enumerate(core.ep.params):
-                hardware.set_vehicle(row, params)
+        for row, params in enumerate(core.ep.params):  # the same (randomised, or set by
+            if params is not self.config.params:  # options["params"]) vehicle
+                hardware.set_vehicle(row, params, own_car=bool(core.own_car[row]))
         hardware.start_rows(np.ones(n, dtype=bool))
         actions = np.tile(action, (n, 1))
         acc = [hardware.step(actions)[3]["acc_substeps"] for _ in range(core.horizon)]

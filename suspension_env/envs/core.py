@@ -34,7 +34,7 @@ from suspension_env._validation import (
     check_range,
 )
 from suspension_env.devices import ActuatorOutput, Device
-from suspension_env.envs import kernel
+from suspension_env.envs import extras, kernel
 from suspension_env.envs.batched_plant import BatchedPlant
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
@@ -95,6 +95,13 @@ class EnvConfig:
     paved_unpaved_classes: tuple[str, str]
     #: The ISO 8608 classes ``road="random"`` draws from (the definition's by default).
     road_classes: tuple[str, ...]
+    #: Append the episode's normalised context to the observation (:mod:`~.extras`).
+    context_in_obs: bool = False
+    #: The preview cars' look-ahead sensor (:mod:`~.extras`): distances ahead of each wheel
+    #: (m; empty: no preview), noise σ (m), latency (s).
+    preview_m: tuple[float, ...] = ()
+    preview_noise_m: float = 0.0
+    preview_delay_s: float = 0.0
 
     @property
     def substeps(self) -> int:
@@ -176,6 +183,7 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
             and all(c in ROAD_CLASSES for c in road_classes)):
         raise ValueError(f"road_classes must be a non-empty list of ISO 8608 classes among "
                          f"{list(ROAD_CLASSES)} (or None: the env's own), got {road_classes!r}")
+    preview = extras.check_preview(v) if "preview_m" in defaults else {}
     return EnvConfig(
         road=road, speed_kmh=(low, high), duration_s=float(v["duration_s"]),
         control_dt=float(v["control_dt"]), physics_dt=float(v["physics_dt"]),
@@ -184,7 +192,8 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
         action_mode=v["action_mode"], reward_weights=weights,
         comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
         paved_unpaved_classes=(str(classes[0]), str(classes[1])),
-        road_classes=tuple(str(c) for c in road_classes))
+        road_classes=tuple(str(c) for c in road_classes),
+        context_in_obs=extras.check_context_flag(v["context_in_obs"]), **preview)
 
 
 def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
@@ -342,7 +351,12 @@ class PlantDefinition(ABC):
             "actuator_delay_s": 0.0, "action_mode": cls.action_modes[0],
             "reward_weights": {}, "comfort_weighting": None, "params": None,
             "randomize": None, "paved_unpaved_classes": ("E", "F"), "road_classes": None,
+            "context_in_obs": False,
         }
+
+    def preview_sensor(self) -> extras.PreviewSensor | None:
+        """The look-ahead sensor of a preview car (``None``: no preview)."""
+        return None
 
     @property
     @abstractmethod
@@ -408,9 +422,10 @@ class PlantDefinition(ABC):
     # ----------------------------------------------------------------- scenario and road
     def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> EpisodeRoad:
         """The episode's road and speed: the config's, or drawn, or overridden by ``options``."""
-        unknown = sorted(set(options) - {"road", "speed_kmh"})
+        unknown = sorted(set(options) - {"road", "speed_kmh", "params"})
         if unknown:
-            raise ValueError(f"reset options must be among ['road', 'speed_kmh'], got {unknown}")
+            raise ValueError(f"reset options must be among ['params', 'road', 'speed_kmh'], got "
+                             f"{unknown}")
         road = options.get("road", self.config.road)
         check_choice("options['road']", road, ROADS)
         if road == "random":
@@ -645,7 +660,11 @@ class SuspensionCore:
         self._tire_k = d.tire_stiffness()
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
-        self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
+        # 1/m: deflection → load ratio; N/m: the end-stop rate; per row (options["params"]
+        # gives a row the normalisations of its own car, set_vehicle)
+        self._tire_ratio = np.tile(self._tire_k / self._static_load, (num_envs, 1))
+        self._k_stop = np.full(num_envs, float(d.endstop_stiffness_n_m))
+        self.own_car = np.zeros(num_envs, dtype=bool)  # set by options["params"]
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
@@ -685,6 +704,14 @@ class SuspensionCore:
         self._sensor_kernel = self._sensor_constants()
         self._readings = np.zeros((num_envs, len(self._sensor_kernel[0])))
         self._all_rows = np.ones(num_envs, dtype=bool)
+        # The observation's extras (envs/extras.py): the preview sensor with its noise (one
+        # row per control instant, the spare ones included), the episode's context.
+        self.preview = d.preview_sensor()
+        n_preview = 0 if self.preview is None or self.preview.noise_m == 0.0 else (
+            self.preview.n_entries)
+        self._preview_noise = zeros((num_envs, T + 1, n_preview))
+        self._context = zeros((num_envs, len(extras.context_names(c.params))
+                               if c.context_in_obs else 0))
 
     def _device_constants(self) -> tuple[Any, ...]:
         """What :func:`~suspension_env.envs.kernel.device_step` reads of the device (its
@@ -766,14 +793,47 @@ class SuspensionCore:
             ep.noise[i, c.n_steps + 1 :] = 0.0
             ep.scenarios[i] = scenario
             self._comfort_scale[i] = d.comfort_scale(scenario)
-            if c.randomize:
-                self.set_vehicle(i, draw_params(c.params, c.randomize, rngs[i]))
+            params = draw_params(c.params, c.randomize, rngs[i]) if c.randomize else c.params
+            if "params" in options[i]:  # this episode's own vehicle, over the draw
+                params = self._episode_params(params, options[i]["params"])
+            if params is not ep.params[i] or c.randomize:
+                self.set_vehicle(i, params, own_car="params" in options[i])
+            if self.preview is not None:  # drawn last: the other draws keep their stream
+                noise = self.preview.draw_noise(rngs[i], c.n_steps + 2)
+                if noise is not None:
+                    self._preview_noise[i] = noise
+            if c.context_in_obs:
+                self._context[i] = extras.context_vector(c.params, ep.params[i],
+                                                         scenario.speed_kmh, scenario.road,
+                                                         c.speed_kmh)
         return self.start_rows(rows)
 
-    def set_vehicle(self, row: int, params: Any) -> None:
-        """Give ``row`` its own vehicle ``params`` (domain randomisation): its own plant
-        matrices (or strut constants) from now on."""
+    def _episode_params(self, drawn: Any, option: Any) -> Any:
+        """The parameters of ``options["params"]`` over ``drawn`` (the nominal ones or their
+        ``randomize`` draw), checked by the parameter dataclass and for the stability of the
+        substep integration (:mod:`~suspension_env.envs.stability`), as ``params=`` at make."""
+        from suspension_env.envs.stability import check_substep_stability
+
+        if isinstance(option, self.definition.params_type):
+            params = option
+        else:
+            params = extras.episode_params(drawn, option)
+        trial = type(self.definition)(dataclasses.replace(self.config, params=params,
+                                                          randomize={}))
+        check_substep_stability(trial)
+        return params
+
+    def set_vehicle(self, row: int, params: Any, own_car: bool = False) -> None:
+        """Give ``row`` its own vehicle ``params``: its own plant matrices (or strut
+        constants) from now on. With ``own_car`` (``options["params"]``) also the tyre-load
+        ratio's static loads and the end-stop rate of the car built with ``params``, as
+        ``params=`` at make would; without (``randomize``'s draws) the nominal car's."""
         self.ep.params[row] = params
+        self.own_car[row] = own_car
+        d = self.definition
+        car = type(d)(dataclasses.replace(self.config, params=params)) if own_car else d
+        self._tire_ratio[row] = car.tire_stiffness() / car.static_tire_loads()
+        self._k_stop[row] = car.endstop_stiffness_n_m
         plant = self.definition.make_plant(self.hardware, params)
         self.plant.set_row(row, plant, self.num_envs)
         arrays = self._plant_arrays
@@ -866,9 +926,26 @@ class SuspensionCore:
         return self._readings
 
     def _observation(self, readings: Array | None) -> Array:
-        """The observation: the readings (or the true state) and the previous action."""
+        """The observation: the readings (or the true state), the preview cars' speed and
+        preview, the context (``context_in_obs``) and the previous action."""
         head = self.x if self.config.observation == "state" else readings
-        return np.hstack([head, self.prev_action])
+        if self.preview is None and not self.config.context_in_obs:
+            return np.hstack([head, self.prev_action])
+        parts = [head]
+        if self.preview is not None:
+            parts.append(self.preview.read(self.ep, self._preview_noise))
+        if self.config.context_in_obs:
+            parts.append(self._context)
+        return np.hstack([*parts, self.prev_action])
+
+    @property
+    def extra_names(self) -> tuple[str, ...]:
+        """Names of the observation entries between the readings and the previous actions:
+        the preview (speed, heights) and the context."""
+        names: tuple[str, ...] = () if self.preview is None else self.preview.names
+        if self.config.context_in_obs:
+            names = (*names, *extras.context_names(self.config.params))
+        return names
 
     def _advance(self, setting: Array) -> bool:
         """The step's physics substeps, every row, with the device ``setting`` held
@@ -884,7 +961,7 @@ class SuspensionCore:
             ep.layout.velocity_input, self._road_now,
             p["kind"], self._which, p["step_m"], p["kin_m"], p["out_m"], p["strut_c"],
             p["acc_row"], p["tire_row"],
-            self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, d.endstop_stiffness_n_m,
+            self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, self._k_stop,
             c.substeps,
             ride.filter.sos, ride.filter.z, ride.ring, ride.count, ride.sums, ride.maxes,
             ride.window_sum,
@@ -926,8 +1003,7 @@ class SuspensionCore:
         """Signals at an instant, including the device and end-stop force there."""
         stroke, v_rel = self.plant.kinematics(x, road_input)
         device_force = self.device.force_at(v_rel)
-        f_end = endstop_force(stroke, self.definition.travel_limit_m,
-                              self.definition.endstop_stiffness_n_m)
+        f_end = endstop_force(stroke, self.definition.travel_limit_m, self._k_stop[:, None])
         sig = self.plant.signals(x, device_force + f_end, road_input)
         sig["device_force"] = device_force
         return sig

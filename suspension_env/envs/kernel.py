@@ -142,11 +142,12 @@ def advance(
     kind: int, which: Array, step_m: Array, kin_m: Array, out_m: Array, strut_c: Array,
     acc_row: int, tire_row: int,
     # the device and the end-stops
-    law: int, cvd_fit: Array, dt: float, limit: float, k_stop: float, substeps: int,
+    law: int, cvd_fit: Array, dt: float, limit: float, k_stop: Array, substeps: int,
     # the ride metrics' state (metrics.RunningRideMetrics), advanced in place
     wk_sos: Array, wk_z: Array, ring: Array, count: Array, ride_sums: Array, ride_max: Array,
     window_sum: Array,
-    # the reward's comfort weighting: mode, Wd filter, scale per row, cap; tyre ratios (1/m)
+    # the reward's comfort weighting: mode, Wd filter, scale per row, cap; each row's tyre
+    # ratios (1/m, N × W; the end-stop rates k_stop are per row too, N/m)
     comfort_mode: int, wd_sos: Array, wd_z: Array, comfort_scale: Array, comfort_cap: float,
     tire_ratio: Array, passivity_tol_w: float,
     # outputs: outputs at the control instant, the physics-rate acceleration, contact, the
@@ -204,7 +205,7 @@ def advance(
                 force[a] = device_force(law, setting[i, a], 1.5 * rate[i, a] - 0.5 * v_prev[i, a],
                                         cvd_fit)
                 if abs(mid) > limit:
-                    force[a] += endstop_force(mid, limit, k_stop)
+                    force[a] += endstop_force(mid, limit, k_stop[i])
                 v_prev[i, a] = rate[i, a]
             if kind == LINEAR:
                 for p in range(n):
@@ -239,7 +240,7 @@ def advance(
                 max_stroke[i] = max(max_stroke[i], abs(s))
                 force[a] = f_dev
                 if abs(s) > limit:
-                    force[a] += endstop_force(s, limit, k_stop)
+                    force[a] += endstop_force(s, limit, k_stop[i])
             if injected:
                 passivity_violations[i] += 1
             if kind == LINEAR:
@@ -249,20 +250,20 @@ def advance(
                         y_last[i, p] = _output(out_m, m, p, x, i, force, road1)
                     acc = y_last[i, acc_row]
                     for b in range(w):
-                        d_tire = y_last[i, tire_row + b] * tire_ratio[b]
+                        d_tire = y_last[i, tire_row + b] * tire_ratio[i, b]
                         tire_sq += d_tire * d_tire
                 else:
                     acc = _output(out_m, m, acc_row, x, i, force, road1)
                     for b in range(w):
                         d_tire = _output(out_m, m, tire_row + b, x, i, force,
-                                         road1) * tire_ratio[b]
+                                         road1) * tire_ratio[i, b]
                         tire_sq += d_tire * d_tire
             else:
                 derivative_row(strut_c[m], x[i], force[0], road1[0], strut_y)
                 acc = strut_y[1]
                 c = strut_c[m]
                 tire = tire_deflection_row(c, x[i], road1[0])
-                d_tire = tire * tire_ratio[0]
+                d_tire = tire * tire_ratio[i, 0]
                 tire_sq += d_tire * d_tire
                 if j == substeps - 1:
                     y_last[i, 0] = acc
