@@ -23,7 +23,6 @@ noise sample, an assumption: the replayed record was read at another range).
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -189,8 +188,3 @@ class PreviewSensor:
                         lay.substeps, lay.physics_dt, noise, self.noise_m, out)
         return np.hstack([ep.speed_mps[:, None], out])
 
-
-def preview_lead_m(distances_m: Sequence[float]) -> float:
-    """Road (m) the preview needs beyond the front axle's last position: the farthest
-    distance plus one grid step, rounded up to the centimetre."""
-    return math.ceil(100.0 * max(distances_m)) / 100.0
