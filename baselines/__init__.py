@@ -19,11 +19,12 @@ from baselines.classic import CONTROLLERS as _CLASSIC
 from baselines.guard import GUARDED as _GUARDED
 from baselines.lq_controllers import LQ_CONTROLLERS as _LQ
 from baselines.lqg_tractor import TractorLQG, TractorLQR
+from baselines.preview_lqr import PREVIEW_CONTROLLERS as _PREVIEW
 from suspension_env._validation import check_choice
 
 REGISTRY: dict[str, type[Controller]] = {
     **_CLASSIC, **_LQ, TractorLQG.name: TractorLQG, TractorLQR.name: TractorLQR,
-    AdaptiveLQG.name: AdaptiveLQG, **_GUARDED}
+    AdaptiveLQG.name: AdaptiveLQG, **_PREVIEW, **_GUARDED}
 
 
 def available(env_id: str, observation: str = "sensors", action_mode: str | None = None

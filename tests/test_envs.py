@@ -47,7 +47,7 @@ def _assert_same(a, b):
 
 def test_every_environment_of_the_mission_is_registered():
     assert sorted(ENV_IDS) == sorted(suspension_env.ENV_IDS)
-    assert len(ENV_IDS) == 6
+    assert len(ENV_IDS) == 8
     for env_id in ENV_IDS:
         spec = gym.spec(env_id)
         assert spec.max_episode_steps is None and spec.vector_entry_point is not None

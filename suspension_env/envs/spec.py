@@ -62,6 +62,11 @@ class ControllerSpec:
 
     Scenario: ``road`` and ``speed_kmh`` (low, high), what ``reset`` draws;
     ``reward_weights`` and ``comfort_weighting`` as configured.
+
+    Preview (the preview cars, :mod:`~suspension_env.envs.preview`): ``preview_m`` (distances
+    ahead of each wheel, m; empty without a look-ahead sensor), ``preview_noise_m`` (σ, m),
+    ``preview_delay_s`` (latency, s); ``context_in_obs`` (the observation ends with the
+    episode's context before the previous actions, :mod:`~suspension_env.envs.extras`).
     """
 
     env_id: str
@@ -92,6 +97,10 @@ class ControllerSpec:
     speed_kmh: tuple[float, float]
     reward_weights: Mapping[str, float]
     comfort_weighting: str | None
+    preview_m: tuple[float, ...] = ()
+    preview_noise_m: float = 0.0
+    preview_delay_s: float = 0.0
+    context_in_obs: bool = False
 
     # Pickled as plain data (an env that holds its spec stays picklable): the read-only
     # mappings as dicts, the linear model as its matrices and labels (python-control's
@@ -122,7 +131,9 @@ class ControllerSpec:
         """Keyword arguments that make an env of the same physics, road, sensing and timing
         (``observation`` and ``action_mode`` left out: the caller chooses them), e.g. to tune a
         controller on training roads of this env's configuration."""
-        return {"road": self.road, "speed_kmh": self.speed_kmh, "duration_s": self.duration_s,
+        preview = ({"preview_m": self.preview_m, "preview_noise_m": self.preview_noise_m,
+                    "preview_delay_s": self.preview_delay_s} if self.preview_m else {})
+        return {**preview, "road": self.road, "speed_kmh": self.speed_kmh, "duration_s": self.duration_s,
                 "control_dt": self.control_dt, "physics_dt": self.physics_dt,
                 "sensor_noise": self.sensor_noise, "actuator_lag_s": self.actuator_lag_s,
                 "actuator_delay_s": self.actuator_delay_s,
@@ -153,7 +164,9 @@ def build_spec(definition: Any, config: Any, state_names: tuple[str, ...],
         linear_model=definition.linear_model(), travel_limit_m=float(definition.travel_limit_m),
         road=config.road, speed_kmh=tuple(config.speed_kmh),
         reward_weights=MappingProxyType(dict(config.reward_weights)),
-        comfort_weighting=config.comfort_weighting)
+        comfort_weighting=config.comfort_weighting, preview_m=tuple(config.preview_m),
+        preview_noise_m=config.preview_noise_m, preview_delay_s=config.preview_delay_s,
+        context_in_obs=config.context_in_obs)
 
 
 @functools.cache
