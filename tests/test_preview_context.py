@@ -68,7 +68,7 @@ def test_episode_params_are_checked_like_params():
     env = gym.make(QC)
     with pytest.raises(ValueError, match=r"unknown QuarterCarParams fields \['m_s'\]"):
         env.reset(options={"params": {"m_s": 500.0}})
-    with pytest.raises(ValueError, match="QuarterCarParams.k_t must be a finite number > 0"):
+    with pytest.raises(ValueError, match=r"QuarterCarParams\.k_t must be a finite number > 0"):
         env.reset(options={"params": {"k_t": -1.0}})
     with pytest.raises(ValueError, match="mapping of QuarterCarParams field names"):
         env.reset(options={"params": 3})
@@ -170,7 +170,7 @@ def test_preview_noise_is_seeded_and_scaled():
 def test_preview_arguments_are_validated():
     for kwargs, match in [({"preview_m": ()}, "preview_m must be"),
                           ({"preview_m": (1.0, 0.5)}, "strictly increasing"),
-                          ({"preview_m": (0.5, 40.0)}, r"preview_m entries must lie in \[0.0, 30.0\]"),
+                          ({"preview_m": (0.5, 40.0)}, r"entries must lie in \[0.0, 30.0\]"),
                           ({"preview_noise_m": -0.1}, r"preview_noise_m must lie in \[0.0, 0.1\]"),
                           ({"preview_delay_s": 2.0}, r"preview_delay_s must lie in \[0.0, 1.0\]")]:
         with pytest.raises(ValueError, match=match):

@@ -23,6 +23,7 @@ noise sample, an assumption: the replayed record was read at another range).
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -123,7 +124,7 @@ def check_preview(values: Mapping[str, Any]) -> dict[str, Any]:
     for d in distances:
         check_range("preview_m entries", d, 0.0, MAX_PREVIEW_M)
     out = tuple(float(d) for d in distances)
-    if any(b <= a for a, b in zip(out, out[1:], strict=False)):
+    if any(b <= a for a, b in itertools.pairwise(out)):
         raise ValueError(f"preview_m must be strictly increasing (m), got {values['preview_m']!r}")
     check_range("preview_noise_m", values["preview_noise_m"], 0.0, MAX_PREVIEW_NOISE_M)
     check_range("preview_delay_s", values["preview_delay_s"], 0.0, MAX_PREVIEW_DELAY_S)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from suspension_env.envs.base import COST_SECTION, SuspensionEnv, SuspensionVectorEnv
+from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, QuarterCarDefinition
 from suspension_env.envs.extras import PREVIEW_DEFAULTS, PreviewSensor
 from suspension_env.envs.full_car import FullCarEnv

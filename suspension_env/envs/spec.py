@@ -131,9 +131,10 @@ class ControllerSpec:
         """Keyword arguments that make an env of the same physics, road, sensing and timing
         (``observation`` and ``action_mode`` left out: the caller chooses them), e.g. to tune a
         controller on training roads of this env's configuration."""
-        preview = ({"preview_m": self.preview_m, "preview_noise_m": self.preview_noise_m,
-                    "preview_delay_s": self.preview_delay_s} if self.preview_m else {})
-        return {**preview, "road": self.road, "speed_kmh": self.speed_kmh, "duration_s": self.duration_s,
+        preview = {"preview_m": self.preview_m, "preview_noise_m": self.preview_noise_m,
+                   "preview_delay_s": self.preview_delay_s} if self.preview_m else {}
+        return {**preview, "road": self.road, "speed_kmh": self.speed_kmh,
+                "duration_s": self.duration_s,
                 "control_dt": self.control_dt, "physics_dt": self.physics_dt,
                 "sensor_noise": self.sensor_noise, "actuator_lag_s": self.actuator_lag_s,
                 "actuator_delay_s": self.actuator_delay_s,
