@@ -93,6 +93,7 @@ class _Common:
             raise ValueError(f"num_envs={num_envs}: the episode buffers of duration_s="
                              f"{config.duration_s:g} s do not fit in memory") from None
         check_memory(self.core)
+        self.core.check_definition = check_substep_stability
         self.config = config
         k = self.core.n_actuators
         obs_dim = len(self.observation_names)

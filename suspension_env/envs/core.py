@@ -20,7 +20,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -248,6 +248,13 @@ def randomized_fields(params: Any, category: str) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(params)
                  if f.name.startswith(RANDOMIZE_PREFIXES[category])
                  and f.name not in _NOT_RANDOMIZED)
+
+
+def context_fields(params: Any) -> tuple[str, ...]:
+    """The parameter fields of the episode's context (``context_in_obs``): every field some
+    randomisation category scales, in the dataclass's order."""
+    chosen = {name for cat in RANDOMIZE_PREFIXES for name in randomized_fields(params, cat)}
+    return tuple(f.name for f in dataclasses.fields(params) if f.name in chosen)
 
 
 def _check_randomize(randomize: Any, params: Any) -> dict[str, float]:
@@ -665,6 +672,9 @@ class SuspensionCore:
         self._tire_ratio = np.tile(self._tire_k / self._static_load, (num_envs, 1))
         self._k_stop = np.full(num_envs, float(d.endstop_stiffness_n_m))
         self.own_car = np.zeros(num_envs, dtype=bool)  # set by options["params"]
+        #: Checks a definition with an episode's parameters (``ValueError`` if they cannot be
+        #: simulated); the Gymnasium envs set the substep-stability check of make.
+        self.check_definition: Callable[[PlantDefinition], None] | None = None
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
@@ -710,7 +720,7 @@ class SuspensionCore:
         n_preview = 0 if self.preview is None or self.preview.noise_m == 0.0 else (
             self.preview.n_entries)
         self._preview_noise = zeros((num_envs, T + 1, n_preview))
-        self._context = zeros((num_envs, len(extras.context_names(c.params))
+        self._context = zeros((num_envs, len(extras.context_names(context_fields(c.params)))
                                if c.context_in_obs else 0))
 
     def _device_constants(self) -> tuple[Any, ...]:
@@ -803,7 +813,8 @@ class SuspensionCore:
                 if noise is not None:
                     self._preview_noise[i] = noise
             if c.context_in_obs:
-                self._context[i] = extras.context_vector(c.params, ep.params[i],
+                self._context[i] = extras.context_vector(context_fields(c.params), c.params,
+                                                         ep.params[i],
                                                          scenario.speed_kmh, scenario.road,
                                                          c.speed_kmh)
         return self.start_rows(rows)
@@ -811,16 +822,16 @@ class SuspensionCore:
     def _episode_params(self, drawn: Any, option: Any) -> Any:
         """The parameters of ``options["params"]`` over ``drawn`` (the nominal ones or their
         ``randomize`` draw), checked by the parameter dataclass and for the stability of the
-        substep integration (:mod:`~suspension_env.envs.stability`), as ``params=`` at make."""
-        from suspension_env.envs.stability import check_substep_stability
-
+        substep integration (:attr:`check_definition`, the envs' :func:`~suspension_env.envs.
+        stability.check_substep_stability`), as ``params=`` at make."""
         if isinstance(option, self.definition.params_type):
             params = option
         else:
             params = extras.episode_params(drawn, option)
         trial = type(self.definition)(dataclasses.replace(self.config, params=params,
                                                           randomize={}))
-        check_substep_stability(trial)
+        if self.check_definition is not None:
+            self.check_definition(trial)
         return params
 
     def set_vehicle(self, row: int, params: Any, own_car: bool = False) -> None:
@@ -944,7 +955,7 @@ class SuspensionCore:
         the preview (speed, heights) and the context."""
         names: tuple[str, ...] = () if self.preview is None else self.preview.names
         if self.config.context_in_obs:
-            names = (*names, *extras.context_names(self.config.params))
+            names = (*names, *extras.context_names(context_fields(self.config.params)))
         return names
 
     def _advance(self, setting: Array) -> bool:

@@ -55,29 +55,22 @@ PREVIEW_DEFAULTS = {"preview_m": DEFAULT_PREVIEW_M, "preview_noise_m": 0.0,
 
 
 # ------------------------------------------------------------------------------- context
-def context_fields(params: Any) -> tuple[str, ...]:
-    """The parameter fields of the context: every field some randomisation category scales,
-    in the dataclass's order."""
-    from suspension_env.envs.core import RANDOMIZE_PREFIXES, randomized_fields
-
-    chosen = {name for cat in RANDOMIZE_PREFIXES for name in randomized_fields(params, cat)}
-    return tuple(f.name for f in dataclasses.fields(params) if f.name in chosen)
-
-
-def context_names(params: Any) -> tuple[str, ...]:
-    """Names of the context entries (:func:`context_vector`), in observation order."""
-    return (*(f"context_{name}_rel" for name in context_fields(params)), "context_speed_rel",
+def context_names(fields: Sequence[str]) -> tuple[str, ...]:
+    """Names of the context entries (:func:`context_vector`) for the parameter ``fields`` (the
+    randomisable ones, :func:`~suspension_env.envs.core.context_fields`), in observation
+    order."""
+    return (*(f"context_{name}_rel" for name in fields), "context_speed_rel",
             "context_road_class_octaves", "context_road_event")
 
 
-def context_vector(nominal: Any, episode: Any, speed_kmh: float, road: str,
-                   speed_range_kmh: tuple[float, float]) -> Array:
+def context_vector(fields: Sequence[str], nominal: Any, episode: Any, speed_kmh: float,
+                   road: str, speed_range_kmh: tuple[float, float]) -> Array:
     """The episode's normalised context: each context parameter ``(p − p_nom) / |p_nom|``
     (dimensionless; ``p_nom`` = 0 counts as 1 in its unit), the speed ``v / v_mid − 1`` with
     ``v_mid`` the middle of ``speed_range_kmh``, the ISO 8608 class in octaves from C (0 for an
     event) and 1 for an event road (0 for a class)."""
     values = []
-    for name in context_fields(nominal):
+    for name in fields:
         p0, p = float(getattr(nominal, name)), float(getattr(episode, name))
         values.append((p - p0) / (abs(p0) if p0 != 0.0 else 1.0))
     mid = 0.5 * (speed_range_kmh[0] + speed_range_kmh[1])
