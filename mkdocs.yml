@@ -64,6 +64,9 @@ nav:
       - QuarterCarSemiActive-v0: envs/quarter-car-semi-active.md
       - FullCar-v0: envs/full-car.md
       - FullCarSemiActive-v0: envs/full-car-semi-active.md
+      - QuarterCarPreview-v0: envs/quarter-car-preview.md
+      - FullCarPreview-v0: envs/full-car-preview.md
+  - Preview and context: preview.md
   - Evaluation protocol: evaluation.md
   - Results:
       - Leaderboard: leaderboard.md

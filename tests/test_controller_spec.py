@@ -24,6 +24,8 @@ EXPECTED = {
     "suspension/QuarterCarSemiActive-v0": ("quarter_car", "semi_active", 1, 4),
     "suspension/FullCar-v0": ("full_car", "active", 4, 14),  # Jeong et al. 2022 eq 16
     "suspension/FullCarSemiActive-v0": ("full_car", "semi_active", 4, 14),
+    "suspension/QuarterCarPreview-v0": ("quarter_car", "active", 1, 4),  # with a preview
+    "suspension/FullCarPreview-v0": ("full_car", "active", 4, 14),
 }
 
 

@@ -121,6 +121,34 @@ suspension/QuarterCar-v0:
     reward_weights: {endstop: 0}
   cost_limit: 0.1
 
+# The preview car (issue 23): QuarterCar-v0's setting on its look-ahead observation (speed and
+# the road 0.5-5 m ahead, in the 4-step history too), one seed, 300k steps (the round's budget).
+suspension/QuarterCarPreview-v0:
+  n_timesteps: 300000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  learning_rate: 0.0003
+  ent_coef: 0.0
+  clip_range: 0.2
+  policy_kwargs:
+    net_arch: [64, 64]
+    log_std_init: -1.0
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
+
 suspension/QuarterCarSemiActive-v0:
   n_timesteps: 300000  # the round's budget (see the header)
   policy: MlpPolicy

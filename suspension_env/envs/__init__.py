@@ -12,6 +12,12 @@ from suspension_env.envs.full_car import (
     FullCarVectorEnv,
 )
 from suspension_env.envs.macpherson_strut import MacphersonEnv, MacphersonVectorEnv
+from suspension_env.envs.preview import (
+    FullCarPreviewEnv,
+    FullCarPreviewVectorEnv,
+    QuarterCarPreviewEnv,
+    QuarterCarPreviewVectorEnv,
+)
 from suspension_env.envs.quarter_car import (
     QuarterCarEnv,
     QuarterCarSemiActiveEnv,
@@ -22,12 +28,16 @@ from suspension_env.envs.tractor_cabin import TractorCabinEnv, TractorCabinVecto
 
 __all__ = [
     "FullCarEnv",
+    "FullCarPreviewEnv",
+    "FullCarPreviewVectorEnv",
     "FullCarSemiActiveEnv",
     "FullCarSemiActiveVectorEnv",
     "FullCarVectorEnv",
     "MacphersonEnv",
     "MacphersonVectorEnv",
     "QuarterCarEnv",
+    "QuarterCarPreviewEnv",
+    "QuarterCarPreviewVectorEnv",
     "QuarterCarSemiActiveEnv",
     "QuarterCarSemiActiveVectorEnv",
     "QuarterCarVectorEnv",

@@ -804,10 +804,11 @@ class SuspensionCore:
             ep.scenarios[i] = scenario
             self._comfort_scale[i] = d.comfort_scale(scenario)
             params = draw_params(c.params, c.randomize, rngs[i]) if c.randomize else c.params
-            if "params" in options[i]:  # this episode's own vehicle, over the draw
+            own_car = options[i].get("params") is not None
+            if own_car:  # this episode's own vehicle, over the draw
                 params = self._episode_params(params, options[i]["params"])
             if params is not ep.params[i] or c.randomize:
-                self.set_vehicle(i, params, own_car="params" in options[i])
+                self.set_vehicle(i, params, own_car=own_car)
             if self.preview is not None:  # drawn last: the other draws keep their stream
                 noise = self.preview.draw_noise(rngs[i], c.n_steps + 2)
                 if noise is not None:

@@ -90,9 +90,17 @@ class TractorCabinEnv(SuspensionEnv):
     every mass and inertia (``m_*``, ``I_*``), stiffness (``k_*``) or damping (``c_*``, ``b_*``)
     field by its own factor from U(1 − r, 1 + r); ``env.unwrapped.episode_params`` is the draw,
     reward scales stay nominal). ``reset(options={"road": …, "speed_kmh": …})`` overrides the
-    scenario for one episode. Speeds are at most what ``physics_dt`` resolves of the road
-    (636 km/h at 1 ms; :func:`~suspension_env.roads.max_speed_mps`). Unknown arguments raise
-    ``TypeError``.
+    scenario for one episode; ``options={"params": {name: value, …}}`` sets named fields of the
+    parameter dataclass for one episode (over ``randomize``'s draw, which keeps drawing the
+    others), checked as ``params`` is (each field's range, the substep stability; unknown names
+    raise ``ValueError``); the episode is then the env made with those ``params`` (its tyre-load
+    and end-stop normalisations included). ``context_in_obs`` (False): True inserts the
+    episode's normalised context before the previous actions (``observation_names``
+    ``context_*``: each mass, stiffness and damping field as ``p / p_nom − 1``, the speed as
+    ``v / v_mid − 1`` of the ``speed_kmh`` range, the ISO 8608 class in octaves from C, 1 on an
+    event road), widening the observation space (docs/preview.md). Speeds are at most what
+    ``physics_dt`` resolves of the road (636 km/h at 1 ms;
+    :func:`~suspension_env.roads.max_speed_mps`). Unknown arguments raise ``TypeError``.
 
     Every step's ``info`` holds the physical signals (SI units): ``acc`` (cabin acceleration at
     the control instant, the end of the step: a sample, do not score a ride on it),
