@@ -296,3 +296,44 @@ def _corner_rows(params: Any, corner: int) -> Array:
 
 
 PREVIEW_CONTROLLERS: dict[str, type[Controller]] = {PreviewLQR.name: PreviewLQR}
+
+
+#: The comparison of ``python -m baselines.preview_lqr``: (label, env id, controller, env
+#: arguments), every row on the test suite of its env (the same roads).
+COMPARISON = (
+    ("LQRq, no preview", "suspension/QuarterCar-v0", "LQRq", {}),
+    ("preview_lqr, the road under the wheel only", "suspension/QuarterCarPreview-v0",
+     "preview_lqr", {"preview_m": (0.0,)}),
+    ("preview_lqr, 0.5-5 m", "suspension/QuarterCarPreview-v0", "preview_lqr", {}),
+    ("preview_lqr, 0.5-5 m, noise 5 mm", "suspension/QuarterCarPreview-v0", "preview_lqr",
+     {"preview_noise_m": 0.005}),
+    ("preview_lqr, 0.5-5 m, latency 50 ms", "suspension/QuarterCarPreview-v0", "preview_lqr",
+     {"preview_delay_s": 0.05}),
+    ("LQRfq, no preview", "suspension/FullCar-v0", "LQRfq", {}),
+    ("preview_lqr, 0.5-5 m", "suspension/FullCarPreview-v0", "preview_lqr", {}),
+)
+
+
+def main() -> None:
+    """Print each :data:`COMPARISON` row's test-suite a_w, its ratio to the row of the same car
+    without preview, its end-stop contacts and the end-stop reference's."""
+    import baselines
+    from suspension_env import evaluation
+
+    print("| controller | env | a_w (m/s²) | / no preview | contacts | reference contacts |")
+    print("|---|---|---|---|---|---|")
+    base = None
+    for label, env_id, name, kwargs in COMPARISON:
+        result = evaluation.evaluate(
+            None, env_id, "test", env_kwargs={"observation": "state", **kwargs},
+            make_policy=lambda env, n=name: baselines.make(n, env))
+        a_w = result.aggregate["a_w"]
+        base = a_w if "no preview" in label else base
+        reference = sum(int(m["endstop_reference_contacts"]) for m in
+                        evaluation.reference_metrics(env_id, "test"))
+        print(f"| {label} | `{env_id}` | {a_w:.4f} | {a_w / base:.3f} | "
+              f"{result.aggregate['endstop_contacts']} | {reference} |")
+
+
+if __name__ == "__main__":
+    main()
