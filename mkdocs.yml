@@ -68,6 +68,7 @@ nav:
       - FullCarPreview-v0: envs/full-car-preview.md
   - Preview and context: preview.md
   - Evaluation protocol: evaluation.md
+  - Reference controllers: controllers.md
   - Results:
       - Leaderboard: leaderboard.md
       - Generalisation: generalisation.md
