@@ -48,7 +48,9 @@ SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
 UNSEEN_SPEED_KMH = {"suspension/TractorCabin-v0": 15.0, "suspension/Macpherson-v0": 90.0,
                     "suspension/QuarterCar-v0": 120.0,
                     "suspension/QuarterCarSemiActive-v0": 120.0,
-                    "suspension/FullCar-v0": 120.0, "suspension/FullCarSemiActive-v0": 120.0}
+                    "suspension/FullCar-v0": 120.0, "suspension/FullCarSemiActive-v0": 120.0,
+                    "suspension/QuarterCarPreview-v0": 120.0,
+                    "suspension/FullCarPreview-v0": 120.0}
 #: Relative half-range of the ``parameters_10pct`` shift.
 PARAMETER_SPREAD = 0.1
 

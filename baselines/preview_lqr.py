@@ -317,8 +317,10 @@ COMPARISON = (
 def main() -> None:
     """Print each :data:`COMPARISON` row's test-suite a_w, its ratio to the row of the same car
     without preview, its end-stop contacts and the end-stop reference's."""
-    import baselines
+    from baselines.lq_controllers import LQ_CONTROLLERS
     from suspension_env import evaluation
+
+    controllers = {**LQ_CONTROLLERS, **PREVIEW_CONTROLLERS}
 
     print("| controller | env | a_w (m/s²) | / no preview | contacts | reference contacts |")
     print("|---|---|---|---|---|---|")
@@ -326,7 +328,7 @@ def main() -> None:
     for label, env_id, name, kwargs in COMPARISON:
         result = evaluation.evaluate(
             None, env_id, "test", env_kwargs={"observation": "state", **kwargs},
-            make_policy=lambda env, n=name: baselines.make(n, env))
+            make_policy=lambda env, n=name: controllers[n](env))
         a_w = result.aggregate["a_w"]
         base = a_w if "no preview" in label else base
         reference = sum(int(m["endstop_reference_contacts"]) for m in

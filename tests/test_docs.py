@@ -66,4 +66,4 @@ def test_generated_parts_resolve():
         for m in hook.MARKER.finditer(page.read_text(encoding="utf-8")):
             assert hook._replace(m).strip(), (page.name, m[1])
     tables = hook.leaderboard_markdown()  # the summary, then each env's table and figures
-    assert tables.count("### suspension/") == len({r["env_id"] for r in hook._rows()}) == 6
+    assert tables.count("### suspension/") == len({r["env_id"] for r in hook._rows()}) == 8

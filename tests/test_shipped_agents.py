@@ -18,11 +18,19 @@ from suspension_env import evaluation
 RUNS = pinned_figures.shipped_runs()
 
 
+#: The preview cars (issue 23, docs/preview.md) ship what that round's budget trained: one
+#: constrained PPO run on the quarter car.
+PREVIEW_SHIPPED = {("ppo", "QuarterCarPreview-v0", "seed0")}
+PREVIEW_IDS = ("suspension/QuarterCarPreview-v0", "suspension/FullCarPreview-v0")
+
+
 def test_a_ppo_and_a_sac_agent_ship_for_every_env():
     shipped = {tuple(run.parts[-3:]) for run in RUNS}
     expected = {(algo, env_id.split("/")[1], f"seed{seed}") for algo in ("ppo", "sac")
-                for env_id in suspension_env.ENV_IDS for seed in range(3)}
-    assert shipped == expected  # three training seeds each (docs/training.md)
+                for env_id in suspension_env.ENV_IDS if env_id not in PREVIEW_IDS
+                for seed in range(3)}
+    # three training seeds each (docs/training.md); the preview cars: PREVIEW_SHIPPED
+    assert shipped == expected | PREVIEW_SHIPPED
 
 
 def test_the_shipped_folder_is_under_10_mb():

@@ -226,3 +226,31 @@ suspension/FullCarSemiActive-v0:
     randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
     reward_weights: {endstop: 0}
   cost_limit: 0.1
+
+# FullCarPreview-v0: FullCar-v0's setting on the preview observation (issue 23; not trained
+# here: only PPO on QuarterCarPreview-v0 ships, seed 0).
+suspension/FullCarPreview-v0:
+  n_timesteps: 300000  # the round's budget (see the header)
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.98
+  gae_lambda: 0.95
+  learning_rate: 0.0003
+  ent_coef: 0.0
+  clip_range: 0.2
+  policy_kwargs:
+    net_arch: [64, 64]
+    log_std_init: -1.0
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1

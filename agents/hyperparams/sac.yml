@@ -160,3 +160,57 @@ suspension/FullCarSemiActive-v0:
     randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
     reward_weights: {endstop: 0}
   cost_limit: 0.1
+
+# QuarterCarPreview-v0: QuarterCar-v0's setting on the preview observation (issue 23; not trained
+# here: only PPO on QuarterCarPreview-v0 ships, seed 0).
+suspension/QuarterCarPreview-v0:
+  n_timesteps: 150000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
+  learning_starts: 1000
+  buffer_size: 150000
+  batch_size: 256
+  gamma: 0.98
+  tau: 0.005
+  learning_rate: 0.0003
+  train_freq: 1
+  gradient_steps: 2
+  policy_kwargs:
+    net_arch: [64, 64]
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
+
+# FullCarPreview-v0: FullCar-v0's setting on the preview observation (issue 23; not trained
+# here: only PPO on QuarterCarPreview-v0 ships, seed 0).
+suspension/FullCarPreview-v0:
+  n_timesteps: 150000
+  policy: MlpPolicy
+  n_envs: 8
+  normalize: true
+  env_wrapper:
+  - suspension_env.wrappers.ObservationHistory:
+      n_frames: 4
+  learning_starts: 1000
+  buffer_size: 150000
+  batch_size: 256
+  gamma: 0.98
+  tau: 0.005
+  learning_rate: 0.0003
+  train_freq: 1
+  gradient_steps: 2
+  policy_kwargs:
+    net_arch: [64, 64]
+  env_kwargs:
+    speed_kmh: [20.0, 130.0]
+    road_classes: [A, B, C, D, E]
+    randomize: {mass: 0.1, stiffness: 0.1, damping: 0.1}
+    reward_weights: {endstop: 0}
+  cost_limit: 0.1
