@@ -41,7 +41,8 @@ A controller whose observer predicts with its own command learns the action sent
 ``predict`` (a trained agent) with it. Registered variants (:data:`GUARDED`): ``<name>+guard``
 for skyhook (every semi-active env), Ahn et al. 2023's LQG (Ahn et al. 2023), Sohn et al. 2004's
 adaptive LQG (Sohn et al. 2004) and the best LQ design of each active car (Jeong et al. 2022:
-LQSOFq2, LQRf3). Their horizon and margin (:data:`TUNED`) come from the validation suite only
+LQSOFq2, LQRf3) and ``preview_lqr`` on the preview cars (docs/preview.md).
+Their horizon and margin (:data:`TUNED`) come from the validation suite only
 (:mod:`baselines.guard_tuning`).
 """
 
@@ -59,6 +60,7 @@ from baselines.classic import Skyhook
 from baselines.lq_controllers import LQRf3, LQSOFq2
 from baselines.lqg_tractor import TractorLQG
 from baselines.observers import velocity_rows
+from baselines.preview_lqr import PreviewLQR
 from suspension_env.envs.spec import ControllerSpec
 from suspension_env.plants import full_car, macpherson
 
@@ -128,6 +130,10 @@ TUNED: dict[tuple[str, str], GuardSetting] = {
     ("LQSOFq2", "suspension/QuarterCar-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
     # 0.427, 0 → 0.427, 0 [0]
     ("LQRf3", "suspension/FullCar-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.5230, 0 → 0.5230, 0 [0]
+    ("preview_lqr", "suspension/QuarterCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.2365, 0 → 0.2366, 0 [0]
+    ("preview_lqr", "suspension/FullCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
 }
 
 
@@ -398,7 +404,8 @@ def guarded(inner: type[Controller]) -> type[GuardedController]:
 
 #: The guarded variants, by registry name.
 GUARDED: dict[str, type[GuardedController]] = {
-    cls.name: cls for cls in map(guarded, (Skyhook, TractorLQG, AdaptiveLQG, LQSOFq2, LQRf3))}
+    cls.name: cls for cls in map(guarded, (Skyhook, TractorLQG, AdaptiveLQG, LQSOFq2, LQRf3,
+                                           PreviewLQR))}
 
 
 __all__ = ["DEFAULT_SETTING", "GUARDED", "HORIZON_RANGE_S", "MARGIN_RANGE", "TUNED",

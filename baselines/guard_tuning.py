@@ -59,6 +59,8 @@ VARIANTS: dict[str, tuple[str, ...]] = {
     FULL_CAR_SEMI_ACTIVE: ("skyhook+guard",),
     QUARTER_CAR: ("LQSOFq2+guard",),
     FULL_CAR: ("LQRf3+guard",),
+    "suspension/QuarterCarPreview-v0": ("preview_lqr+guard",),
+    "suspension/FullCarPreview-v0": ("preview_lqr+guard",),
 }
 
 

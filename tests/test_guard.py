@@ -41,7 +41,9 @@ def test_leaderboard_offers_the_guarded_variants():
         TRACTOR: {"skyhook+guard (state)", "lqg+guard"},
         MACPHERSON: {"skyhook+guard", "adaptive_lqg+guard"},
         QCSA: {"skyhook+guard"}, "suspension/FullCarSemiActive-v0": {"skyhook+guard"},
-        QC: {"LQSOFq2+guard"}, "suspension/FullCar-v0": {"LQRf3+guard (state)"}}
+        QC: {"LQSOFq2+guard"}, "suspension/FullCar-v0": {"LQRf3+guard (state)"},
+        "suspension/QuarterCarPreview-v0": {"preview_lqr+guard (state)"},
+        "suspension/FullCarPreview-v0": {"LQRf3+guard (state)", "preview_lqr+guard (state)"}}
     for env_id, names in expected.items():
         offered = {e.name for e in baseline_entries(env_id, names=list(GUARDED))}
         assert offered == names, env_id
