@@ -9,7 +9,9 @@ force; passivity, bounds, lag, delay) → ``control_dt / physics_dt`` plant subs
 device force at the current stroke rate plus the end-stop force → sensors → reward components →
 ``info``.
 
-What differs between plants lives in a :class:`PlantDefinition` (``envs/definitions.py``).
+What differs between plants lives in a :class:`~suspension_env.envs.plant_definition.
+PlantDefinition` (``envs/definitions.py``); the env's validated arguments in an
+:class:`~suspension_env.envs.config.EnvConfig`.
 Everything exogenous to an episode — the scenario, the road and every sensor-noise sample — is
 drawn at reset from that episode's Generator, so an environment inside a batch keeps exactly the
 random stream it would have alone.
@@ -19,506 +21,30 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from abc import ABC, abstractmethod
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from suspension_env import metrics
-from suspension_env._validation import (
-    check_choice,
-    check_nonnegative,
-    check_positive,
-    check_range,
-)
-from suspension_env.devices import ActuatorOutput, Device
 from suspension_env.envs import extras, kernel
-from suspension_env.envs.batched_plant import BatchedPlant
-from suspension_env.roads import (
-    ISO8608_BAND_CPM,
-    PROFILE_SAMPLES_PER_WAVELENGTH,
-    ROAD_CLASSES,
-    RoadProfile,
-    correlated_pair,
-    iso8608,
-    kmh_to_mps,
-    max_speed_mps,
-    one_minus_cos_bump,
-    paved_unpaved_paved_profile,
-    profile_dx_m,
-    sine_sweep_bump,
-    wheel_layout,
+from suspension_env.envs.config import (
+    COMFORT_CAP,
+    REWARD_COMPONENTS,
+    STATE_LIMIT,
+    context_fields,
+    draw_params,
 )
-
-if TYPE_CHECKING:
-    import control
+from suspension_env.envs.plant_definition import (
+    EpisodeRoad,
+    PlantDefinition,
+    endstop_force,
+    profile_samples,
+)
+from suspension_env.roads import wheel_layout
 
 Array = np.ndarray
-
-EVENTS = ("bump", "sine_sweep", "paved_unpaved")
-ROADS = ("random", *ROAD_CLASSES, *EVENTS)  # the accepted values of ``road``
-OBSERVATION_MODES = ("sensors", "state")
-REWARD_COMPONENTS = ("comfort", "stroke", "tire", "effort", "endstop")
-DEFAULT_REWARD_WEIGHTS = {"comfort": 1.0, "stroke": 0.1, "tire": 0.1, "effort": 0.0,
-                          "endstop": 10.0}
-#: Bound of one step's comfort penalty: |acc| beyond 5 × the road's scale counts as 5 ×. An
-#: end-stop impact (tens of m/s² for one step) would otherwise outweigh a whole episode of ride,
-#: and the ``endstop`` component prices contacts instead.
-COMFORT_CAP = 25.0
-#: Substep counts must be whole: control_dt / physics_dt within this relative tolerance.
-_RATIO_TOL = 1e-9
-#: No suspension state (m, m/s, rad, rad/s) reaches this: beyond it (or NaN) the simulation
-#: has diverged, and the step raises before any observation or reward shows it.
-STATE_LIMIT = 1e6
-
-
-@dataclass(frozen=True)
-class EnvConfig:
-    """The validated keyword arguments common to every environment (see the env docstrings)."""
-
-    road: str
-    speed_kmh: tuple[float, float]
-    duration_s: float
-    control_dt: float
-    physics_dt: float
-    observation: str
-    sensor_noise: float
-    actuator_lag_s: float
-    actuator_delay_s: float
-    action_mode: str
-    reward_weights: Mapping[str, float]
-    comfort_weighting: str | None
-    params: Any
-    randomize: Mapping[str, float]
-    paved_unpaved_classes: tuple[str, str]
-    #: The ISO 8608 classes ``road="random"`` draws from (the definition's by default).
-    road_classes: tuple[str, ...]
-    #: Append the episode's normalised context to the observation (:mod:`~.extras`).
-    context_in_obs: bool = False
-    #: The preview cars' look-ahead sensor (:mod:`~.extras`): distances ahead of each wheel
-    #: (m; empty: no preview), noise σ (m), latency (s).
-    preview_m: tuple[float, ...] = ()
-    preview_noise_m: float = 0.0
-    preview_delay_s: float = 0.0
-
-    @property
-    def substeps(self) -> int:
-        """Physics substeps per control step."""
-        return round(self.control_dt / self.physics_dt)
-
-    @property
-    def n_steps(self) -> int:
-        """Control steps per episode."""
-        return round(self.duration_s / self.control_dt)
-
-
-def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
-    """Validate the env keyword arguments against ``definition``'s defaults and ranges.
-
-    Unknown keywords raise ``TypeError``; bad values raise ``ValueError`` naming the argument.
-    """
-    defaults = definition.defaults()
-    unknown = sorted(set(kwargs) - set(defaults))
-    if unknown:
-        raise TypeError(f"unknown keyword argument(s) {unknown}; accepted: {sorted(defaults)}")
-    v = {**defaults, **kwargs}
-
-    road = v["road"]
-    check_choice("road", road, ROADS)
-
-    speed = v["speed_kmh"]
-    if isinstance(speed, tuple | list):
-        if len(speed) != 2:
-            raise ValueError(f"speed_kmh must be a number or a (low, high) pair, got {speed!r}")
-        check_positive("speed_kmh low", speed[0])
-        check_positive("speed_kmh high", speed[1])
-        low, high = float(speed[0]), float(speed[1])
-        if low > high:
-            raise ValueError(f"speed_kmh must be (low, high) with low <= high, got {speed!r}")
-    else:
-        check_positive("speed_kmh", speed)
-        low = high = float(speed)
-
-    check_positive("duration_s", v["duration_s"])
-    check_positive("control_dt", v["control_dt"])
-    check_positive("physics_dt", v["physics_dt"])
-    ratio = v["control_dt"] / v["physics_dt"]
-    if ratio < 1 - _RATIO_TOL or abs(ratio - round(ratio)) > _RATIO_TOL * ratio:
-        raise ValueError(f"control_dt must be a whole multiple (>= 1) of physics_dt, got "
-                         f"control_dt={v['control_dt']!r}, physics_dt={v['physics_dt']!r}")
-    if v["duration_s"] < v["control_dt"]:
-        raise ValueError(f"duration_s must be >= control_dt, got {v['duration_s']!r}")
-    _check_speed("speed_kmh", high, v["physics_dt"], speed)
-    check_choice("observation", v["observation"], OBSERVATION_MODES)
-    check_nonnegative("sensor_noise", v["sensor_noise"])
-    check_nonnegative("actuator_lag_s", v["actuator_lag_s"])
-    _check_delay(v["actuator_delay_s"], v["control_dt"], v["duration_s"])
-    check_choice("action_mode", v["action_mode"], definition.action_modes)
-    check_choice("comfort_weighting", v["comfort_weighting"], (None, "Wk", "Wd"))
-
-    weights = _check_mapping("reward_weights", v["reward_weights"], REWARD_COMPONENTS,
-                             "weights >= 0")
-    for name, w in weights.items():
-        check_nonnegative(f"reward_weights[{name!r}]", w)
-    weights = {**DEFAULT_REWARD_WEIGHTS, **{k: float(w) for k, w in weights.items()}}
-
-    params = v["params"]
-    if params is None:
-        params = definition.params_type()
-    elif not isinstance(params, definition.params_type):
-        raise ValueError(f"params must be a {definition.params_type.__name__}, got "
-                         f"{type(params).__name__}")
-    randomize = _check_randomize(v["randomize"], params)
-    classes = v["paved_unpaved_classes"]
-    if not (isinstance(classes, tuple | list) and len(classes) == 2
-            and all(c in ROAD_CLASSES for c in classes)):
-        raise ValueError("paved_unpaved_classes must be a (paved, unpaved) pair of ISO 8608 "
-                         f"classes among {list(ROAD_CLASSES)}, got {classes!r}")
-    road_classes = v["road_classes"]
-    if road_classes is None:
-        road_classes = definition.random_road_classes
-    if not (isinstance(road_classes, tuple | list) and road_classes
-            and all(c in ROAD_CLASSES for c in road_classes)):
-        raise ValueError(f"road_classes must be a non-empty list of ISO 8608 classes among "
-                         f"{list(ROAD_CLASSES)} (or None: the env's own), got {road_classes!r}")
-    preview = extras.check_preview(v) if "preview_m" in defaults else {}
-    return EnvConfig(
-        road=road, speed_kmh=(low, high), duration_s=float(v["duration_s"]),
-        control_dt=float(v["control_dt"]), physics_dt=float(v["physics_dt"]),
-        observation=v["observation"], sensor_noise=float(v["sensor_noise"]),
-        actuator_lag_s=float(v["actuator_lag_s"]), actuator_delay_s=float(v["actuator_delay_s"]),
-        action_mode=v["action_mode"], reward_weights=weights,
-        comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
-        paved_unpaved_classes=(str(classes[0]), str(classes[1])),
-        road_classes=tuple(str(c) for c in road_classes),
-        context_in_obs=extras.check_context_flag(v["context_in_obs"]), **preview)
-
-
-def _check_speed(name: str, speed_kmh: float, physics_dt: float, given: Any) -> None:
-    """``ValueError`` unless ``speed_kmh`` is at most the fastest speed whose ISO 8608 road the
-    physics step resolves in time (:func:`~suspension_env.roads.max_speed_mps`,
-    ``v · physics_dt ≤ 1 / (2 n_high)``): faster, the band's shortest waves (0.353 m) pass a
-    wheel in less than two physics steps and the held road input aliases them. The road's own
-    grid is fixed in space (:func:`~suspension_env.roads.profile_dx_m`) and sets no limit."""
-    limit = max_speed_mps(physics_dt) * 3.6
-    if speed_kmh > limit:
-        raise ValueError(f"{name} must lie in (0, {limit:.6g}] km/h at physics_dt={physics_dt:g}"
-                         f" s (the road's ISO 8608 band, up to {ISO8608_BAND_CPM[1]:g} cycles/m,"
-                         f" resolved at the physics step), got {given!r}")
-
-
-def _check_delay(delay_s: Any, control_dt: float, duration_s: float) -> None:
-    """``ValueError`` unless ``delay_s`` is a whole number of control steps, shorter than the
-    episode: the device takes one command per control step and holds its setting over it, so
-    a delay is exact only in whole steps (never rounded in silence)."""
-    check_nonnegative("actuator_delay_s", delay_s)
-    steps = delay_s / control_dt
-    if abs(steps - round(steps)) > _RATIO_TOL * max(steps, 1.0):
-        raise ValueError(f"actuator_delay_s must be a whole number of control steps (control_dt"
-                         f"={control_dt:g} s: 0, {control_dt:g}, {2 * control_dt:g}, … s), got "
-                         f"{delay_s!r}")
-    if delay_s >= duration_s:
-        raise ValueError(f"actuator_delay_s must be < duration_s={duration_s:g} s (the "
-                         f"actuator would never act), got {delay_s!r}")
-
-
-def _check_mapping(name: str, value: Any, keys: Iterable[str], values: str) -> Mapping:
-    """``value`` if it is a mapping whose keys are among ``keys``; else ``ValueError``."""
-    keys = list(keys)
-    if not isinstance(value, Mapping):
-        raise ValueError(f"{name} must be a mapping of {keys} to {values}, got {value!r}")
-    bad = sorted(set(value) - set(keys))
-    if bad:
-        raise ValueError(f"{name} keys must be among {keys}, got {bad}")
-    return value
-
-
-#: Domain randomisation categories and the parameter fields (by prefix) each one scales.
-RANDOMIZE_PREFIXES = {"mass": ("m_", "I_"), "stiffness": ("k_",), "damping": ("c_", "b_")}
-#: Fields that describe reference hardware, not the vehicle: never randomised.
-_NOT_RANDOMIZED = ("c_passive",)
-#: Largest relative half-range: beyond ±50 % a "vehicle" is another vehicle.
-MAX_RANDOMIZE = 0.5
-
-
-def randomized_fields(params: Any, category: str) -> tuple[str, ...]:
-    """Fields of ``params`` scaled by the randomisation ``category``."""
-    return tuple(f.name for f in dataclasses.fields(params)
-                 if f.name.startswith(RANDOMIZE_PREFIXES[category])
-                 and f.name not in _NOT_RANDOMIZED)
-
-
-def context_fields(params: Any) -> tuple[str, ...]:
-    """The parameter fields of the episode's context (``context_in_obs``): every field some
-    randomisation category scales, in the dataclass's order."""
-    chosen = {name for cat in RANDOMIZE_PREFIXES for name in randomized_fields(params, cat)}
-    return tuple(f.name for f in dataclasses.fields(params) if f.name in chosen)
-
-
-def _check_randomize(randomize: Any, params: Any) -> dict[str, float]:
-    if randomize is None:
-        return {}
-    _check_mapping("randomize", randomize, RANDOMIZE_PREFIXES,
-                   f"relative half-ranges in [0, {MAX_RANDOMIZE}] (or None)")
-    out = {}
-    for category, half_range in randomize.items():
-        check_range(f"randomize[{category!r}]", half_range, 0.0, MAX_RANDOMIZE)
-        if not randomized_fields(params, category):
-            raise ValueError(f"randomize[{category!r}]: {type(params).__name__} has no "
-                             f"{category} parameters")
-        out[category] = float(half_range)
-    return out
-
-
-def draw_params(params: Any, randomize: Mapping[str, float], rng: np.random.Generator) -> Any:
-    """``params`` with each randomised field scaled by a factor drawn from U(1 − r, 1 + r)."""
-    changes = {}
-    for category in sorted(randomize):
-        r = randomize[category]
-        for name in randomized_fields(params, category):
-            changes[name] = getattr(params, name) * float(rng.uniform(1.0 - r, 1.0 + r))
-    return dataclasses.replace(params, **changes)
-
-
-@dataclass(frozen=True)
-class EpisodeRoad:
-    """One episode's road: a class letter or an event, at a constant speed."""
-
-    road: str
-    speed_kmh: float
-
-
-class PlantDefinition(ABC):
-    """Everything plant-specific an environment needs; one subclass per registered env.
-
-    Class attributes
-    ----------------
-    env_id : the registered id of the env built on this definition.
-    params_type : the parameter dataclass accepted by ``params``.
-    action_modes : accepted ``action_mode`` values (the first is the default).
-    random_road_classes : classes drawn when ``road="random"`` (the ``road_classes`` default).
-    n_tracks, wheelbase : road tracks (1 or 2) and whether the rear axle sees the front track.
-    travel_limit_m : suspension travel (± m) beyond which the end-stop acts.
-    endstop_stiffness_n_m : end-stop spring rate (N/m).
-    acc_ref_m_s2, force_ref_n : reward scales (see the env docstrings); ``acc_ref_m_s2`` was
-        measured on class C at ``acc_ref_speed_kmh``.
-    force_scale_n : N per unit action in the ``"force"`` action mode.
-    n_noise, sensor_names : standard normals drawn per observation; names of the sensor readings.
-    sensor_recipe : each reading, in observation order: ``(sensor, output, signal, index,
-        noise column)`` with ``sensor`` a key of :meth:`make_sensors`, ``output`` ``"value"``
-        (accelerometer, gyroscope), ``"position"`` or ``"rate"`` (an LVDT channel ``index``),
-        read from ``signal[index]`` at the control instant (the compiled step's recipe; it reads
-        what :meth:`sensor_observation` reads).
-    """
-
-    env_id: str
-    params_type: type
-    action_modes: tuple[str, ...]
-    random_road_classes: tuple[str, ...]
-    default_speed_kmh: float | tuple[float, float]
-    default_duration_s: float = 10.0
-    n_tracks: int = 1
-    travel_limit_m: float
-    endstop_stiffness_n_m: float
-    acc_ref_m_s2: float
-    acc_ref_speed_kmh: float = 60.0
-    force_ref_n: float
-    force_scale_n: float
-    n_noise: int
-    sensor_names: tuple[str, ...]
-    sensor_recipe: tuple[tuple[str, str, str, int, int], ...]
-    #: The reference hardware, in words (``reference_metrics()``; comfort reductions are
-    #: against it).
-    reference_name: str = "the reference hardware"
-    #: The end-stop reference, the admissibility bar of the leaderboard: the reference hardware
-    #: (``None``), or, where the env's device cannot reproduce its force, that device held at
-    #: this ``"damping"``-mode setting (``endstop_reference_metrics()``).
-    endstop_reference_setting: float | None = None
-    endstop_reference_name: str | None = None  # ``None``: ``reference_name``
-    #: The speed benchmark's targets for this env (``python -m suspension_env.benchmark``):
-    #: single-env step time / CartPole-v1's at the default configuration and at one substep.
-    benchmark_max_ratios: tuple[float, float] = (3.0, 2.0)
-    #: Samples per shortest ISO 8608 wave on the road's grid (``road_dx_m``).
-    road_samples_per_wavelength: int = PROFILE_SAMPLES_PER_WAVELENGTH
-
-    def __init__(self, config: EnvConfig) -> None:
-        self.config = config
-        self.params = config.params
-
-    # ----------------------------------------------------------------- construction hooks
-    @classmethod
-    def defaults(cls) -> dict[str, Any]:
-        """Default keyword arguments of the env."""
-        return {
-            "road": "random", "speed_kmh": cls.default_speed_kmh,
-            "duration_s": cls.default_duration_s, "control_dt": 0.01, "physics_dt": 0.001,
-            "observation": "sensors", "sensor_noise": 1.0, "actuator_lag_s": 0.0,
-            "actuator_delay_s": 0.0, "action_mode": cls.action_modes[0],
-            "reward_weights": {}, "comfort_weighting": None, "params": None,
-            "randomize": None, "paved_unpaved_classes": ("E", "F"), "road_classes": None,
-            "context_in_obs": False,
-        }
-
-    def preview_sensor(self) -> extras.PreviewSensor | None:
-        """The look-ahead sensor of a preview car (``None``: no preview)."""
-        return None
-
-    @property
-    @abstractmethod
-    def wheelbase_m(self) -> float | None:
-        """Front-to-rear axle distance (m), or ``None`` for a single axle."""
-
-    @abstractmethod
-    def make_plant(self, hardware: str, params: Any = None) -> BatchedPlant:
-        """The controlled (``"controlled"``) or the reference (``"reference"``) plant, with the
-        config's parameters or ``params``."""
-
-    @abstractmethod
-    def make_device(self, hardware: str, num_envs: int) -> Device:
-        """The actuator: the controllable device, or the reference's fixed hardware."""
-
-    @property
-    @abstractmethod
-    def action_map(self) -> Any:
-        """The controllable device's action map for the config's ``action_mode``
-        (:mod:`suspension_env.action_maps`)."""
-
-    def command(self, device: Device, action: Array, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        """Apply a scaled action (N, n_actuators) in [-1, 1]: ``(device output, force_cmd)``."""
-        return self.action_map.apply(device, action, v_rel)
-
-    def reference_command(self, device: Device, v_rel: Array) -> tuple[ActuatorOutput, Array]:
-        """The reference hardware's fixed setting: a constant damper, or no force at all."""
-        out = device.step_passive(v_rel)
-        return out, out.force
-
-    @abstractmethod
-    def neutral_action(self) -> Array:
-        """The action of the mid-range constant damper (or ``u = 0``): (n_actuators,)."""
-
-    @abstractmethod
-    def make_sensors(self, num_envs: int) -> dict[str, Any]:
-        """Batched sensor objects for the ``"sensors"`` observation."""
-
-    @abstractmethod
-    def sensor_observation(self, sensors: dict[str, Any], sig: dict[str, Array],
-                           noise: Array, mask: Array | None) -> Array:
-        """Sensor readings (N, n_readings) from the signals, consuming ``noise`` (N, n_noise);
-        only the rows in ``mask`` (all if ``None``) advance the sensors' filter states."""
-
-    @abstractmethod
-    def linear_model(self) -> control.StateSpace:
-        """Continuous linear model of the controlled plant."""
-
-    @abstractmethod
-    def static_tire_loads(self) -> Array:
-        """Static load per wheel (N), the reference of the dynamic tyre load ratio."""
-
-    @abstractmethod
-    def tire_stiffness(self) -> Array:
-        """Tyre stiffness per wheel (N/m): dynamic tyre load = stiffness × deflection."""
-
-    def mount_deflections(self, x: Array, sig: dict[str, Array]) -> tuple[Array, Array]:
-        """For the side view (:mod:`~suspension_env.envs.rendering`): the deflection (m) of
-        the mount above each wheel, (N, W), and which of them hold the controlled device, (W,);
-        by default the actuated strokes, one actuator per wheel."""
-        return sig["stroke"], np.ones(sig["stroke"].shape[1], dtype=bool)
-
-    # ----------------------------------------------------------------- scenario and road
-    def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> EpisodeRoad:
-        """The episode's road and speed: the config's, or drawn, or overridden by ``options``."""
-        unknown = sorted(set(options) - {"road", "speed_kmh", "params"})
-        if unknown:
-            raise ValueError(f"reset options must be among ['params', 'road', 'speed_kmh'], got "
-                             f"{unknown}")
-        road = options.get("road", self.config.road)
-        check_choice("options['road']", road, ROADS)
-        if road == "random":
-            classes = self.config.road_classes
-            road = classes[int(rng.integers(len(classes)))]
-        if "speed_kmh" in options:
-            speed = options["speed_kmh"]
-            check_positive("options['speed_kmh']", speed)
-            _check_speed("options['speed_kmh']", speed, self.config.physics_dt, speed)
-        else:
-            low, high = self.config.speed_kmh
-            speed = low if low == high else float(rng.uniform(low, high))
-        return EpisodeRoad(road, float(speed))
-
-    def comfort_scale(self, scenario: EpisodeRoad) -> float:
-        """The episode's comfort scale (m/s²): ``acc_ref_m_s2`` moved to the episode's road.
-
-        On an ISO 8608 class the road velocity is white with intensity ∝ G_d(n0)·v, so a linear
-        ride's RMS acceleration scales as ``2^(class − C) · √(v / v_ref)``: every episode then
-        scores about −1 per step for the mid-range hardware, whatever its road, and the return
-        measures the ride relative to its road (as the reduction ratio does) rather than the
-        road's roughness. Events keep ``acc_ref_m_s2``.
-        """
-        if scenario.road not in ROAD_CLASSES:
-            return self.acc_ref_m_s2
-        classes = list(ROAD_CLASSES)
-        octaves = classes.index(scenario.road) - classes.index("C")
-        return self.acc_ref_m_s2 * 2.0**octaves * math.sqrt(
-            scenario.speed_kmh / self.acc_ref_speed_kmh)
-
-    @property
-    def road_dx_m(self) -> float:
-        """Step (m) of the road's spatial grid: ``road_samples_per_wavelength`` samples per
-        shortest wave of the ISO 8608 band (:func:`~suspension_env.roads.profile_dx_m`)."""
-        return profile_dx_m(samples_per_wavelength=self.road_samples_per_wavelength)
-
-    def road_length_m(self, speed_kmh: float) -> float:
-        """Road (m) an episode at ``speed_kmh`` covers: from the rear axle at ``t = 0`` to the
-        front axle two control steps after the end (the spare step a batch may take, and the
-        velocity input's look-ahead of one physics step), plus one sample."""
-        c = self.config
-        return ((self.wheelbase_m or 0.0) + kmh_to_mps(speed_kmh) * (c.n_steps + 2)
-                * c.control_dt + self.road_dx_m)
-
-    def make_road(self, scenario: EpisodeRoad, rng: np.random.Generator) -> RoadProfile:
-        """The episode's tracks (one, or the full car's left and right) on the fixed grid
-        ``−L_wb + n · dx``, ``dx = road_dx_m`` (set by the ISO 8608 band, never by the speed or
-        ``physics_dt``): the kernel interpolates them at each wheel and substep."""
-        c = self.config
-        speed = kmh_to_mps(scenario.speed_kmh)
-        duration = c.n_steps * c.control_dt
-        behind = self.wheelbase_m or 0.0
-        dx = self.road_dx_m
-        length = self.road_length_m(scenario.speed_kmh)
-        if scenario.road in ROAD_CLASSES:
-            # Ahn et al. 2023 eq (32): independent left and right tracks (the left one drawn first).
-            z = iso8608(scenario.road, length, dx, rng, size=self.n_tracks)
-            if self.n_tracks == 2:
-                z = correlated_pair(z[0], z[1], 0.0)
-            return RoadProfile(-behind, dx, z, speed)
-        if scenario.road in ("bump", "sine_sweep"):
-            # The closed-form events sampled on the same grid (the same on every track,
-            # Jeong et al. 2022: "the bump is evenly applied to the left and right wheels").
-            profile = one_minus_cos_bump if scenario.road == "bump" else sine_sweep_bump
-            x = -behind + dx * np.arange(_profile_samples(length, dx))
-            return RoadProfile(-behind, dx, np.repeat(profile(x)[None], self.n_tracks, axis=0),
-                               speed)
-        # Sohn et al. 2004's paved → unpaved → paved run, in three equal thirds of the episode; the
-        # last paved part runs on over the whole grid (the front axle's lead and the spare steps).
-        paved, unpaved = c.paved_unpaved_classes
-        last = (length - dx) / speed - 2 * duration / 3
-        _, z = paved_unpaved_paved_profile(rng, speed, (duration / 3, duration / 3, last),
-                                           start_m=-behind, paved_class=paved,
-                                           unpaved_class=unpaved, dx_m=dx)
-        return RoadProfile(-behind, dx, np.repeat(z[None], self.n_tracks, axis=0), speed)
-
-
-def _profile_samples(length_m: float, dx_m: float) -> int:
-    """Samples of a road ``length_m`` long at ``dx_m`` (as :func:`~suspension_env.roads.iso8608`
-    counts them)."""
-    return math.floor(length_m / dx_m + 1e-9) + 1
-
-
-def endstop_force(stroke: Array, limit_m: float, stiffness_n_m: float) -> Array:
-    """Stiff bump/rebound stop: ``−k (s − clip(s, −limit, limit))`` (N), zero inside the travel."""
-    return -stiffness_n_m * (np.maximum(stroke - limit_m, 0.0) + np.minimum(stroke + limit_m, 0.0))
 
 
 @dataclass(frozen=True)
@@ -654,7 +180,7 @@ class SuspensionCore:
         layout = RoadLayout(track, lag, d.road_dx_m, c.physics_dt, S,
                             self.plant.road_input == "velocity")
         # Sized for the config's top speed (a faster reset option grows it).
-        n_x = _profile_samples(d.road_length_m(c.speed_kmh[1]), layout.dx_m)
+        n_x = profile_samples(d.road_length_m(c.speed_kmh[1]), layout.dx_m)
         self.ep = _Episode(
             profile=zeros((num_envs, d.n_tracks, n_x), dtype=np.float32),
             profile_x0_m=zeros(num_envs), speed_mps=zeros(num_envs), layout=layout,
@@ -717,9 +243,8 @@ class SuspensionCore:
         # The observation's extras (envs/extras.py): the preview sensor with its noise (one
         # row per control instant, the spare ones included), the episode's context.
         self.preview = d.preview_sensor()
-        n_preview = 0 if self.preview is None or self.preview.noise_m == 0.0 else (
-            self.preview.n_entries)
-        self._preview_noise = zeros((num_envs, T + 1, n_preview))
+        noisy = self.preview is not None and self.preview.noise_m > 0.0
+        self._preview_noise = zeros((num_envs, T + 1, self.preview.n_entries if noisy else 0))
         self._context = zeros((num_envs, len(extras.context_names(context_fields(c.params)))
                                if c.context_in_obs else 0))
 
@@ -814,25 +339,20 @@ class SuspensionCore:
                 if noise is not None:
                     self._preview_noise[i] = noise
             if c.context_in_obs:
-                self._context[i] = extras.context_vector(context_fields(c.params), c.params,
-                                                         ep.params[i],
-                                                         scenario.speed_kmh, scenario.road,
-                                                         c.speed_kmh)
+                self._context[i] = extras.context_vector(
+                    context_fields(c.params), c.params, ep.params[i], scenario.speed_kmh,
+                    scenario.road, c.speed_kmh)
         return self.start_rows(rows)
 
     def _episode_params(self, drawn: Any, option: Any) -> Any:
-        """The parameters of ``options["params"]`` over ``drawn`` (the nominal ones or their
-        ``randomize`` draw), checked by the parameter dataclass and for the stability of the
-        substep integration (:attr:`check_definition`, the envs' :func:`~suspension_env.envs.
-        stability.check_substep_stability`), as ``params=`` at make."""
-        if isinstance(option, self.definition.params_type):
-            params = option
-        else:
-            params = extras.episode_params(drawn, option)
-        trial = type(self.definition)(dataclasses.replace(self.config, params=params,
-                                                          randomize={}))
+        """``options["params"]`` over ``drawn`` (the nominal parameters or their ``randomize``
+        draw), checked by the parameter dataclass and by :attr:`check_definition` (the envs'
+        substep-stability check), as ``params=`` is at make."""
+        params = (option if isinstance(option, self.definition.params_type)
+                  else extras.episode_params(drawn, option))
         if self.check_definition is not None:
-            self.check_definition(trial)
+            self.check_definition(type(self.definition)(dataclasses.replace(
+                self.config, params=params, randomize={})))
         return params
 
     def set_vehicle(self, row: int, params: Any, own_car: bool = False) -> None:
@@ -941,8 +461,6 @@ class SuspensionCore:
         """The observation: the readings (or the true state), the preview cars' speed and
         preview, the context (``context_in_obs``) and the previous action."""
         head = self.x if self.config.observation == "state" else readings
-        if self.preview is None and not self.config.context_in_obs:
-            return np.hstack([head, self.prev_action])
         parts = [head]
         if self.preview is not None:
             parts.append(self.preview.read(self.ep, self._preview_noise))

@@ -31,9 +31,9 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from suspension_env._validation import check_range
 from suspension_env.envs.kernel import wheel_height
 from suspension_env.roads import ROAD_CLASSES
+from suspension_env.validation import check_range
 
 Array = np.ndarray
 
@@ -57,7 +57,7 @@ PREVIEW_DEFAULTS = {"preview_m": DEFAULT_PREVIEW_M, "preview_noise_m": 0.0,
 # ------------------------------------------------------------------------------- context
 def context_names(fields: Sequence[str]) -> tuple[str, ...]:
     """Names of the context entries (:func:`context_vector`) for the parameter ``fields`` (the
-    randomisable ones, :func:`~suspension_env.envs.core.context_fields`), in observation
+    randomisable ones, :func:`~suspension_env.envs.config.context_fields`), in observation
     order."""
     return (*(f"context_{name}_rel" for name in fields), "context_speed_rel",
             "context_road_class_octaves", "context_road_event")

@@ -19,7 +19,7 @@ from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, QuarterCarDefinition
 from suspension_env.envs.extras import PREVIEW_DEFAULTS, PreviewSensor
 from suspension_env.envs.full_car import FullCarEnv
-from suspension_env.envs.quarter_car import CAR_SUITES, QuarterCarEnv
+from suspension_env.envs.quarter_car import CAR_SUITES, CAR_UNSEEN_SPEED_KMH, QuarterCarEnv
 from suspension_env.registration import EnvDeclaration
 from suspension_env.roads.timing import wheel_names
 
@@ -115,10 +115,10 @@ ENV_SPECS = (
         id=QuarterCarPreviewDefinition.env_id,
         entry_point=f"{__name__}:QuarterCarPreviewEnv",
         vector_entry_point=f"{__name__}:QuarterCarPreviewVectorEnv",
-        suites=CAR_SUITES, order=6),
+        suites=CAR_SUITES, order=6, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
     EnvDeclaration(
         id=FullCarPreviewDefinition.env_id,
         entry_point=f"{__name__}:FullCarPreviewEnv",
         vector_entry_point=f"{__name__}:FullCarPreviewVectorEnv",
-        suites=CAR_SUITES, order=7),
+        suites=CAR_SUITES, order=7, unseen_speed_kmh=CAR_UNSEEN_SPEED_KMH),
 )

@@ -1,13 +1,12 @@
 """Deterministic road events and the mixed-surface run of Sohn et al. 2004.
 
 * :func:`one_minus_cos_bump` — single bump of Jeong et al. 2022 (Fig. 8, CarMaker, 30 km/h). The
-paper only
-  shows the bump in a figure; its height and length here are stated assumptions (arguments).
+  paper only shows the bump in a figure; its height and length here are stated assumptions
+  (arguments).
 * :func:`sine_sweep_bump` — Jeong et al. 2022's "sine-sweep bump" (Fig. 11), "a bump profile [that]
-can
-  generate a wide range of frequencies", used for frequency responses. Defined here as a train of
-  1 − cos bumps of constant height whose spatial frequency sweeps linearly with distance (so also
-  linearly in time at constant speed).
+  can generate a wide range of frequencies", used for frequency responses. Defined here as a train
+  of 1 − cos bumps of constant height whose spatial frequency sweeps linearly with distance (so
+  also linearly in time at constant speed).
 * :func:`paved_unpaved_paved` — Sohn et al. 2004, Section 5: "driven on a paved road for 10 sec, a
   standard unpaved road for 10 sec, and again on a paved road for 10 sec, sequentially, at the
   speed of 60 km/h".
@@ -19,7 +18,6 @@ import math
 
 import numpy as np
 
-from suspension_env._validation import check_nonnegative, check_positive, check_range
 from suspension_env.roads.iso8608 import (
     ISO8608_BAND_CPM,
     N0_CPM,
@@ -27,6 +25,7 @@ from suspension_env.roads.iso8608 import (
     iso8608,
 )
 from suspension_env.roads.timing import RoadTimeSeries, auto_dx_m, tracks_time_series
+from suspension_env.validation import check_nonnegative, check_positive, check_range
 
 #: Sohn et al. 2004's speed for the paved → unpaved → paved run (m/s): 60 km/h.
 SOHN2004_SPEED_MPS: float = 60.0 / 3.6
