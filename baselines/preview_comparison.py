@@ -4,11 +4,14 @@ only the road under the wheel, 5 mm of sensor noise, 50 ms of latency (docs/prev
 
 from __future__ import annotations
 
+import functools
+from typing import Any
+
 from baselines.preview_lqr import PREVIEW_CONTROLLERS
 
 #: The comparison of ``python -m baselines.preview_comparison``: (label, env id, controller, env
 #: arguments), every row on the test suite of its env (the same roads).
-COMPARISON = (
+COMPARISON: tuple[tuple[str, str, str, dict[str, Any]], ...] = (
     ("LQRq, no preview", "suspension/QuarterCar-v0", "LQRq", {}),
     ("preview_lqr, the road under the wheel only", "suspension/QuarterCarPreview-v0",
      "preview_lqr", {"preview_m": (0.0,)}),
@@ -32,17 +35,21 @@ def main() -> None:
 
     print("| controller | env | a_w (m/s²) | / no preview | contacts | reference contacts |")
     print("|---|---|---|---|---|---|")
-    base = None
+    base = 1.0
     for label, env_id, name, kwargs in COMPARISON:
         result = evaluation.evaluate(
             None, env_id, "test", env_kwargs={"observation": "state", **kwargs},
-            make_policy=lambda env, n=name: controllers[n](env))
-        a_w = result.aggregate["a_w"]
+            make_policy=functools.partial(_build, controllers[name]))
+        a_w = float(result.aggregate["a_w"])
         base = a_w if "no preview" in label else base
         reference = sum(int(m["endstop_reference_contacts"]) for m in
                         evaluation.reference_metrics(env_id, "test"))
         print(f"| {label} | `{env_id}` | {a_w:.4f} | {a_w / base:.3f} | "
               f"{result.aggregate['endstop_contacts']} | {reference} |")
+
+
+def _build(cls: Any, env: Any) -> Any:
+    return cls(env)
 
 
 if __name__ == "__main__":

@@ -238,6 +238,8 @@ class PreviewLQR(Controller):
         """The estimated road (m) each wheel meets ``0 … horizon`` steps ahead: (n, N + 1, W),
         0 beyond a row's own horizon (module docstring)."""
         hist = self._hist
+        if hist is None:
+            raise RuntimeError("road_ahead needs a reading: call predict() first")
         n, H = hist.shape[:2]
         v = np.maximum(speed, 1e-6)[:, None, None]
         step = v * self._dt
