@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from suspension_env.envs import extras
 from suspension_env.roads import (
     ISO8608_BAND_CPM,
     ROAD_CLASSES,
@@ -70,6 +71,13 @@ class EnvConfig:
     paved_unpaved_classes: tuple[str, str]
     #: The ISO 8608 classes ``road="random"`` draws from (the definition's by default).
     road_classes: tuple[str, ...]
+    #: Append the episode's normalised context to the observation (:mod:`~.extras`).
+    context_in_obs: bool = False
+    #: The preview cars' look-ahead sensor (:mod:`~.extras`): distances ahead of each wheel
+    #: (m; empty: no preview), noise σ (m), latency (s).
+    preview_m: tuple[float, ...] = ()
+    preview_noise_m: float = 0.0
+    preview_delay_s: float = 0.0
 
     @property
     def substeps(self) -> int:
@@ -138,6 +146,7 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
     if not _classes(road_classes):
         raise ValueError(f"road_classes must be a non-empty list of ISO 8608 classes among "
                          f"{list(ROAD_CLASSES)} (or None: the env's own), got {road_classes!r}")
+    preview = extras.check_preview(v) if "preview_m" in defaults else {}
     return EnvConfig(
         road=road, speed_kmh=(low, high), duration_s=float(v["duration_s"]),
         control_dt=float(v["control_dt"]), physics_dt=float(v["physics_dt"]),
@@ -146,7 +155,8 @@ def make_config(definition: type[PlantDefinition], **kwargs: Any) -> EnvConfig:
         action_mode=v["action_mode"], reward_weights=weights,
         comfort_weighting=v["comfort_weighting"], params=params, randomize=randomize,
         paved_unpaved_classes=(str(classes[0]), str(classes[1])),
-        road_classes=tuple(str(c) for c in road_classes))
+        road_classes=tuple(str(c) for c in road_classes),
+        context_in_obs=extras.check_context_flag(v["context_in_obs"]), **preview)
 
 
 def _speed_range(speed: Any) -> tuple[float, float]:
@@ -221,6 +231,13 @@ def randomized_fields(params: Any, category: str) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(params)
                  if f.name.startswith(RANDOMIZE_PREFIXES[category])
                  and f.name not in _NOT_RANDOMIZED)
+
+
+def context_fields(params: Any) -> tuple[str, ...]:
+    """The parameter fields of the episode's context (``context_in_obs``): every field some
+    randomisation category scales, in the dataclass's order."""
+    chosen = {name for cat in RANDOMIZE_PREFIXES for name in randomized_fields(params, cat)}
+    return tuple(f.name for f in dataclasses.fields(params) if f.name in chosen)
 
 
 def _check_randomize(randomize: Any, params: Any) -> dict[str, float]:

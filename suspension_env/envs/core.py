@@ -19,16 +19,23 @@ random stream it would have alone.
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from suspension_env import metrics
-from suspension_env.envs import kernel
-from suspension_env.envs.config import COMFORT_CAP, REWARD_COMPONENTS, STATE_LIMIT, draw_params
+from suspension_env.envs import extras, kernel
+from suspension_env.envs.config import (
+    COMFORT_CAP,
+    REWARD_COMPONENTS,
+    STATE_LIMIT,
+    context_fields,
+    draw_params,
+)
 from suspension_env.envs.plant_definition import (
     EpisodeRoad,
     PlantDefinition,
@@ -186,7 +193,14 @@ class SuspensionCore:
         self._tire_k = d.tire_stiffness()
         self._static_load = d.static_tire_loads()
         self._comfort_scale = np.full(num_envs, d.acc_ref_m_s2)  # m/s², per row's road
-        self._tire_ratio = self._tire_k / self._static_load  # 1/m: deflection → load ratio
+        # 1/m: deflection → load ratio; N/m: the end-stop rate; per row (options["params"]
+        # gives a row the normalisations of its own car, set_vehicle)
+        self._tire_ratio = np.tile(self._tire_k / self._static_load, (num_envs, 1))
+        self._k_stop = np.full(num_envs, float(d.endstop_stiffness_n_m))
+        self.own_car = np.zeros(num_envs, dtype=bool)  # set by options["params"]
+        #: Checks a definition with an episode's parameters (``ValueError`` if they cannot be
+        #: simulated); the Gymnasium envs set the substep-stability check of make.
+        self.check_definition: Callable[[PlantDefinition], None] | None = None
         self.ride = metrics.RunningRideMetrics(1.0 / c.physics_dt, num_envs, "Wk")
         # The reward's weighting runs at the physics rate, over the same substeps as the metrics
         # (Wk: the ride metrics' own filter).
@@ -226,6 +240,13 @@ class SuspensionCore:
         self._sensor_kernel = self._sensor_constants()
         self._readings = np.zeros((num_envs, len(self._sensor_kernel[0])))
         self._all_rows = np.ones(num_envs, dtype=bool)
+        # The observation's extras (envs/extras.py): the preview sensor with its noise (one
+        # row per control instant, the spare ones included), the episode's context.
+        self.preview = d.preview_sensor()
+        noisy = self.preview is not None and self.preview.noise_m > 0.0
+        self._preview_noise = zeros((num_envs, T + 1, self.preview.n_entries if noisy else 0))
+        self._context = zeros((num_envs, len(extras.context_names(context_fields(c.params)))
+                               if c.context_in_obs else 0))
 
     def _device_constants(self) -> tuple[Any, ...]:
         """What :func:`~suspension_env.envs.kernel.device_step` reads of the device (its
@@ -307,14 +328,44 @@ class SuspensionCore:
             ep.noise[i, c.n_steps + 1 :] = 0.0
             ep.scenarios[i] = scenario
             self._comfort_scale[i] = d.comfort_scale(scenario)
-            if c.randomize:
-                self.set_vehicle(i, draw_params(c.params, c.randomize, rngs[i]))
+            params = draw_params(c.params, c.randomize, rngs[i]) if c.randomize else c.params
+            own_car = options[i].get("params") is not None
+            if own_car:  # this episode's own vehicle, over the draw
+                params = self._episode_params(params, options[i]["params"])
+            if params is not ep.params[i] or c.randomize:
+                self.set_vehicle(i, params, own_car=own_car)
+            if self.preview is not None:  # drawn last: the other draws keep their stream
+                noise = self.preview.draw_noise(rngs[i], c.n_steps + 2)
+                if noise is not None:
+                    self._preview_noise[i] = noise
+            if c.context_in_obs:
+                self._context[i] = extras.context_vector(
+                    context_fields(c.params), c.params, ep.params[i], scenario.speed_kmh,
+                    scenario.road, c.speed_kmh)
         return self.start_rows(rows)
 
-    def set_vehicle(self, row: int, params: Any) -> None:
-        """Give ``row`` its own vehicle ``params`` (domain randomisation): its own plant
-        matrices (or strut constants) from now on."""
+    def _episode_params(self, drawn: Any, option: Any) -> Any:
+        """``options["params"]`` over ``drawn`` (the nominal parameters or their ``randomize``
+        draw), checked by the parameter dataclass and by :attr:`check_definition` (the envs'
+        substep-stability check), as ``params=`` is at make."""
+        params = (option if isinstance(option, self.definition.params_type)
+                  else extras.episode_params(drawn, option))
+        if self.check_definition is not None:
+            self.check_definition(type(self.definition)(dataclasses.replace(
+                self.config, params=params, randomize={})))
+        return params
+
+    def set_vehicle(self, row: int, params: Any, own_car: bool = False) -> None:
+        """Give ``row`` its own vehicle ``params``: its own plant matrices (or strut
+        constants) from now on. With ``own_car`` (``options["params"]``) also the tyre-load
+        ratio's static loads and the end-stop rate of the car built with ``params``, as
+        ``params=`` at make would; without (``randomize``'s draws) the nominal car's."""
         self.ep.params[row] = params
+        self.own_car[row] = own_car
+        d = self.definition
+        car = type(d)(dataclasses.replace(self.config, params=params)) if own_car else d
+        self._tire_ratio[row] = car.tire_stiffness() / car.static_tire_loads()
+        self._k_stop[row] = car.endstop_stiffness_n_m
         plant = self.definition.make_plant(self.hardware, params)
         self.plant.set_row(row, plant, self.num_envs)
         arrays = self._plant_arrays
@@ -407,9 +458,24 @@ class SuspensionCore:
         return self._readings
 
     def _observation(self, readings: Array | None) -> Array:
-        """The observation: the readings (or the true state) and the previous action."""
+        """The observation: the readings (or the true state), the preview cars' speed and
+        preview, the context (``context_in_obs``) and the previous action."""
         head = self.x if self.config.observation == "state" else readings
-        return np.hstack([head, self.prev_action])
+        parts = [head]
+        if self.preview is not None:
+            parts.append(self.preview.read(self.ep, self._preview_noise))
+        if self.config.context_in_obs:
+            parts.append(self._context)
+        return np.hstack([*parts, self.prev_action])
+
+    @property
+    def extra_names(self) -> tuple[str, ...]:
+        """Names of the observation entries between the readings and the previous actions:
+        the preview (speed, heights) and the context."""
+        names: tuple[str, ...] = () if self.preview is None else self.preview.names
+        if self.config.context_in_obs:
+            names = (*names, *extras.context_names(context_fields(self.config.params)))
+        return names
 
     def _advance(self, setting: Array) -> bool:
         """The step's physics substeps, every row, with the device ``setting`` held
@@ -425,7 +491,7 @@ class SuspensionCore:
             ep.layout.velocity_input, self._road_now,
             p["kind"], self._which, p["step_m"], p["kin_m"], p["out_m"], p["strut_c"],
             p["acc_row"], p["tire_row"],
-            self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, d.endstop_stiffness_n_m,
+            self._law, self._cvd_fit, c.physics_dt, d.travel_limit_m, self._k_stop,
             c.substeps,
             ride.filter.sos, ride.filter.z, ride.ring, ride.count, ride.sums, ride.maxes,
             ride.window_sum,
@@ -467,8 +533,7 @@ class SuspensionCore:
         """Signals at an instant, including the device and end-stop force there."""
         stroke, v_rel = self.plant.kinematics(x, road_input)
         device_force = self.device.force_at(v_rel)
-        f_end = endstop_force(stroke, self.definition.travel_limit_m,
-                              self.definition.endstop_stiffness_n_m)
+        f_end = endstop_force(stroke, self.definition.travel_limit_m, self._k_stop[:, None])
         sig = self.plant.signals(x, device_force + f_end, road_input)
         sig["device_force"] = device_force
         return sig

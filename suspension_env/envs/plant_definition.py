@@ -39,6 +39,7 @@ if TYPE_CHECKING:
     import control
 
 from suspension_env.envs.config import ROADS, EnvConfig, check_speed
+from suspension_env.envs.extras import PreviewSensor
 
 Array = np.ndarray
 
@@ -129,7 +130,12 @@ class PlantDefinition(ABC):
             "actuator_delay_s": 0.0, "action_mode": cls.action_modes[0],
             "reward_weights": {}, "comfort_weighting": None, "params": None,
             "randomize": None, "paved_unpaved_classes": ("E", "F"), "road_classes": None,
+            "context_in_obs": False,
         }
+
+    def preview_sensor(self) -> PreviewSensor | None:
+        """The look-ahead sensor of a preview car (``None``: no preview)."""
+        return None
 
     @property
     @abstractmethod
@@ -195,9 +201,10 @@ class PlantDefinition(ABC):
     # ----------------------------------------------------------------- scenario and road
     def draw_scenario(self, rng: np.random.Generator, options: Mapping[str, Any]) -> EpisodeRoad:
         """The episode's road and speed: the config's, or drawn, or overridden by ``options``."""
-        unknown = sorted(set(options) - {"road", "speed_kmh"})
+        unknown = sorted(set(options) - {"road", "speed_kmh", "params"})
         if unknown:
-            raise ValueError(f"reset options must be among ['road', 'speed_kmh'], got {unknown}")
+            raise ValueError(f"reset options must be among ['params', 'road', 'speed_kmh'], got "
+                             f"{unknown}")
         road = options.get("road", self.config.road)
         check_choice("options['road']", road, ROADS)
         if road == "random":
