@@ -55,10 +55,10 @@ def test_shipped_agent_records_its_command_and_evaluates_to_its_pinned_figures(
 
 
 #: One run per algorithm, on the fastest env to train, is retrained in CI (.ci/run): PPO's
-#: 600k steps and the two test-suite evaluations took 15 min on this 2-core machine beside
+#: 600k steps and the two test-suite evaluations took 7-15 min on this 2-core machine beside
 #: other work (about 4 min alone); every shipped run at once would not fit CI's 90 minutes.
-#: Both were trained on today's roads with the YAML's training distribution and cost_limit
-#: (issue 21); an algorithm listed here would be skipped with its reason.
+#: PPO's runs were trained on today's roads with the YAML's command (issue 21; this check
+#: passed in 7 min 19 s). SAC's shipped runs were not retrained: their check waits for them.
 NOT_RETRAINED: dict[str, str] = {
     "sac": "SAC's shipped runs predate the YAML's training distribution and cost_limit: their "
            "command trains another run until they are retrained"}
