@@ -12,7 +12,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -44,10 +44,10 @@ if TYPE_CHECKING:
 Array = np.ndarray
 
 
-class _SemiActiveMixin:
+class _SemiActiveMixin(PlantDefinition):
     """A controllable damper per actuator (``action_mode`` ``"damping"`` or ``"force"``)."""
 
-    action_modes = ("damping", "force")
+    action_modes: tuple[str, ...] = ("damping", "force")
     device_kind = "semi_active"  # ControllerSpec.device
     damper: SemiActiveDamperParams
 
@@ -77,10 +77,10 @@ class _SemiActiveMixin:
         return damping_action(c, self.damper)
 
 
-class _ActiveMixin:
+class _ActiveMixin(PlantDefinition):
     """A force actuator per corner in parallel with the passive spring and damper."""
 
-    action_modes = ("force",)
+    action_modes: tuple[str, ...] = ("force",)
     device_kind = "active"  # ControllerSpec.device
     force_limit_n: float
 
@@ -148,7 +148,8 @@ class TractorDefinition(_SemiActiveMixin, PlantDefinition):
         return self.params.wheelbase
 
     def make_plant(self, hardware: str, params: Any = None) -> BatchedPlant:
-        mount = "semi_active" if hardware == "controlled" else "rubber"
+        mount: Literal["semi_active", "rubber"] = (
+            "semi_active" if hardware == "controlled" else "rubber")
         return LinearBatchedPlant(
             tractor.state_matrices(params or self.params, mount), tractor.OUTPUTS,
             {"acc": ["acc"], "stroke": ["defl_rear"], "stroke_rate": ["rel_vel_rear"],

@@ -83,11 +83,10 @@ class PlantDefinition(ABC):
     default_duration_s: float = 10.0
     n_tracks: int = 1
     travel_limit_m: float
-    endstop_stiffness_n_m: float
     acc_ref_m_s2: float
     acc_ref_speed_kmh: float = 60.0
     force_ref_n: float
-    force_scale_n: float
+    n_actuators_: int
     n_noise: int
     sensor_names: tuple[str, ...]
     sensor_recipe: tuple[tuple[str, str, str, int, int], ...]
@@ -141,6 +140,16 @@ class PlantDefinition(ABC):
     @abstractmethod
     def wheelbase_m(self) -> float | None:
         """Front-to-rear axle distance (m), or ``None`` for a single axle."""
+
+    @property
+    @abstractmethod
+    def endstop_stiffness_n_m(self) -> float:
+        """End-stop spring rate (N/m)."""
+
+    @property
+    @abstractmethod
+    def force_scale_n(self) -> float:
+        """N per unit action in the ``"force"`` action mode."""
 
     @abstractmethod
     def make_plant(self, hardware: str, params: Any = None) -> BatchedPlant:

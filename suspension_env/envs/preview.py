@@ -19,25 +19,22 @@ from suspension_env.envs.base import SuspensionEnv, SuspensionVectorEnv
 from suspension_env.envs.definitions import FullCarDefinition, QuarterCarDefinition
 from suspension_env.envs.extras import PREVIEW_DEFAULTS, PreviewSensor
 from suspension_env.envs.full_car import FullCarEnv
+from suspension_env.envs.plant_definition import PlantDefinition
 from suspension_env.envs.quarter_car import CAR_SUITES, CAR_UNSEEN_SPEED_KMH, QuarterCarEnv
 from suspension_env.registration import EnvDeclaration
 from suspension_env.roads.timing import wheel_names
 
 
-class _PreviewMixin:
+class _PreviewMixin(PlantDefinition):
     """A look-ahead sensor on an active car: its keywords and its reading."""
-
-    config: Any
-    n_tracks: int
-    wheelbase_m: float | None
 
     @classmethod
     def defaults(cls) -> dict[str, Any]:
-        return {**super().defaults(), **PREVIEW_DEFAULTS}  # type: ignore[misc]
+        return {**super().defaults(), **PREVIEW_DEFAULTS}
 
     def road_length_m(self, speed_kmh: float) -> float:
         """The feedback car's road plus the farthest preview distance ahead (m)."""
-        return super().road_length_m(speed_kmh) + max(self.config.preview_m)  # type: ignore[misc]
+        return super().road_length_m(speed_kmh) + max(self.config.preview_m)
 
     def preview_sensor(self) -> PreviewSensor:
         c = self.config
