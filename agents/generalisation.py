@@ -74,7 +74,8 @@ def shifted(env_id: str, suite: str, shift: str) -> tuple[evaluation.Suite, dict
     arguments the shift adds."""
     check_choice("shift", shift, SHIFTS)
     base = evaluation.get_suite(env_id, suite)
-    scenarios, kwargs = base.scenarios, dict[str, Any]()
+    scenarios = base.scenarios
+    kwargs: dict[str, Any] = {}
     if shift == "unseen_speed":
         speed = unseen_speed_kmh(env_id)
         scenarios = tuple(dataclasses.replace(s, speed_kmh=speed) for s in scenarios)

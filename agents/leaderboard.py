@@ -101,10 +101,10 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     algorithm, the run whose policy is best on the validation suite, then its other seeds) and,
     with ``guarded``, each with its end-stop guard (``<ALGO>+guard``, :mod:`agents.guarded`)
     where one of its runs holds a tuned one."""
+    from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
+
     entries = []
     for agent in seeds.shipped_agents(env_id):
-        from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
-
         best, n = agent.runs[0], len(agent.runs)
         entries.append(Entry(agent.algo.upper() + _seed_suffix(best, n), agent.env_kwargs,
                              functools.partial(load_run, best), "agent", runs=agent.runs))

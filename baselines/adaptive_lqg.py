@@ -1,4 +1,4 @@
-"""Road-adaptive LQG of Sohn et al. 2004 (Sohn, Hong, Hong & Yoo 2004) for
+"""Road-adaptive LQG of Sohn, Hong, Hong & Yoo (2004) for
 ``suspension/Macpherson-v0``.
 
 One accelerometer on the body (``observation="sensors"``), a desired strut force

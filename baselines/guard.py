@@ -39,11 +39,10 @@ A controller whose observer predicts with its own command learns the action sent
 
 :class:`EndStopGuard` is the guard itself; :class:`GuardedPolicy` runs any policy with SB3's
 ``predict`` (a trained agent) with it. Registered variants (:data:`GUARDED`): ``<name>+guard``
-for skyhook (every semi-active env), Ahn et al. 2023's LQG (Ahn et al. 2023), Sohn et al. 2004's
-adaptive LQG (Sohn et al. 2004) and the best LQ design of each active car (Jeong et al. 2022:
-LQSOFq2, LQRf3) and ``preview_lqr`` on the preview cars (docs/preview.md).
-Their horizon and margin (:data:`TUNED`) come from the validation suite only
-(:mod:`baselines.guard_tuning`).
+for skyhook (every semi-active env), Ahn et al. 2023's LQG, Sohn et al. 2004's adaptive LQG,
+the best LQ design of each active car (Jeong et al. 2022: LQSOFq2, LQRf3) and ``preview_lqr``
+on the preview cars (docs/preview.md). Their horizon and margin (:data:`TUNED`) come from the
+validation suite only (:mod:`baselines.guard_tuning`).
 """
 
 from __future__ import annotations

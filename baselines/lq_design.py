@@ -1,5 +1,4 @@
-"""LQR and LQ static-output-feedback (SOF) designs of Jeong et al. 2022 (Jeong, Sohn, Chang, Yim
-2022).
+"""LQR and LQ static-output-feedback (SOF) designs of Jeong, Sohn, Chang & Yim (2022).
 
 Pure design functions, no environment: Bryson weights (eq 6, Table 2), the LQ objectives of the
 quarter car (eq 5) and the full car (eqs 18, 20, 21), the LQRs LQRq (eq 7), LQRf1–f3 (eq 19) and

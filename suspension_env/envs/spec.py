@@ -24,8 +24,8 @@ import gymnasium as gym
 from suspension_env import registration
 from suspension_env.devices import CVDParams, SemiActiveDamperParams
 
-#: Values of :attr:`ControllerSpec.plant`: the ``suspension_env.plants`` module of the plant.
-#: The built-in plants (:attr:`ControllerSpec.plant`; a plant of your own names itself).
+#: The built-in values of :attr:`ControllerSpec.plant`, each a ``suspension_env.plants`` module
+#: (a plant of your own names itself).
 PLANTS = ("tractor", "macpherson", "quarter_car", "full_car")
 #: Values of :attr:`ControllerSpec.device`: Ahn et al. 2023's semi-active damper (eqs 29–31),
 #: Sohn et al. 2004's continuously variable damper (Table 3, eq 55), or an active force within
