@@ -24,8 +24,8 @@ from typing import Any
 import yaml
 
 from agents.ranking import scoring_env_kwargs
-from agents.run_folder import TrainedAgent
-from agents.seeds import shipped_agents
+from agents.residual import load_policy
+from agents.seeds import AGENT_KINDS, shipped_agents
 from baselines.base import spec_of
 from baselines.guard import GuardedPolicy, GuardSetting, _signal_kind
 from baselines.guard_tuning import (
@@ -52,7 +52,7 @@ def guard_applies(env_id: str, env_kwargs: dict[str, Any]) -> bool:
 
 def guarded_policy(run_dir: Path, env: Any, setting: GuardSetting) -> GuardedPolicy:
     """The run's policy with the guard ``setting`` on ``env``."""
-    return GuardedPolicy(TrainedAgent.load(run_dir), env, horizon_s=setting.horizon_s,
+    return GuardedPolicy(load_policy(run_dir, env), env, horizon_s=setting.horizon_s,
                          margin=setting.margin)
 
 
@@ -106,8 +106,8 @@ def tune(run_dir: Path, *, suite: str = "validation",
         "env_kwargs"))
     rows = grid_rows(env_id, suite, kwargs, f"{config['algo'].upper()}+guard",
                      endstop_reference_contacts(env_id, suite), horizons_s, margins,
-                     lambda env: TrainedAgent.load(run_dir),
-                     lambda env, h, m: GuardedPolicy(TrainedAgent.load(run_dir), env,
+                     lambda env: load_policy(run_dir, env),
+                     lambda env, h, m: GuardedPolicy(load_policy(run_dir, env), env,
                                                      horizon_s=h, margin=m))
     return rows, choose(rows)
 
@@ -130,8 +130,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "Tune the end-stop guard of each shipped agent (the run each (algorithm, env) ships) "
         "on the validation suite and write it beside the run."))
     parser.add_argument("--tune", nargs="+", metavar="ENV_ID", required=True)
-    parser.add_argument("--algo", nargs="+", choices=("ppo", "sac"), default=["ppo", "sac"],
-                        help="the algorithms whose shipped agents are tuned (default: both)")
+    parser.add_argument("--algo", nargs="+", choices=AGENT_KINDS, default=list(AGENT_KINDS),
+                        help="the kinds of shipped agent tuned (folders of agents/trained; "
+                        "default: all)")
     parser.add_argument("--all-seeds", action="store_true", help="tune every seed's run, not "
                         "only the shipped one (the guarded row ships the best guarded seed)")
     args = parser.parse_args(argv)
@@ -139,7 +140,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         for agent in shipped_agents(env_id):
             if agent.algo in args.algo:
                 for run in agent.runs if args.all_seeds else agent.runs[:1]:
-                    _tune_and_write(env_id, f"{agent.algo.upper()} {run.name}", run,
+                    _tune_and_write(env_id, f"{agent.label} {run.name}", run,
                                     agent.env_kwargs)
     return 0
 

@@ -85,14 +85,11 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
     for name, cls in baselines.REGISTRY.items():
         if names is not None and name not in names:
             continue
-        for observation in ("sensors", "state"):
-            modes = [m for m in cls.action_modes if cls.applies_to(env_id, observation, m)]
-            if modes:
-                label = name if observation == "sensors" else f"{name} (state)"
-                kwargs = cls.tuned_kwargs(env_id)
-                entries.append(Entry(label, {"observation": observation, "action_mode": modes[0]},
-                                     functools.partial(_make_baseline, name, kwargs)))
-                break
+        configuration = cls.configuration(env_id)
+        if configuration is not None:
+            label = name if configuration["observation"] == "sensors" else f"{name} (state)"
+            entries.append(Entry(label, configuration, functools.partial(
+                _make_baseline, name, cls.tuned_kwargs(env_id))))
     return entries
 
 
@@ -106,7 +103,7 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     entries = []
     for agent in seeds.shipped_agents(env_id):
         best, n = agent.runs[0], len(agent.runs)
-        entries.append(Entry(agent.algo.upper() + _seed_suffix(best, n), agent.env_kwargs,
+        entries.append(Entry(agent.label + _seed_suffix(best, n), agent.env_kwargs,
                              functools.partial(load_run, best), "agent", runs=agent.runs))
         shield = shipped_guarded_run(agent.runs) if guarded else None
         if shield is not None:
@@ -116,7 +113,7 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
                 # each seed with its own tuned guard, else the shipped guarded run's
                 return guarded_policy(run, env, read_setting(run) or s)
 
-            entries.append(Entry(f"{agent.algo.upper()}+guard{_seed_suffix(shield, n)}",
+            entries.append(Entry(f"{agent.label}+guard{_seed_suffix(shield, n)}",
                                  agent.env_kwargs, functools.partial(run_policy, shield), "agent",
                                  runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))
@@ -128,11 +125,11 @@ def _make_baseline(name: str, kwargs: dict[str, Any], env: Any) -> Any:
 
 
 def load_run(run: Path, env: Any = None) -> Any:
-    """A run folder's policy (:meth:`agents.run_folder.TrainedAgent.load`; ``env`` unused: the
-    run applies to any env of its own id)."""
-    from agents.run_folder import TrainedAgent  # torch, only when agents are ranked
+    """A run folder's policy on ``env`` (:func:`agents.residual.load_policy`: the trained
+    agent, around its base controller built from ``env`` when the run is residual)."""
+    from agents.residual import load_policy  # torch, only when agents are ranked
 
-    return TrainedAgent.load(run)
+    return load_policy(run, env)
 
 
 def _seed_suffix(run: Path, n_seeds: int) -> str:

@@ -139,7 +139,8 @@ def _checked(run: RunFolder) -> RunFolder:
 def check_run(run: RunFolder) -> None:
     """:class:`RunFolderError` naming the folder unless its files belong together: a readable
     stable-baselines3 zip (every member passes its CRC check), an algorithm and a registered
-    env id whose observation (times the history) and action sizes are the model's, and
+    env id whose observation (with a residual run's base action, times the history) and
+    action sizes are the model's, and
     normalisation statistics of the model's observation size, finite. It unpickles nothing
     but zoo's ``vecnormalize.pkl``, as loading the run would (see the module's security
     note)."""
@@ -159,7 +160,10 @@ def check_run(run: RunFolder) -> None:
     try:
         n_frames = history_length(run.config["hyperparams"])
         with gym.make(run.env_id, **run.env_kwargs) as env:
-            expected = ((gym.spaces.flatdim(env.observation_space) * n_frames,),
+            # a residual run's agent also observes its base controller's action
+            acts = env.action_space.shape or (0,)
+            extra = acts[0] if run.config["hyperparams"].get("residual") is not None else 0
+            expected = (((gym.spaces.flatdim(env.observation_space) + extra) * n_frames,),
                         env.action_space.shape)
     except (TypeError, ValueError) as error:
         raise refuse(f"its env or env_kwargs are refused: {error}") from None

@@ -37,6 +37,9 @@ CONFIDENCE = 0.95
 #: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
 #: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
 TRAINED_DIR = Path(__file__).resolve().parent / "trained"
+#: The kinds of shipped agent, folders of :data:`TRAINED_DIR`: the algorithms, and PPO
+#: residual on a reference controller (:mod:`agents.residual`).
+AGENT_KINDS = ("ppo", "sac", "ppo-residual")
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,9 @@ class ShippedAgent:
     algo: str
     runs: tuple[Path, ...]
     env_kwargs: dict[str, Any]
+    #: The leaderboard's name of the agent: the algorithm (``PPO``), or a residual run's
+    #: ``<controller>+<ALGO>`` (``skyhook+PPO``), marked ``(state)`` on the full state.
+    label: str = ""
 
 
 def shipped_agents(env_id: str) -> list[ShippedAgent]:
@@ -63,14 +69,29 @@ def shipped_agents(env_id: str) -> list[ShippedAgent]:
             model.parent)
     agents = []
     for algo, runs in by_algo.items():
-        kwargs = [scoring_env_kwargs(yaml.safe_load((run / "config.yml").read_text(
-            encoding="utf-8"))["hyperparams"].get("env_kwargs")) for run in runs]
+        configs = [yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
+                   for run in runs]
+        kwargs = [scoring_env_kwargs(c["hyperparams"].get("env_kwargs")) for c in configs]
         if len({repr(sorted(k.items())) for k in kwargs}) > 1:
             raise ValueError(f"the {algo} runs of {env_id} under {trained_dir} were trained "
                              "with different env_kwargs: one agent's seeds must share them")
         best = shipped_run(env_id, runs, kwargs[0]) if len(runs) > 1 else runs[0]
-        agents.append(ShippedAgent(algo, (best, *(r for r in runs if r != best)), kwargs[0]))
+        agents.append(ShippedAgent(algo, (best, *(r for r in runs if r != best)), kwargs[0],
+                                   agent_label(configs[runs.index(best)])))
     return agents
+
+
+def agent_label(config: dict[str, Any]) -> str:
+    """A run's name on the leaderboard from its ``config.yml``: ``PPO``, ``skyhook+PPO`` for a
+    residual run on skyhook (:mod:`agents.residual`), with `` (state)`` on the full state."""
+    hp = config["hyperparams"]
+    label = config["algo"].upper()
+    residual = hp.get("residual")
+    if residual is not None:
+        label = f"{residual['controller']}+{label}"
+    if (hp.get("env_kwargs") or {}).get("observation") == "state":
+        label += " (state)"
+    return label
 
 
 def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:

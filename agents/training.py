@@ -34,6 +34,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 import suspension_env
 from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
 from agents.ranking import is_admissible, scoring_env_kwargs
+from agents.residual import RESIDUAL, ResidualPolicy, ResidualSettings, ResidualVecEnv
 from agents.run_folder import (
     ALGOS,
     ObservationNormalization,
@@ -54,7 +55,7 @@ from suspension_env.validation import check_choice
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.
 _RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs",
-             COST_LIMIT, LAGRANGIAN)
+             COST_LIMIT, LAGRANGIAN, RESIDUAL)
 #: The one env wrapper a trained agent can rebuild around the env's own observations.
 #: How a constrained run uses its multiplier, written into its config.
 CONSTRAINT_METHOD = ("PID-Lagrangian (Stooke, Achiam & Abbeel, ICML 2020): reward "
@@ -77,6 +78,9 @@ def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any],
     with its episode costs measured by ``lagrangian`` (innermost, so the penalty enters
     before ``VecNormalize``: :mod:`agents.constrained`), wrapped as the YAML says."""
     venv: VecEnv = make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs"))
+    residual = ResidualSettings.from_hyperparams(hp)
+    if residual is not None:
+        venv = ResidualVecEnv(venv, residual)
     if lagrangian is not None:
         venv = lagrangian.wrap(venv)
     return wrap_for_training(venv, hp)
@@ -146,9 +150,24 @@ def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str]
         raise FileExistsError(f"{final} holds a finished run: pass --force (force=True) to "
                               "replace it")
     hp = {**hp, **overrides}
+    residual = ResidualSettings.from_hyperparams(hp)
+    if residual is not None:  # the env as the base controller drives it
+        hp["env_kwargs"] = residual_env_kwargs(env_id, residual, hp.get("env_kwargs"))
     history_length(hp)  # the pipeline is one this project can score
     LagrangianSettings.from_hyperparams(hp)  # the constraint, if any, is a valid one
     return hp, overrides, final
+
+
+def residual_env_kwargs(env_id: str, residual: ResidualSettings,
+                        env_kwargs: Mapping[str, Any] | None) -> dict[str, Any]:
+    """``env_kwargs`` with the observation and action mode the residual's base controller
+    drives ``env_id`` in; ``ValueError`` where they set another."""
+    kwargs = dict(env_kwargs or {})
+    for key, value in residual.env_kwargs(env_id).items():
+        if kwargs.setdefault(key, value) != value:
+            raise ValueError(f"env_kwargs {key}={kwargs[key]!r}: the residual's base "
+                             f"{residual.controller} drives {env_id} with {key}={value!r}")
+    return kwargs
 
 
 def check_counts(counts: Mapping[str, int | None]) -> None:
@@ -305,9 +324,12 @@ class _SuiteEvaluation(BaseCallback):
         # Scored synchronously: the statistics cannot move while the suite runs.
         normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
         agent = TrainedAgent(self.model, history_length(self.hp), normalization)
+        residual = ResidualSettings.from_hyperparams(self.hp)
         # Scored as the leaderboard scores it: the suite's roads on the nominal vehicle.
-        score = evaluate(agent, self.env_id, self.suite,
-                         env_kwargs=scoring_env_kwargs(self.hp.get("env_kwargs"))).aggregate
+        score = evaluate(None, self.env_id, self.suite,
+                         env_kwargs=scoring_env_kwargs(self.hp.get("env_kwargs")),
+                         make_policy=lambda env: agent if residual is None else ResidualPolicy(
+                             agent, residual.base(env), residual.scale)).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
         for key in self._scored:
             self.curve[key].append(score[key])

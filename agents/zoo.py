@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from agents.residual import RESIDUAL
 from agents.run_folder import (
     CONFIG,
     ObservationNormalization,
@@ -45,6 +46,9 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
     if run.layout != "suspension-bench":
         raise ValueError(f"{run.path} is already a zoo run")
     hp, name = run.config["hyperparams"], zoo_env_name(run.env_id)
+    if hp.get(RESIDUAL) is not None:
+        raise ValueError(f"{run.path} is a residual run (on {hp[RESIDUAL]['controller']}): "
+                         "rl-baselines3-zoo cannot run its base controller")
     algo_dir = check_writable(logs, "--out", folder=True) / run.config["algo"]
     args = {"algo": run.config["algo"], "env": run.env_id, "seed": run.config["seed"],
             "env_kwargs": run.env_kwargs or None, "gym_packages": ["suspension_env"]}

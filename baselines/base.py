@@ -98,6 +98,17 @@ class Controller(ABC):
         return True
 
     @classmethod
+    def configuration(cls, env_id: str) -> dict[str, str] | None:
+        """The first configuration in which the controller drives ``env_id``, as ``make``
+        arguments: its sensors if it can, else the full state, in its first action mode that
+        applies (the leaderboard ranks it so); ``None`` where it does not apply."""
+        for observation in ("sensors", "state"):
+            modes = [m for m in cls.action_modes if cls.applies_to(env_id, observation, m)]
+            if modes:
+                return {"observation": observation, "action_mode": modes[0]}
+        return None
+
+    @classmethod
     def designed_for(cls) -> str:
         """Where the controller applies, in words (for error messages)."""
         return str(list(cls.env_ids)) if cls.env_ids is not None else "any env"

@@ -286,8 +286,9 @@ class EndStopGuard:
 class GuardedPolicy:
     """Any policy with stable-baselines3's ``predict`` (a trained agent, a user's controller)
     run with an :class:`EndStopGuard` on ``env``; ``predict`` has the same signature and
-    returns the guarded action. ``horizon_s`` and ``margin`` as :class:`EndStopGuard`
-    (default :data:`DEFAULT_SETTING`)."""
+    returns the guarded action, and a policy with a ``commanded`` method (a residual agent's
+    base controller, :mod:`agents.residual`) is told it where the guard overrode the policy.
+    ``horizon_s`` and ``margin`` as :class:`EndStopGuard` (default :data:`DEFAULT_SETTING`)."""
 
     def __init__(self, policy: Any, env: Any, *, horizon_s: Any = DEFAULT_SETTING.horizon_s,
                  margin: Any = DEFAULT_SETTING.margin) -> None:
@@ -316,6 +317,9 @@ class GuardedPolicy:
             if starts.any():
                 self.guard.reset_rows(np.broadcast_to(starts, (self._batch,)))
         out = self.guard(batch, np.asarray(act, dtype=float).reshape(batch.shape[0], -1))
+        commanded = getattr(self.policy, "commanded", None)
+        if commanded is not None and np.any(out != act):  # e.g. a residual agent's observer
+            commanded(out)
         out = out.astype(np.float32).reshape(np.shape(act))
         return (out[0] if single else out), state
 

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import io
 import json
 import sys
@@ -105,13 +106,13 @@ def run_key(run: Path) -> str:
 
 
 def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
-    """Each shipped run, loaded with ``TrainedAgent.load``, on its env's smoke suite with the
-    env arguments it is scored with (:func:`agents.leaderboard.scoring_env_kwargs`): the
+    """Each shipped run, loaded by ``agents.residual.load_policy``, on its env's smoke suite
+    with the env arguments it is scored with (:func:`agents.leaderboard.scoring_env_kwargs`): the
     aggregate metrics, by :func:`run_key`."""
     import yaml
 
-    from agents import training
     from agents.ranking import scoring_env_kwargs
+    from agents.residual import load_policy
     from suspension_env import evaluation
 
     out = {}
@@ -119,8 +120,9 @@ def shipped_agents_smoke() -> dict[str, dict[str, Any]]:
         for run in shipped_runs():
             config = yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
             result = evaluation.evaluate(
-                training.TrainedAgent.load(run), config["env_id"], "smoke",
-                env_kwargs=scoring_env_kwargs(config["hyperparams"].get("env_kwargs")))
+                None, config["env_id"], "smoke",
+                env_kwargs=scoring_env_kwargs(config["hyperparams"].get("env_kwargs")),
+                make_policy=functools.partial(load_policy, run))
             out[run_key(run)] = result.aggregate
     return json_copy(out)
 
