@@ -87,3 +87,4 @@ nav:
       - baselines: api/baselines.md
       - agents.training: api/training.md
       - agents.run_folder: api/run_folder.md
+      - agents.residual: api/residual.md

@@ -103,7 +103,9 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     entries = []
     for agent in seeds.shipped_agents(env_id):
         best, n = agent.runs[0], len(agent.runs)
-        entries.append(Entry(agent.label + _seed_suffix(best, n), agent.env_kwargs,
+        # marked as the baselines are where the agent reads the full state
+        state = " (state)" if agent.env_kwargs.get("observation") == "state" else ""
+        entries.append(Entry(agent.label + state + _seed_suffix(best, n), agent.env_kwargs,
                              functools.partial(load_run, best), "agent", runs=agent.runs))
         shield = shipped_guarded_run(agent.runs) if guarded else None
         if shield is not None:
@@ -113,7 +115,7 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
                 # each seed with its own tuned guard, else the shipped guarded run's
                 return guarded_policy(run, env, read_setting(run) or s)
 
-            entries.append(Entry(f"{agent.label}+guard{_seed_suffix(shield, n)}",
+            entries.append(Entry(f"{agent.label}+guard{state}{_seed_suffix(shield, n)}",
                                  agent.env_kwargs, functools.partial(run_policy, shield), "agent",
                                  runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))

@@ -177,6 +177,23 @@ class ResidualVecEnv(VecEnvWrapper):
         return np.concatenate([obs, self._base_action], axis=1).astype(np.float32)
 
 
+def training_contact_rate(env_id: str, controller: str, env_kwargs: Mapping[str, Any],
+                          batches: int = 4, rows: int = 64, seed: int = 10_000) -> float:
+    """Mean end-stop contacts per episode of ``controller`` on a training distribution
+    (``env_kwargs``: its speeds, classes and randomised parameters; the controller's own
+    observation and action mode added): ``batches`` episodes of ``rows`` rows, batch ``k``
+    seeded ``seed + rows·k``. The residual runs' cost limits are their base's rate where the
+    YAML's limit is below it (docs/training.md)."""
+    from suspension_env.rollout import rollout
+
+    settings = ResidualSettings(controller)
+    kwargs = {**env_kwargs, **settings.env_kwargs(env_id)}
+    contacts = [rollout(env_id, make_policy=settings.base, num_envs=rows, env_kwargs=kwargs,
+                        seed=seed + rows * k).info["metrics"]["endstop_contacts"]
+                for k in range(batches)]
+    return float(np.mean(contacts))
+
+
 def load_policy(run_dir: Path | str, env: Any = None) -> Any:
     """A run folder's policy on ``env``: the trained agent
     (:meth:`agents.run_folder.TrainedAgent.load`), around its base controller built from

@@ -52,8 +52,8 @@ class ShippedAgent:
     runs: tuple[Path, ...]
     env_kwargs: dict[str, Any]
     #: The leaderboard's name of the agent: the algorithm (``PPO``), or a residual run's
-    #: ``<controller>+<ALGO>`` (``skyhook+PPO``), marked ``(state)`` on the full state.
-    label: str = ""
+    #: ``<controller>+<ALGO>`` (``skyhook+PPO``).
+    label: str
 
 
 def shipped_agents(env_id: str) -> list[ShippedAgent]:
@@ -82,16 +82,11 @@ def shipped_agents(env_id: str) -> list[ShippedAgent]:
 
 
 def agent_label(config: dict[str, Any]) -> str:
-    """A run's name on the leaderboard from its ``config.yml``: ``PPO``, ``skyhook+PPO`` for a
-    residual run on skyhook (:mod:`agents.residual`), with `` (state)`` on the full state."""
-    hp = config["hyperparams"]
-    label = config["algo"].upper()
-    residual = hp.get("residual")
-    if residual is not None:
-        label = f"{residual['controller']}+{label}"
-    if (hp.get("env_kwargs") or {}).get("observation") == "state":
-        label += " (state)"
-    return label
+    """A run's name on the leaderboard from its ``config.yml``: ``PPO``, or ``skyhook+PPO`` for
+    a residual run on skyhook (:mod:`agents.residual`)."""
+    residual = config["hyperparams"].get("residual")
+    algo = config["algo"].upper()
+    return algo if residual is None else f"{residual['controller']}+{algo}"
 
 
 def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:

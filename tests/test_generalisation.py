@@ -53,9 +53,9 @@ def test_the_ratio_is_the_agent_over_the_best_ranked_baseline_of_the_same_shift(
         assert r["best_classical"] == best["controller"]
         assert r["a_w_over_best_classical"] == pytest.approx(r["a_w"] / best["a_w"])
     agents = [r for r in rows if r["kind"] == "agent"]
-    # The shipped PPO and SAC, each its seed best on validation (agents/trained/), and each
-    # with its tuned end-stop guard (agents/guarded.py)
-    assert sorted(r["controller"].split()[0] for r in agents) == ["PPO", "PPO+guard", "SAC",
-                                                                   "SAC+guard"]
+    # The shipped PPO, SAC and residual PPO on skyhook, each its seed best on validation
+    # (agents/trained/), and each with its tuned end-stop guard (agents/guarded.py)
+    assert sorted(r["controller"].split()[0] for r in agents) == [
+        "PPO", "PPO+guard", "SAC", "SAC+guard", "skyhook+PPO", "skyhook+PPO+guard"]
     text = (tmp_path / "generalisation.md").read_text()
     assert all(r["controller"] in text for r in agents)

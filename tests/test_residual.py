@@ -135,3 +135,24 @@ def test_a_residual_run_folder_scores_as_training_recorded_and_is_named_for_its_
     again = evaluation.evaluate(None, QCSA, "smoke", env_kwargs=entry.env_kwargs,
                                 make_policy=entry.make_policy)
     assert again.aggregate["a_w"] == log["a_w"][kept]
+
+
+def test_the_bases_training_contact_rate_counts_the_episodes_costs():
+    """training_contact_rate (the episodes' end-stop metrics) against the sum of the steps'
+    ``info["cost"]`` of the same episodes, driven by hand."""
+    kwargs = {"road_classes": ["E"], "speed_kmh": [100.0, 130.0], "duration_s": 2.0}
+    rate = residual.training_contact_rate(QCSA, "skyhook", kwargs, batches=2, rows=8, seed=5)
+    settings = residual.ResidualSettings("skyhook")
+    total = 0.0
+    for k in range(2):
+        venv = gym.make_vec(QCSA, num_envs=8, vectorization_mode="vector_entry_point",
+                            **kwargs, **settings.env_kwargs(QCSA))
+        base = settings.base(venv)
+        obs, _ = venv.reset(seed=5 + 8 * k)
+        start, done = np.ones(8, bool), np.zeros(8, bool)
+        while not done.all():
+            action, _ = base.predict(obs, episode_start=start)
+            obs, _, term, trunc, info = venv.step(action)
+            total += info["cost"].sum()
+            start[:], done = False, term | trunc
+    assert rate == total / 16 and rate > 0

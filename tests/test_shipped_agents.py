@@ -12,6 +12,7 @@ import yaml
 
 import suspension_env
 from agents import leaderboard, seeds, training
+from agents.residual import load_policy
 from baselines.frozen_figures import differences
 from suspension_env import evaluation
 
@@ -24,13 +25,21 @@ PREVIEW_SHIPPED = {("ppo", "QuarterCarPreview-v0", "seed0")}
 PREVIEW_IDS = ("suspension/QuarterCarPreview-v0", "suspension/FullCarPreview-v0")
 
 
-def test_a_ppo_and_a_sac_agent_ship_for_every_env():
+#: The envs whose strongest classical controller a residual PPO corrects (agents/residual.py,
+#: docs/training.md): every env but the two active cars, where PPO and SAC already beat it.
+RESIDUAL_IDS = tuple(i for i in suspension_env.ENV_IDS
+                     if i not in ("suspension/QuarterCar-v0", "suspension/FullCar-v0"))
+
+
+def test_a_ppo_a_sac_and_a_residual_agent_ship_for_every_env():
     shipped = {tuple(run.parts[-3:]) for run in RUNS}
     expected = {(algo, env_id.split("/")[1], f"seed{seed}") for algo in ("ppo", "sac")
                 for env_id in suspension_env.ENV_IDS if env_id not in PREVIEW_IDS
                 for seed in range(3)}
+    residual = {("ppo-residual", env_id.split("/")[1], f"seed{seed}")
+                for env_id in RESIDUAL_IDS for seed in range(3)}
     # three training seeds each (docs/training.md); the preview cars: PREVIEW_SHIPPED
-    assert shipped == expected | PREVIEW_SHIPPED
+    assert shipped == expected | PREVIEW_SHIPPED | residual
 
 
 def test_the_shipped_folder_is_under_10_mb():
@@ -66,7 +75,10 @@ RETRAINED = [pytest.param(run, id=pinned_figures.run_key(run),
                           marks=pytest.mark.skip(reason=NOT_RETRAINED[algo])
                           if algo in NOT_RETRAINED else ())
              for algo in training.ALGOS
-             for run in [seeds.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0"]]
+             for run in [seeds.TRAINED_DIR / algo / "QuarterCar-v0" / "seed0"]] + [
+    # the quickest residual run (200k steps; this check passed in 1 min 29 s here)
+    pytest.param(seeds.TRAINED_DIR / "ppo-residual" / "QuarterCarSemiActive-v0" / "seed0",
+                 id="ppo-residual/QuarterCarSemiActive-v0/seed0")]
 
 
 @pytest.mark.slow
@@ -79,9 +91,10 @@ def test_retraining_a_shipped_run_with_its_command_reproduces_its_test_a_w(run: 
     config = yaml.safe_load((run / "config.yml").read_text())
     argv = [*shlex.split(config["command"])[1:], "--out", str(tmp_path), "--no-progress"]
     cli.main(argv)
-    again = tmp_path / config["algo"] / run.parts[-2] / run.parts[-1]
+    # the run folder's name: seed<S>, with the digest of --params where they were given
+    (again,) = (tmp_path / config["algo"] / run.parts[-2]).iterdir()
     kwargs = leaderboard.scoring_env_kwargs(config["hyperparams"].get("env_kwargs"))
-    shipped, retrained = (evaluation.evaluate(training.TrainedAgent.load(r), config["env_id"],
-                                              "test", env_kwargs=kwargs).aggregate["a_w"]
-                          for r in (run, again))
+    shipped, retrained = (evaluation.evaluate(
+        None, config["env_id"], "test", env_kwargs=kwargs,
+        make_policy=lambda env, r=r: load_policy(r, env)).aggregate["a_w"] for r in (run, again))
     assert retrained == pytest.approx(shipped, rel=0.01)

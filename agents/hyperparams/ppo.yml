@@ -62,6 +62,11 @@
 # there) and at 30k-60k on FullCarSemiActive-v0 and on two of the tractor's three seeds, where
 # comfort got worse as λ rose (evaluations.npz).
 
+# Residual runs (agents/residual.py; agents/trained/ppo-residual/): these entries with
+# `--params "residual:{controller: NAME, scale: S}"`, 200k steps, and per env the cost limit
+# and comfort weighting each run's config.yml records (docs/training.md, "Residual agents",
+# has the table and the measurements behind it).
+
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:
 # history, then VecNormalize.
