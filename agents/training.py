@@ -219,6 +219,10 @@ def train(algo: str, env_id: str, *, timesteps: int | None = None, seed: int = 0
     into ``evaluations.npz`` (at each scoring), ``constraint.npz`` (at each update of λ) and
     TensorBoard (``constraint/lambda``, ``constraint/episode_cost``). Without a limit the run
     is the unconstrained one, unchanged.
+
+    A ``residual`` hyperparameter (``params=["residual:{controller: skyhook, scale: 0.5}"]``)
+    trains a residual agent: the policy's action is a correction added to that registered
+    controller's, on the env as the controller drives it (:mod:`agents.residual`).
     """
     hp, overrides, final = plan_run(algo, env_id, seed, out, params, force, cost_limit,
                                     lagrangian)

@@ -156,3 +156,32 @@ def test_the_bases_training_contact_rate_counts_the_episodes_costs():
             total += info["cost"].sum()
             start[:], done = False, term | trunc
     assert rate == total / 16 and rate > 0
+
+
+def test_the_guard_tells_a_residual_agents_base_what_it_sent():
+    """GuardedPolicy around a policy with ``commanded`` (a residual agent) passes on the
+    guarded action where the guard overrode it, so the base's observer predicts with it."""
+    from baselines.guard import GuardedPolicy
+
+    class Recording(ConstantPolicy):
+        def __init__(self, action):
+            super().__init__(action)
+            self.told: list[np.ndarray] = []
+
+        def commanded(self, action):
+            self.told.append(np.array(action))
+
+    venv = gym.make_vec(QCSA, num_envs=2, vectorization_mode="vector_entry_point",
+                        road_classes=["E"], speed_kmh=[120.0, 130.0], duration_s=2.0)
+    policy = Recording(np.full((2, 1), -1.0))  # the softest damping: the stroke grows
+    guarded = GuardedPolicy(policy, venv, horizon_s=0.1, margin=0.5)
+    obs, _ = venv.reset(seed=3)
+    sent = []
+    for k in range(150):
+        action, _ = guarded.predict(obs, episode_start=np.full(2, k == 0))
+        sent.append(action)
+        obs = venv.step(action)[0]
+    overridden = [a for a in sent if np.any(a != -1.0)]
+    assert overridden and len(policy.told) == len(overridden)
+    for told, action in zip(policy.told, overridden, strict=True):
+        np.testing.assert_array_equal(told.astype(np.float32), action)
