@@ -42,7 +42,7 @@ from suspension_env.validation import check_choice
 
 #: The hyperparameter-entry key of a residual run (a run key, not a constructor argument).
 RESIDUAL = "residual"
-#: The accepted range of ``scale`` (a correction up to twice the action range).
+#: The accepted range of ``scale`` (a correction up to ±2, the whole [−1, 1] action and more).
 SCALE_RANGE = (0.0, 2.0)
 
 
@@ -50,7 +50,8 @@ SCALE_RANGE = (0.0, 2.0)
 class ResidualSettings:
     """The base controller (a :data:`baselines.REGISTRY` name, built with its
     ``tuned_kwargs``) and the scale of the agent's correction, in action units (0 < scale ≤
-    2; 0.5: the agent moves the base action by at most half the action range)."""
+    2; 0.5: the agent moves the base action by at most ±0.5 of the normalised [−1, 1]
+    action)."""
 
     controller: str
     scale: float = 0.5
