@@ -25,7 +25,7 @@ import yaml
 
 from agents.ranking import scoring_env_kwargs
 from agents.residual import load_policy
-from agents.seeds import AGENT_KINDS, shipped_agents
+from agents.seeds import AGENT_KINDS, agent_label, shipped_agents
 from baselines.base import spec_of
 from baselines.guard import GuardedPolicy, GuardSetting, _signal_kind
 from baselines.guard_tuning import (
@@ -104,7 +104,7 @@ def tune(run_dir: Path, *, suite: str = "validation",
     config = yaml.safe_load((run_dir / "config.yml").read_text(encoding="utf-8"))
     env_id, kwargs = config["env_id"], scoring_env_kwargs(config["hyperparams"].get(
         "env_kwargs"))
-    rows = grid_rows(env_id, suite, kwargs, f"{config['algo'].upper()}+guard",
+    rows = grid_rows(env_id, suite, kwargs, f"{agent_label(config)}+guard",
                      endstop_reference_contacts(env_id, suite), horizons_s, margins,
                      lambda env: load_policy(run_dir, env),
                      lambda env, h, m: GuardedPolicy(load_policy(run_dir, env), env,

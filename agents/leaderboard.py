@@ -87,9 +87,9 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
             continue
         configuration = cls.configuration(env_id)
         if configuration is not None:
-            label = name if configuration["observation"] == "sensors" else f"{name} (state)"
-            entries.append(Entry(label, configuration, functools.partial(
-                _make_baseline, name, cls.tuned_kwargs(env_id))))
+            entries.append(Entry(name + _state_mark(configuration), configuration,
+                                 functools.partial(_make_baseline, name,
+                                                   cls.tuned_kwargs(env_id))))
     return entries
 
 
@@ -103,8 +103,7 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     entries = []
     for agent in seeds.shipped_agents(env_id):
         best, n = agent.runs[0], len(agent.runs)
-        # marked as the baselines are where the agent reads the full state
-        state = " (state)" if agent.env_kwargs.get("observation") == "state" else ""
+        state = _state_mark(agent.env_kwargs)
         entries.append(Entry(agent.label + state + _seed_suffix(best, n), agent.env_kwargs,
                              functools.partial(load_run, best), "agent", runs=agent.runs))
         shield = shipped_guarded_run(agent.runs) if guarded else None
@@ -120,6 +119,11 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
                                  runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))
     return entries
+
+
+def _state_mark(env_kwargs: Mapping[str, Any]) -> str:
+    """``" (state)"`` for a row that reads the true state, not the sensors."""
+    return " (state)" if env_kwargs.get("observation") == "state" else ""
 
 
 def _make_baseline(name: str, kwargs: dict[str, Any], env: Any) -> Any:

@@ -95,6 +95,10 @@ class ResidualSettings:
         cls = baselines.REGISTRY[self.controller]
         return baselines.make(self.controller, env, **cls.tuned_kwargs(spec_of(env).env_id))
 
+    def policy(self, agent: Any, env: Any) -> ResidualPolicy:
+        """``agent`` (its correction) around the base controller built from ``env``."""
+        return ResidualPolicy(agent, self.base(env), self.scale)
+
 
 def combine(base_action: np.ndarray, correction: np.ndarray, scale: float) -> np.ndarray:
     """The action sent: the base's plus the scaled correction, clipped to [−1, 1]."""
@@ -142,9 +146,9 @@ class ResidualVecEnv(VecEnvWrapper):
     has moved on to the next episode by then)."""
 
     def __init__(self, venv: VecEnv, settings: ResidualSettings) -> None:
-        inner = venv.unwrapped if hasattr(venv, "unwrapped") else venv
         self.settings = settings
-        self.base = settings.base(getattr(inner, "venv", inner))
+        # the batched suspension env under the SB3 one (agents.vec_env.SuspensionSB3VecEnv)
+        self.base = settings.base(getattr(venv.unwrapped, "venv", venv))
         n = self.base.n_actuators
         box = venv.observation_space
         assert isinstance(box, spaces.Box)
@@ -208,4 +212,4 @@ def load_policy(run_dir: Path | str, env: Any = None) -> Any:
     if env is None:
         raise ValueError(f"run folder {run_dir} is residual on {settings.controller}: its "
                          "policy needs the env to build that controller from")
-    return ResidualPolicy(agent, settings.base(env), settings.scale)
+    return settings.policy(agent, env)

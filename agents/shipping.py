@@ -23,7 +23,6 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import torch
-import yaml
 
 from agents.run_folder import RunFolderError, check_run, read_run
 from agents.seeds import AGENT_KINDS, TRAINED_DIR
@@ -64,8 +63,7 @@ def ship(run_dir: Path, kind: str, trained_dir: Path = TRAINED_DIR,
     check_run(run)
     if run.layout != "suspension-bench":
         raise RunFolderError(f"run folder {run.path}: only suspension-bench runs ship")
-    config = yaml.safe_load((run.path / "config.yml").read_text(encoding="utf-8"))
-    final = Path(trained_dir) / kind / run.env_id.split("/")[1] / f"seed{config['seed']}"
+    final = Path(trained_dir) / kind / run.env_id.split("/")[1] / f"seed{run.config['seed']}"
 
     def fill(folder: Path) -> list[Path]:
         for item in sorted(Path(run.path).iterdir()):

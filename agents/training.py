@@ -34,7 +34,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 import suspension_env
 from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
 from agents.ranking import is_admissible, scoring_env_kwargs
-from agents.residual import RESIDUAL, ResidualPolicy, ResidualSettings, ResidualVecEnv
+from agents.residual import RESIDUAL, ResidualSettings, ResidualVecEnv
 from agents.run_folder import (
     ALGOS,
     ObservationNormalization,
@@ -307,6 +307,7 @@ class _SuiteEvaluation(BaseCallback):
         super().__init__(verbose)
         self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
         self.every, self.report, self.lagrangian = every, report, lagrangian
+        self.residual = ResidualSettings.from_hyperparams(hp)
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
                                               "endstop_contacts": [], "rms_acc": [],
                                               "endstop_reference_contacts": []}
@@ -328,12 +329,12 @@ class _SuiteEvaluation(BaseCallback):
         # Scored synchronously: the statistics cannot move while the suite runs.
         normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
         agent = TrainedAgent(self.model, history_length(self.hp), normalization)
-        residual = ResidualSettings.from_hyperparams(self.hp)
+        residual = self.residual
         # Scored as the leaderboard scores it: the suite's roads on the nominal vehicle.
         score = evaluate(None, self.env_id, self.suite,
                          env_kwargs=scoring_env_kwargs(self.hp.get("env_kwargs")),
-                         make_policy=lambda env: agent if residual is None else ResidualPolicy(
-                             agent, residual.base(env), residual.scale)).aggregate
+                         make_policy=lambda env: agent if residual is None
+                         else residual.policy(agent, env)).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
         for key in self._scored:
             self.curve[key].append(score[key])
