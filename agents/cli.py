@@ -68,7 +68,7 @@ def _check_ranking_args(parser: argparse.ArgumentParser, args: argparse.Namespac
     ``generalisation``."""
     import baselines
     import suspension_env
-    from agents.generalisation import SHIFTS
+    from suspension_env.shifts import SHIFTS
 
     for flag, given, valid in (("--env", args.env, suspension_env.ENV_IDS),
                                ("--controllers", args.controllers, baselines.REGISTRY),

@@ -7,18 +7,10 @@ the a_w of the best classical controller *under the same shift*, ranked by the l
 rule (admissible first, then by a_w; :func:`agents.leaderboard.rank_rows`). A ratio below 1
 means the agent still beats every classical controller there.
 
-The shifts (each outside the suites; the unseen speed, the rougher classes and the ±10 %
+The shifts are :mod:`suspension_env.shifts`' (an unseen speed, one ISO 8608 class rougher,
+twice the sensor noise, ±10 % parameters); the unseen speed, the rougher classes and the ±10 %
 parameters lie inside the training distribution of the agents trained with
-``agents/hyperparams/*.yml``'s ``env_kwargs``, the doubled noise outside it):
-
-* ``nominal`` — the suite itself;
-* ``unseen_speed`` — every scenario at the env's declared ``unseen_speed_kmh``
-  (:class:`~suspension_env.registration.EnvDeclaration`: above every suite speed);
-* ``rougher_road`` — every ISO 8608 class one class rougher (A → B, …), Sohn et al. 2004's paved →
-  unpaved run on classes one rougher than the env's default; the bump unchanged;
-* ``double_sensor_noise`` — ``sensor_noise = 2`` (twice every sensor's noise);
-* ``parameters_10pct`` — every mass, stiffness and damping parameter scaled by a factor drawn
-  per episode from U(0.9, 1.1) (``randomize``; the controllers keep their nominal design).
+``agents/hyperparams/*.yml``'s ``env_kwargs``, the doubled noise outside it.
 
 The reference hardware runs under the same shift, so admissibility is judged on the shifted
 roads too.
@@ -26,73 +18,17 @@ roads too.
 
 from __future__ import annotations
 
-import dataclasses
 import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import gymnasium as gym
-
 import suspension_env
 from agents import leaderboard
-from suspension_env import evaluation, registration
-from suspension_env.envs.config import RANDOMIZE_PREFIXES, randomized_fields
+from suspension_env import evaluation
 from suspension_env.results_io import claim_folder, write_text_atomic
-from suspension_env.roads import ROAD_CLASSES
+from suspension_env.shifts import SHIFTS, shifted
 from suspension_env.validation import check_choice
-
-SHIFTS = ("nominal", "unseen_speed", "rougher_road", "double_sensor_noise",
-          "parameters_10pct")
-#: Relative half-range of the ``parameters_10pct`` shift.
-PARAMETER_SPREAD = 0.1
-
-
-def unseen_speed_kmh(env_id: str) -> float:
-    """The speed of the ``unseen_speed`` shift on ``env_id`` (km/h), as its module declares it;
-    ``ValueError`` for an env that declares none."""
-    speed = registration.declaration(env_id).unseen_speed_kmh
-    if speed is None:
-        raise ValueError(f"{env_id} declares no unseen_speed_kmh (EnvDeclaration): the "
-                         "unseen_speed shift needs one")
-    return speed
-
-
-def _unwrapped(env_id: str) -> Any:
-    """The env ``env_id`` at its defaults (its configuration and parameters), closed."""
-    with gym.make(env_id) as env:
-        return env.unwrapped
-
-
-def _rougher(road_class: str) -> str:
-    classes = list(ROAD_CLASSES)
-    return classes[min(classes.index(road_class) + 1, len(classes) - 1)]
-
-
-def shifted(env_id: str, suite: str, shift: str) -> tuple[evaluation.Suite, dict[str, Any]]:
-    """The suite ``suite`` of ``env_id`` under ``shift`` (see the module doc), and the env
-    arguments the shift adds."""
-    check_choice("shift", shift, SHIFTS)
-    base = evaluation.get_suite(env_id, suite)
-    scenarios = base.scenarios
-    kwargs: dict[str, Any] = {}
-    if shift == "unseen_speed":
-        speed = unseen_speed_kmh(env_id)
-        scenarios = tuple(dataclasses.replace(s, speed_kmh=speed) for s in scenarios)
-    elif shift == "rougher_road":
-        scenarios = tuple(dataclasses.replace(s, road=_rougher(s.road))
-                          if s.road in ROAD_CLASSES else s for s in scenarios)
-        if any(s.road == "paved_unpaved" for s in scenarios):
-            default = _unwrapped(env_id).config.paved_unpaved_classes
-            kwargs["paved_unpaved_classes"] = tuple(_rougher(c) for c in default)
-    elif shift == "double_sensor_noise":
-        kwargs["sensor_noise"] = 2.0
-    elif shift == "parameters_10pct":
-        params = _unwrapped(env_id).params
-        kwargs["randomize"] = {c: PARAMETER_SPREAD for c in RANDOMIZE_PREFIXES
-                               if randomized_fields(params, c)}
-    name = base.name if shift == "nominal" else f"{base.name}+{shift}"
-    return evaluation.Suite(name, env_id, scenarios), kwargs
 
 
 def run(env_ids: Sequence[str], suite: str = "test", shifts: Sequence[str] = SHIFTS,
@@ -144,20 +80,47 @@ def _against_best_classical(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
-    """Per env, one line per (shift, agent): its a_w over the best classical one's, and both
-    controllers' admissibility under the shift."""
-    out = ["| env | shift | agent | a_w (m/s²) | admissible | best classical | its a_w "
-           "(m/s²) | admissible | agent / best classical |",
-           "|---|---|---|---:|---|---|---:|---|---:|"]
+def best_agents(rows: Sequence[Mapping[str, Any]]) -> list[Mapping[str, Any]]:
+    """Per (env, shift), the agent row ranked first by the leaderboard's rule (``rows`` as
+    :func:`run` returns them, ranked per group), where the group has a classical row."""
+    seen: set[tuple[str, str]] = set()
+    out = []
     for r in rows:
-        if r["kind"] != "agent" or r["best_classical"] is None:
-            continue
-        out.append(f"| {r['env_id'].split('/')[1]} | {r['shift']} | {r['controller']} | "
-                   f"{r['a_w']:.3f} | {leaderboard.yes_no(r['admissible'])} | "
-                   f"{r['best_classical']} | {r['best_classical_a_w']:.3f} | "
-                   f"{leaderboard.yes_no(r['best_classical_admissible'])} | "
-                   f"{r['a_w_over_best_classical']:.3f} |")
+        key = (r["env_id"], r["shift"])
+        if r["kind"] == "agent" and r["best_classical"] is not None and key not in seen:
+            seen.add(key)
+            out.append(r)
+    return out
+
+
+def verdict(row: Mapping[str, Any]) -> str:
+    """An agent row against its shift's best classical controller, by the leaderboard's rule:
+    ``"no worse"`` (admissible as it is, or more so, and an a_w at most its), ``"inadmissible"``
+    (the classical controller is admissible, the agent is not) or ``"worse"``."""
+    if row["admissible"] != row["best_classical_admissible"]:
+        return "no worse" if row["admissible"] else "inadmissible"
+    return "no worse" if row["a_w_over_best_classical"] <= 1 else "worse"
+
+
+def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
+    """The best agent per (env, shift) against the best classical controller there, with the
+    :func:`verdict`; then per env one line per (shift, agent): its a_w over the best classical
+    one's, and both controllers' admissibility under the shift."""
+    header = ("| env | shift | agent | a_w (m/s²) | admissible | best classical | its a_w "
+              "(m/s²) | admissible | agent / best classical |")
+
+    def line(r: Mapping[str, Any]) -> str:
+        return (f"| {r['env_id'].split('/')[1]} | {r['shift']} | {r['controller']} | "
+                f"{r['a_w']:.3f} | {leaderboard.yes_no(r['admissible'])} | "
+                f"{r['best_classical']} | {r['best_classical_a_w']:.3f} | "
+                f"{leaderboard.yes_no(r['best_classical_admissible'])} | "
+                f"{r['a_w_over_best_classical']:.3f} |")
+
+    out = ["## The best agent under each shift", "", header + " verdict |",
+           "|---|---|---|---:|---|---|---:|---|---:|---|",
+           *(f"{line(r)} {verdict(r)} |" for r in best_agents(rows)),
+           "", "## Every agent", "", header, "|---|---|---|---:|---|---|---:|---|---:|",
+           *(line(r) for r in rows if r["kind"] == "agent" and r["best_classical"] is not None)]
     return "\n".join(out) + "\n"
 
 

@@ -96,9 +96,10 @@ def baseline_entries(env_id: str, names: Sequence[str] | None = None) -> list[En
 def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
     """The shipped trained agents of ``env_id`` (:func:`agents.seeds.shipped_agents`: per
     algorithm, the run whose policy is best on the validation suite, then its other seeds) and,
-    with ``guarded``, each with its end-stop guard (``<ALGO>+guard``, :mod:`agents.guarded`)
-    where one of its runs holds a tuned one."""
+    with ``guarded``, each with its end-stop guards (``<ALGO>+guard``, ``<ALGO>+guard-rough``,
+    :mod:`agents.guarded`) where one of its runs holds a tuned one."""
     from agents.guarded import guarded_policy, read_setting, shipped_guarded_run
+    from baselines.guard import GUARD_TUNINGS
 
     entries = []
     for agent in seeds.shipped_agents(env_id):
@@ -106,15 +107,17 @@ def agent_entries(env_id: str, guarded: bool = True) -> list[Entry]:
         state = _state_mark(agent.env_kwargs)
         entries.append(Entry(agent.label + state + _seed_suffix(best, n), agent.env_kwargs,
                              functools.partial(load_run, best), "agent", runs=agent.runs))
-        shield = shipped_guarded_run(agent.runs) if guarded else None
-        if shield is not None:
-            shipped = read_setting(shield)
+        for tuned_on, suffix in GUARD_TUNINGS.items() if guarded else ():
+            shield = shipped_guarded_run(agent.runs, tuned_on)
+            if shield is None:
+                continue
+            shipped = read_setting(shield, tuned_on)
 
-            def run_policy(run: Path, env: Any, s=shipped) -> Any:
+            def run_policy(run: Path, env: Any, t: str = tuned_on, s: Any = shipped) -> Any:
                 # each seed with its own tuned guard, else the shipped guarded run's
-                return guarded_policy(run, env, read_setting(run) or s)
+                return guarded_policy(run, env, read_setting(run, t) or s)
 
-            entries.append(Entry(f"{agent.label}+guard{state}{_seed_suffix(shield, n)}",
+            entries.append(Entry(f"{agent.label}{suffix}{state}{_seed_suffix(shield, n)}",
                                  agent.env_kwargs, functools.partial(run_policy, shield), "agent",
                                  runs=(shield, *(r for r in agent.runs if r != shield)),
                                  run_policy=run_policy))

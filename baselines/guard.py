@@ -37,12 +37,18 @@ Signals (only what the controller may observe):
 A controller whose observer predicts with its own command learns the action sent
 (:meth:`~baselines.base.Controller.commanded`).
 
+Each guarded law comes tuned two ways (:data:`GUARD_TUNINGS`): ``<name>+guard``, its horizon
+and margin tuned on the validation suite (:data:`TUNED`), and ``<name>+guard-rough``, tuned on
+the validation suite one ISO 8608 class rougher (:data:`TUNED_ROUGH`, the ``rougher_road``
+shift of :mod:`suspension_env.shifts`): a guard for harsher roads than the suites', bought with
+some comfort on the suites' own.
+
 :class:`EndStopGuard` is the guard itself; :class:`GuardedPolicy` runs any policy with SB3's
 ``predict`` (a trained agent) with it. Registered variants (:data:`GUARDED`): ``<name>+guard``
 for skyhook (every semi-active env), Ahn et al. 2023's LQG, Sohn et al. 2004's adaptive LQG,
 the best LQ design of each active car (Jeong et al. 2022: LQSOFq2, LQRf3) and ``preview_lqr``
-on the preview cars (docs/preview.md). Their horizon and margin (:data:`TUNED`) come from the
-validation suite only (:mod:`baselines.guard_tuning`).
+on the preview cars (docs/preview.md), and their ``+guard-rough`` twins. Their horizon and
+margin come from validation suites only (:mod:`baselines.guard_tuning`).
 """
 
 from __future__ import annotations
@@ -62,6 +68,7 @@ from baselines.observers import velocity_rows
 from baselines.preview_lqr import PreviewLQR
 from suspension_env.envs.spec import ControllerSpec
 from suspension_env.plants import macpherson
+from suspension_env.validation import check_choice
 
 Array = np.ndarray
 
@@ -133,7 +140,47 @@ TUNED: dict[tuple[str, str], GuardSetting] = {
     ("preview_lqr", "suspension/QuarterCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
     # 0.2365, 0 → 0.2366, 0 [0]
     ("preview_lqr", "suspension/FullCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.4294, 0 → 0.4294, 0 [0]
+    ("LQRf3", "suspension/FullCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
 }
+
+#: The shift of :mod:`suspension_env.shifts` applied to the validation suite a guard is tuned
+#: on → the suffix of its rows' names.
+GUARD_TUNINGS: dict[str, str] = {"nominal": "+guard", "rougher_road": "+guard-rough"}
+
+#: (controller, env id) → the setting tuned on the validation suite one class rougher
+#: (``python -m baselines.guard_tuning --tune ENV_ID --variant NAME+guard-rough``, the same grid
+#: and rule). Rougher validation a_w (m/s²) and contacts unguarded → guarded; the end-stop
+#: reference's contacts on the same rougher roads in brackets:
+TUNED_ROUGH: dict[tuple[str, str], GuardSetting] = {
+    # 1.728, 166 → 1.751, 0 [0]
+    ("skyhook", "suspension/TractorCabin-v0"): GuardSetting(horizon_s=0.02, margin=0.9),
+    # 1.984, 223 → 1.617, 0 [0]: guarded, LQG rides better than alone (on these roads its
+    # end-stop impacts dominate its a_w)
+    ("lqg", "suspension/TractorCabin-v0"): GuardSetting(horizon_s=0.01, margin=0.8),
+    # 1.606, 632 → 1.706, 625 [609, the CVD at h = 1]: no setting meets it (the fewest contacts)
+    ("skyhook", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.05, margin=0.9),
+    # 1.817, 689 → 1.816, 679 [609]: nor here
+    ("adaptive_lqg", "suspension/Macpherson-v0"): GuardSetting(horizon_s=0.05, margin=0.7),
+    # 1.828, 85 → 1.955, 15 [16]
+    ("skyhook", "suspension/QuarterCarSemiActive-v0"): GuardSetting(horizon_s=0.02, margin=0.8),
+    # 0.860, 194 → 0.932, 20 [23]
+    ("skyhook", "suspension/FullCarSemiActive-v0"): GuardSetting(horizon_s=0.02, margin=0.8),
+    # 1.888, 71 → 2.348, 14 [16]
+    ("LQSOFq2", "suspension/QuarterCar-v0"): GuardSetting(horizon_s=0.05, margin=0.8),
+    # 0.852, 35 → 0.855, 12 [23]
+    ("LQRf3", "suspension/FullCar-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 0.852, 35 → 0.855, 12 [23] (the full car's LQRf3: the preview does not reach it)
+    ("LQRf3", "suspension/FullCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.9),
+    # 1.298, 31 → 1.352, 13 [16]
+    ("preview_lqr", "suspension/QuarterCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.8),
+    # 0.601, 68 → 0.617, 18 [23]
+    ("preview_lqr", "suspension/FullCarPreview-v0"): GuardSetting(horizon_s=0.01, margin=0.8),
+}
+
+#: The tuned settings of each of :data:`GUARD_TUNINGS`.
+TUNED_BY_SHIFT: dict[str, dict[tuple[str, str], GuardSetting]] = {
+    "nominal": TUNED, "rougher_road": TUNED_ROUGH}
 
 
 # ================================================================================ signals
@@ -327,9 +374,10 @@ class GuardedPolicy:
 class GuardedController(Controller):
     """A registered controller run with the end-stop guard (module docstring).
 
-    Subclasses (one per guarded law, :func:`guarded`) set :attr:`inner_type`; the env must
-    suit both the law and the guard's signals. Keyword arguments: ``horizon_s`` and ``margin``
-    (:class:`EndStopGuard`; default: the tuned setting of :data:`TUNED` for this env, else
+    Subclasses (one per guarded law and tuning, :func:`guarded`) set :attr:`inner_type` and
+    :attr:`tuned_on`; the env must suit both the law and the guard's signals. Keyword
+    arguments: ``horizon_s`` and ``margin`` (:class:`EndStopGuard`; default: the setting tuned
+    for this env on the :attr:`tuned_on` validation suite, :data:`TUNED_BY_SHIFT`, else
     :data:`DEFAULT_SETTING`); every other keyword goes to the wrapped controller.
 
     Attributes: ``inner`` (the wrapped controller), ``guard`` (its :class:`EndStopGuard`),
@@ -337,6 +385,8 @@ class GuardedController(Controller):
     """
 
     inner_type: ClassVar[type[Controller]]
+    #: The shift of the validation suite the default setting was tuned on (:data:`GUARD_TUNINGS`).
+    tuned_on: ClassVar[str] = "nominal"
 
     @classmethod
     def _supports(cls, spec: ControllerSpec) -> bool:
@@ -349,7 +399,8 @@ class GuardedController(Controller):
     def __init__(self, env: Any, *, horizon_s: Any = None, margin: Any = None,
                  **kwargs: Any) -> None:
         super().__init__(env)
-        tuned = TUNED.get((self.inner_type.name, self.env_id), DEFAULT_SETTING)
+        tuned = TUNED_BY_SHIFT[self.tuned_on].get((self.inner_type.name, self.env_id),
+                                                  DEFAULT_SETTING)
         horizon_s = tuned.horizon_s if horizon_s is None else horizon_s
         margin = tuned.margin if margin is None else margin
         check_guard_parameters(horizon_s, margin)  # before the (costly) inner design
@@ -381,9 +432,11 @@ class GuardedController(Controller):
         return action
 
 
-def guarded(inner: type[Controller]) -> type[GuardedController]:
-    """The registry class ``<inner.name>+guard``: ``inner`` with the guard, wherever both
-    apply; ``make`` accepts ``inner``'s keyword arguments besides ``horizon_s`` and ``margin``."""
+def guarded(inner: type[Controller], tuned_on: str = "nominal") -> type[GuardedController]:
+    """The registry class ``<inner.name>+guard`` (``+guard-rough`` for ``tuned_on=
+    "rougher_road"``, :data:`GUARD_TUNINGS`): ``inner`` with the guard, wherever both apply;
+    ``make`` accepts ``inner``'s keyword arguments besides ``horizon_s`` and ``margin``."""
+    check_choice("tuned_on", tuned_on, list(GUARD_TUNINGS))
 
     def init(self: GuardedController, env: Any, **kwargs: Any) -> None:
         GuardedController.__init__(self, env, **kwargs)
@@ -394,19 +447,24 @@ def guarded(inner: type[Controller]) -> type[GuardedController]:
               if p.kind is inspect.Parameter.KEYWORD_ONLY]
     positional = list(inspect.signature(GuardedController.__init__).parameters.values())[:2]
     init.__signature__ = inspect.Signature([*positional, *theirs, *own])  # type: ignore
-    return type(f"Guarded{inner.__name__}", (GuardedController,), {
-        "__init__": init, "__doc__": f"``{inner.name}`` with the end-stop guard "
-        f"(:class:`GuardedController`).", "__module__": __name__,
-        "name": f"{inner.name}+guard", "inner_type": inner, "env_ids": inner.env_ids,
-        "needs_state": inner.needs_state, "action_modes": inner.action_modes})
+    suffix = GUARD_TUNINGS[tuned_on]
+    return type(f"Guarded{inner.__name__}" + ("" if tuned_on == "nominal" else "Rough"),
+                (GuardedController,), {
+        "__init__": init, "__doc__": f"``{inner.name}`` with the end-stop guard tuned on the "
+        f"{tuned_on} validation suite (:class:`GuardedController`).", "__module__": __name__,
+        "name": inner.name + suffix, "inner_type": inner, "tuned_on": tuned_on,
+        "env_ids": inner.env_ids, "needs_state": inner.needs_state,
+        "action_modes": inner.action_modes})
 
 
 #: The guarded variants, by registry name.
 GUARDED: dict[str, type[GuardedController]] = {
-    cls.name: cls for cls in map(guarded, (Skyhook, TractorLQG, AdaptiveLQG, LQSOFq2, LQRf3,
-                                           PreviewLQR))}
+    cls.name: cls for tuned_on in GUARD_TUNINGS
+    for cls in (guarded(inner, tuned_on) for inner in (Skyhook, TractorLQG, AdaptiveLQG,
+                                                       LQSOFq2, LQRf3, PreviewLQR))}
 
 
-__all__ = ["DEFAULT_SETTING", "GUARDED", "HORIZON_RANGE_S", "MARGIN_RANGE", "TUNED",
+__all__ = ["DEFAULT_SETTING", "GUARDED", "GUARD_TUNINGS", "HORIZON_RANGE_S", "MARGIN_RANGE",
+           "TUNED", "TUNED_BY_SHIFT", "TUNED_ROUGH",
            "EndStopGuard", "GuardSetting", "GuardedController", "GuardedPolicy",
            "check_guard_parameters", "guarded"]

@@ -9,11 +9,15 @@ commanded. All grid points run as the rows of one vector env per scenario durati
 takes one horizon and margin per row), each row with its scenario's seed, road and speed, as
 :func:`suspension_env.evaluation.evaluate` runs them — the same figures.
 
+A ``<name>+guard-rough`` variant is tuned the same way on the validation suite one ISO 8608
+class rougher (its ``tuned_on`` shift, :func:`suspension_env.shifts.shifted`), the end-stop
+reference run on those rougher roads too.
+
 The rule (:func:`choose`): among the settings with no more contacts than the end-stop
 reference on the same scenarios (:func:`endstop_reference_contacts`), the lowest mean a_w at
 the leaderboard's precision (:data:`A_W_RESOLUTION_M_S2`), ties to the lighter guard (the
 larger margin, then the shorter horizon); if no setting meets it, the fewest contacts, then the
-same order. The chosen values go into :data:`baselines.guard.TUNED`.
+same order. The chosen values go into :data:`baselines.guard.TUNED` (``TUNED_ROUGH``).
 """
 
 from __future__ import annotations
@@ -37,10 +41,11 @@ from baselines.env_ids import (
     QUARTER_CAR_SEMI_ACTIVE,
     TRACTOR,
 )
-from baselines.guard import GUARDED, GuardSetting, check_guard_parameters
-from suspension_env.evaluation import get_suite, reference_metrics
+from baselines.guard import GUARD_TUNINGS, GUARDED, GuardSetting, check_guard_parameters
+from suspension_env.evaluation import Suite, get_suite, reference_metrics
 from suspension_env.results_io import write_text_atomic
 from suspension_env.rollout import make_env, rollout
+from suspension_env.shifts import shifted
 
 Array = np.ndarray
 
@@ -51,17 +56,22 @@ MARGIN_GRID = (0.6, 0.7, 0.8, 0.9)
 #: m/s², a_w differences below this (the leaderboard's 3 decimals) do not decide the setting.
 A_W_RESOLUTION_M_S2 = 1e-3
 
+#: The guarded laws tuned on each env (registry names without the guard: each is tuned as
+#: ``<name>+guard`` and ``<name>+guard-rough``, :data:`VARIANTS`).
+GUARDED_LAWS: dict[str, tuple[str, ...]] = {
+    TRACTOR: ("skyhook", "lqg"),
+    MACPHERSON: ("skyhook", "adaptive_lqg"),
+    QUARTER_CAR_SEMI_ACTIVE: ("skyhook",),
+    FULL_CAR_SEMI_ACTIVE: ("skyhook",),
+    QUARTER_CAR: ("LQSOFq2",),
+    FULL_CAR: ("LQRf3",),
+    "suspension/QuarterCarPreview-v0": ("preview_lqr",),
+    "suspension/FullCarPreview-v0": ("LQRf3", "preview_lqr"),
+}
 #: The guarded variants tuned on each env (registry names).
 VARIANTS: dict[str, tuple[str, ...]] = {
-    TRACTOR: ("skyhook+guard", "lqg+guard"),
-    MACPHERSON: ("skyhook+guard", "adaptive_lqg+guard"),
-    QUARTER_CAR_SEMI_ACTIVE: ("skyhook+guard",),
-    FULL_CAR_SEMI_ACTIVE: ("skyhook+guard",),
-    QUARTER_CAR: ("LQSOFq2+guard",),
-    FULL_CAR: ("LQRf3+guard",),
-    "suspension/QuarterCarPreview-v0": ("preview_lqr+guard",),
-    "suspension/FullCarPreview-v0": ("preview_lqr+guard",),
-}
+    env_id: tuple(law + suffix for suffix in GUARD_TUNINGS.values() for law in laws)
+    for env_id, laws in GUARDED_LAWS.items()}
 
 
 @dataclass(frozen=True)
@@ -89,7 +99,7 @@ def configuration(env_id: str, cls: type[Controller]) -> dict[str, str]:
     raise ValueError(f"{cls.name} does not apply to {env_id}")
 
 
-def suite_rollout(env_id: str, suite: str, env_kwargs: dict[str, Any], copies: int,
+def suite_rollout(env_id: str, suite: str | Suite, env_kwargs: dict[str, Any], copies: int,
                   make_policy: Callable[[Any, int], Any]) -> dict[str, Array]:
     """``copies`` blocks of the suite's scenarios (block-major rows) in one vector env per
     duration, the policy built by ``make_policy(env, rows)``: per block the mean a_w (m/s²), the
@@ -123,11 +133,24 @@ def suite_rollout(env_id: str, suite: str, env_kwargs: dict[str, Any], copies: i
             "guard_share": share.mean(axis=1)}
 
 
-def endstop_reference_contacts(env_id: str, suite: str = "validation") -> int:
-    """End-stop contacts of the end-stop reference summed over ``suite``
-    (:func:`suspension_env.evaluation.reference_metrics`' ``endstop_reference_contacts``: the
-    reference hardware's, except on Macpherson-v0, where it is the CVD held at h = 1)."""
-    return int(sum(m["endstop_reference_contacts"] for m in reference_metrics(env_id, suite)))
+def endstop_reference_contacts(env_id: str, suite: str | Suite = "validation",
+                               env_kwargs: dict[str, Any] | None = None) -> int:
+    """End-stop contacts of the end-stop reference summed over ``suite`` with the env arguments
+    ``env_kwargs`` (:func:`suspension_env.evaluation.reference_metrics`'
+    ``endstop_reference_contacts``: the reference hardware's, except on Macpherson-v0, where it
+    is the CVD held at h = 1)."""
+    return int(sum(m["endstop_reference_contacts"]
+                   for m in reference_metrics(env_id, suite, env_kwargs)))
+
+
+def tuning_suite(env_id: str, suite: str, shift: str) -> tuple[Suite, dict[str, Any], int]:
+    """The suite a guard of ``env_id`` is tuned on: ``suite`` (never ``"test"``) under ``shift``
+    (:func:`suspension_env.shifts.shifted`), the env arguments the shift adds, and the end-stop
+    reference's contacts there."""
+    if suite == "test":
+        raise ValueError("suite must not be 'test': the guard is tuned on validation")
+    chosen, extra = shifted(env_id, suite, shift)
+    return chosen, extra, endstop_reference_contacts(env_id, chosen, extra)
 
 
 def choose(rows: Sequence[TuningRow]) -> GuardSetting:
@@ -139,26 +162,24 @@ def choose(rows: Sequence[TuningRow]) -> GuardSetting:
 
 
 def tune(env_id: str, variant: str, *, suite: str = "validation",
-         reference_contacts: int | None = None, horizons_s: Sequence[float] = HORIZON_GRID_S,
-         margins: Sequence[float] = MARGIN_GRID) -> tuple[list[TuningRow], GuardSetting]:
+         horizons_s: Sequence[float] = HORIZON_GRID_S, margins: Sequence[float] = MARGIN_GRID
+         ) -> tuple[list[TuningRow], GuardSetting, int]:
     """Every grid point (``horizons_s`` × ``margins``) of ``variant`` on ``env_id`` and the
-    controller unguarded (first row), and the chosen setting."""
-    if suite == "test":
-        raise ValueError("suite must not be 'test': the guard is tuned on validation")
+    controller unguarded (first row) on ``suite`` under the variant's ``tuned_on`` shift, the
+    chosen setting, and the end-stop reference's contacts there (the admissibility bar)."""
     if variant not in VARIANTS.get(env_id, ()):
         raise ValueError(f"variant must be one of {list(VARIANTS.get(env_id, ()))} on "
                          f"{env_id}, got {variant!r}")
     cls = GUARDED[variant]
-    kwargs, tuned = configuration(env_id, cls), cls.tuned_kwargs(env_id)
-    if reference_contacts is None:
-        reference_contacts = endstop_reference_contacts(env_id, suite)
-    rows = grid_rows(env_id, suite, kwargs, variant, reference_contacts, horizons_s, margins,
+    chosen, extra, reference = tuning_suite(env_id, suite, cls.tuned_on)
+    kwargs, tuned = {**configuration(env_id, cls), **extra}, cls.tuned_kwargs(env_id)
+    rows = grid_rows(env_id, chosen, kwargs, variant, reference, horizons_s, margins,
                      lambda env: cls.inner_type(env, **tuned),
                      lambda env, h, m: cls(env, horizon_s=h, margin=m, **tuned))
-    return rows, choose(rows)
+    return rows, choose(rows), reference
 
 
-def grid_rows(env_id: str, suite: str, env_kwargs: dict[str, Any], variant: str,
+def grid_rows(env_id: str, suite: str | Suite, env_kwargs: dict[str, Any], variant: str,
               reference_contacts: int, horizons_s: Sequence[float], margins: Sequence[float],
               plain: Callable[[Any], Any], guarded: Callable[[Any, Array, Array], Any]
               ) -> list[TuningRow]:
@@ -182,7 +203,8 @@ def grid_rows(env_id: str, suite: str, env_kwargs: dict[str, Any], variant: str,
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m baselines.guard_tuning", description=(
-        "Tune the end-stop guard of each guarded variant on an env's validation suite."))
+        "Tune the end-stop guard of each guarded variant on an env's validation suite (the "
+        "+guard-rough variants on its copy one road class rougher)."))
     parser.add_argument("--tune", metavar="ENV_ID", required=True, choices=sorted(VARIANTS))
     parser.add_argument("--variant", action="append", help="only this variant (repeatable)")
     parser.add_argument("--out", type=Path, help="JSON file of every grid point (atomic)")
@@ -192,22 +214,22 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help=f"margins, fractions of the travel (default {MARGIN_GRID})")
     args = parser.parse_args(argv)
     env_id = args.tune
-    reference = endstop_reference_contacts(env_id)
-    print(f"{env_id}: end-stop reference {reference} contacts on the validation suite",
-          flush=True)
-    record: dict[str, Any] = {"env_id": env_id, "suite": "validation",
-                              "reference_contacts": reference, "variants": {}}
+    record: dict[str, Any] = {"env_id": env_id, "suite": "validation", "variants": {}}
     for variant in args.variant or VARIANTS[env_id]:
-        rows, best = tune(env_id, variant, reference_contacts=reference,
-                          horizons_s=args.horizons, margins=args.margins)
+        rows, best, reference = tune(env_id, variant, horizons_s=args.horizons,
+                                     margins=args.margins)
+        print(f"{env_id} {variant}: end-stop reference {reference} contacts on the "
+              f"{GUARDED[variant].tuned_on} validation suite", flush=True)
         for r in rows:
             setting = ("unguarded" if r.horizon_s is None
                        else f"tau {r.horizon_s * 1e3:.0f} ms, margin {r.margin:.1f}")
             print(f"  {variant:20s} {setting:26s} a_w {r.mean_a_w:.4f}  contacts "
                   f"{r.endstop_contacts:3d}  guard {100 * r.guard_share:5.2f} % of steps"
                   f"{'  admissible' if r.admissible else ''}", flush=True)
-        print(f"  -> ({variant.removesuffix('+guard')!r}, {env_id!r}): {best}", flush=True)
-        record["variants"][variant] = {"rows": [asdict(r) for r in rows], "best": asdict(best)}
+        print(f"  -> ({GUARDED[variant].inner_type.name!r}, {env_id!r}): {best}", flush=True)
+        record["variants"][variant] = {"tuned_on": GUARDED[variant].tuned_on,
+                                       "reference_contacts": reference,
+                                       "rows": [asdict(r) for r in rows], "best": asdict(best)}
         if args.out is not None:
             write_text_atomic(args.out, json.dumps(record, indent=1))
     return 0
@@ -216,6 +238,6 @@ def main(argv: Sequence[str] | None = None) -> int:
 if __name__ == "__main__":
     sys.exit(main())
 
-__all__ = ["A_W_RESOLUTION_M_S2", "HORIZON_GRID_S", "MARGIN_GRID", "VARIANTS", "TuningRow",
-           "choose", "configuration", "endstop_reference_contacts", "main", "suite_rollout",
-           "tune"]
+__all__ = ["A_W_RESOLUTION_M_S2", "GUARDED_LAWS", "HORIZON_GRID_S", "MARGIN_GRID", "VARIANTS",
+           "TuningRow", "choose", "configuration", "endstop_reference_contacts", "main",
+           "suite_rollout", "tune", "tuning_suite"]

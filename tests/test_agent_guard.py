@@ -25,7 +25,8 @@ def trained(tmp_path, monkeypatch):
     source = seeds.TRAINED_DIR / "ppo" / "QuarterCar-v0"
     target = tmp_path / "ppo" / "QuarterCar-v0"
     for run in sorted(source.glob("seed*")):
-        shutil.copytree(run, target / run.name, ignore=shutil.ignore_patterns(guarded.GUARD_FILE))
+        shutil.copytree(run, target / run.name, ignore=shutil.ignore_patterns(
+            *guarded.GUARD_FILES.values()))
     monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path)
     return target
 
@@ -61,7 +62,8 @@ def test_the_guarded_row_scores_as_guarded_policy_around_the_agent(trained):
 
 def test_tuning_runs_the_grid_on_validation_only_and_writes_what_it_chose(trained):
     run = sorted(trained.glob("seed*"))[0]
-    rows, setting = guarded.tune(run, suite="smoke", horizons_s=(0.01, 0.05), margins=(0.6,))
+    rows, setting, _ = guarded.tune(run, suite="smoke", horizons_s=(0.01, 0.05),
+                                    margins=(0.6,))
     assert [(r.horizon_s, r.margin) for r in rows] == [(None, None), (0.01, 0.6), (0.05, 0.6)]
     alone = evaluate(TrainedAgent.load(run), QC, "smoke").aggregate
     assert rows[0].mean_a_w == pytest.approx(alone["a_w"], rel=1e-12)
@@ -73,6 +75,33 @@ def test_tuning_runs_the_grid_on_validation_only_and_writes_what_it_chose(traine
     assert guarded.read_setting(run) == setting
     with pytest.raises(ValueError, match="validation"):
         guarded.tune(run, suite="test")
+
+
+def test_the_rough_guard_is_tuned_on_rougher_roads_and_ranked_as_its_own_row(trained):
+    """``tuned_on="rougher_road"``: the grid runs on the suite one road class rougher (its
+    unguarded row is the agent evaluated there, the reference's contacts counted there too),
+    goes to guard-rough.yml and gives a ``+guard-rough`` row beside the ``+guard`` one."""
+    from suspension_env.evaluation import reference_metrics
+    from suspension_env.shifts import shifted
+
+    run = leaderboard.agent_entries(QC)[0].runs[0]
+    rows, setting, reference = guarded.tune(run, suite="smoke", tuned_on="rougher_road",
+                                            horizons_s=(0.05,), margins=(0.6,))
+    rough, extra = shifted(QC, "smoke", "rougher_road")
+    alone = evaluate(TrainedAgent.load(run), QC, rough, env_kwargs=extra).aggregate
+    assert rows[0].mean_a_w == pytest.approx(alone["a_w"], rel=1e-12)
+    assert rows[0].mean_a_w > evaluate(TrainedAgent.load(run), QC, "smoke").aggregate["a_w"]
+    assert reference == sum(m["endstop_reference_contacts"]
+                            for m in reference_metrics(QC, rough, extra))
+    guarded.write_setting(run, rows, setting, suite="smoke", tuned_on="rougher_road")
+    assert (run / "guard-rough.yml").is_file() and not (run / guarded.GUARD_FILE).is_file()
+    assert guarded.read_setting(run, "rougher_road") == setting
+    assert guarded.read_setting(run) is None
+    names = [e.name for e in leaderboard.agent_entries(QC)]
+    assert names == [names[0], names[0].replace("PPO", "PPO+guard-rough")]
+    guarded.write_setting(run, [], SETTING)
+    assert [e.name.split(" ")[0] for e in leaderboard.agent_entries(QC)] == [
+        "PPO", "PPO+guard", "PPO+guard-rough"]
 
 
 def test_a_damaged_guard_file_is_refused_naming_it(trained):

@@ -16,7 +16,7 @@ import baselines
 import suspension_env  # noqa: F401 - registers the environments
 from baselines import guard_tuning
 from baselines.classic import Skyhook
-from baselines.guard import GUARDED, TUNED, GuardedPolicy, GuardSetting
+from baselines.guard import GUARDED, TUNED_BY_SHIFT, GuardedPolicy, GuardSetting, guarded
 from baselines.lq_controllers import LQSOFq2
 from baselines.lqg_tractor import TractorLQG
 from suspension_env.evaluation import evaluate
@@ -46,7 +46,10 @@ def test_leaderboard_offers_the_guarded_variants():
         "suspension/FullCarPreview-v0": {"LQRf3+guard (state)", "preview_lqr+guard (state)"}}
     for env_id, names in expected.items():
         offered = {e.name for e in baseline_entries(env_id, names=list(GUARDED))}
-        assert offered == names, env_id
+        rough = {n.replace("+guard", "+guard-rough") for n in names}
+        assert offered == names | rough, env_id
+    with pytest.raises(ValueError, match="tuned_on"):
+        guarded(Skyhook, "rain")
 
 
 @pytest.mark.parametrize(("env_id", "name", "kwargs"), [
@@ -146,7 +149,7 @@ def test_defaults_are_the_tuned_settings_of_every_variant():
         for variant in variants:
             cls = GUARDED[variant]
             assert cls.applies_to(env_id) or cls.applies_to(env_id, "state")
-            setting = TUNED[(cls.inner_type.name, env_id)]
+            setting = TUNED_BY_SHIFT[cls.tuned_on][(cls.inner_type.name, env_id)]
             env = _env(env_id, **guard_tuning.configuration(env_id, cls), duration_s=0.05)
             assert baselines.make(variant, env).setting == setting
             env.close()
@@ -237,6 +240,30 @@ def test_suite_rollout_scores_as_evaluate():
         baselines.make("skyhook+guard", env, horizon_s=0.05, margin=0.6))).aggregate
     np.testing.assert_array_equal(ours["a_w"], theirs["a_w"])
     np.testing.assert_array_equal(ours["contacts"], theirs["endstop_contacts"])
+
+
+def test_the_rough_variant_is_tuned_on_the_suite_one_road_class_rougher():
+    """``skyhook+guard-rough``: its grid's unguarded row is skyhook on the smoke suite one ISO
+    8608 class rougher, its bar the reference's contacts there, and its rows admissible by
+    that bar; the nominal variant's rows are on the suite itself."""
+    from suspension_env.evaluation import reference_metrics
+    from suspension_env.shifts import shifted
+
+    kwargs = guard_tuning.configuration(QCSA, baselines.REGISTRY["skyhook"])
+    rough, extra = shifted(QCSA, "smoke", "rougher_road")
+    figures = {}
+    for variant, suite, env_kwargs in (("skyhook+guard", "smoke", {}),
+                                       ("skyhook+guard-rough", rough, extra)):
+        rows, _, reference = guard_tuning.tune(QCSA, variant, suite="smoke",
+                                               horizons_s=(0.05,), margins=(0.6,))
+        alone = evaluate(None, QCSA, suite, env_kwargs={**kwargs, **env_kwargs},
+                         make_policy=lambda env: baselines.make("skyhook", env)).aggregate
+        assert rows[0].mean_a_w == pytest.approx(alone["a_w"], rel=1e-12)
+        assert reference == sum(m["endstop_reference_contacts"]
+                                for m in reference_metrics(QCSA, suite, env_kwargs))
+        assert all(r.admissible == (r.endstop_contacts <= reference) for r in rows)
+        figures[variant] = rows[0].mean_a_w
+    assert figures["skyhook+guard-rough"] > figures["skyhook+guard"]
 
 
 def test_tuning_rule_prefers_admissible_then_comfort_then_the_lighter_guard():

@@ -32,18 +32,21 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
               "--controller", "test_leaderboard:half_force"])
     rows = json.loads((tmp_path / "leaderboard.json").read_text())
     kinds = {r["controller"]: r["kind"] for r in rows}
-    # Jeong et al. 2022's quarter-car designs, the best one end-stop guarded, and the passive car
-    # (the docs' leaderboard), written out rather than asked of the code under test; LQRq
-    # needs the full state.
+    # Jeong et al. 2022's quarter-car designs, the best one end-stop guarded (tuned on the
+    # validation suite and on its copy one road class rougher), and the passive car (the docs'
+    # leaderboard), written out rather than asked of the code under test; LQRq needs the full
+    # state.
     baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3",
-                          "LQSOFq2+guard"}
+                          "LQSOFq2+guard", "LQSOFq2+guard-rough"}
     assert {n for n, k in kinds.items() if k == "baseline"} == baselines_expected
-    # One row per shipped algorithm, the seed of three best on validation, and one with its
-    # tuned end-stop guard (guard.yml beside the run: agents/guarded.py).
+    # One row per shipped algorithm, the seed of three best on validation, and one with each
+    # tuned end-stop guard (guard.yml, guard-rough.yml beside the runs: agents/guarded.py).
     agents = sorted(n for n, k in kinds.items() if k == "agent")
-    assert [n.split()[0] for n in agents] == ["PPO", "PPO+guard", "SAC", "SAC+guard"]
-    assert all(re.fullmatch(r"(PPO|SAC)(\+guard)? \(seed[012] of 3\)", n) for n in agents), agents
-    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 11
+    assert [n.split()[0] for n in agents] == ["PPO", "PPO+guard", "PPO+guard-rough", "SAC",
+                                              "SAC+guard", "SAC+guard-rough"]
+    assert all(re.fullmatch(r"(PPO|SAC)(\+guard(-rough)?)? \(seed[012] of 3\)", n)
+               for n in agents), agents
+    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 14
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)

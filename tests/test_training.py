@@ -51,9 +51,9 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
     import gymnasium as gym
 
     import suspension_env
-    from agents.generalisation import _rougher, unseen_speed_kmh
     from agents.ranking import TRAINING_DISTRIBUTION_KWARGS, scoring_env_kwargs
     from suspension_env.roads import ROAD_CLASSES
+    from suspension_env.shifts import rougher, unseen_speed_kmh
 
     for algo in training.ALGOS:
         for env_id in suspension_env.ENV_IDS:
@@ -65,7 +65,7 @@ def test_the_training_distribution_covers_the_suites_and_their_shifts_and_is_not
             speeds = [s.speed_kmh for s in scenarios if s.road in ROAD_CLASSES]
             assert low < min(speeds) and max([*speeds, unseen_speed_kmh(env_id)]) < high
             classes = {s.road for s in scenarios if s.road in ROAD_CLASSES}
-            assert classes | {_rougher(c) for c in classes} <= set(kwargs["road_classes"])
+            assert classes | {rougher(c) for c in classes} <= set(kwargs["road_classes"])
             assert set(kwargs["randomize"].values()) == {0.1}
             assert hp["cost_limit"] > 0
             gym.make(env_id, **kwargs)  # the env accepts them
