@@ -34,7 +34,8 @@ def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
                      "agents/hyperparams/sac.yml",
                      "agents/trained/ppo/QuarterCar-v0/seed0/model.zip",
                      "agents/trained/sac/FullCar-v0/seed2/normalization.npz",
-                     "agents/trained/sac/QuarterCar-v0/seed2/guard.yml"):
+                     "agents/trained/sac/QuarterCar-v0/seed2/guard.yml",
+                     "agents/trained/sac/QuarterCar-v0/seed2/guard-rough.yml"):
         assert required in names, required
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     assert sum(n.startswith("agents/trained/") and n.endswith("/model.zip")
@@ -50,8 +51,10 @@ def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
          tmp_path / "rows.json", cwd=tmp_path)  # outside the repository
     rows = json.loads((tmp_path / "rows.json").read_text())
     agents = sorted(r["controller"].split()[0] for r in rows if r["kind"] == "agent")
-    # Each algorithm's row and its guarded row (the guard tuned beside the run, guard.yml).
-    assert agents == ["PPO", "PPO+guard", "SAC", "SAC+guard"] and all(
+    # Each algorithm's row and its guarded rows (the guards tuned beside the run, guard.yml and
+    # guard-rough.yml).
+    assert agents == ["PPO", "PPO+guard", "PPO+guard-rough", "SAC", "SAC+guard",
+                      "SAC+guard-rough"] and all(
         r["seeds"] == 3 for r in rows if r["kind"] == "agent")
     assert "passive" in {r["controller"] for r in rows}
     assert (out / "leaderboard.md").is_file()
