@@ -90,13 +90,13 @@ class TuningRow:
 
 
 def configuration(env_id: str, cls: type[Controller]) -> dict[str, str]:
-    """The leaderboard's configuration of ``cls`` on ``env_id`` (as :func:`agents.leaderboard.
-    baseline_entries`): the sensors if it can run on them, else the state; its first mode."""
-    for observation in ("sensors", "state"):
-        modes = [m for m in cls.action_modes if cls.applies_to(env_id, observation, m)]
-        if modes:
-            return {"observation": observation, "action_mode": modes[0]}
-    raise ValueError(f"{cls.name} does not apply to {env_id}")
+    """The leaderboard's configuration of ``cls`` on ``env_id``
+    (:meth:`baselines.base.Controller.configuration`: the sensors if it can run on them, else
+    the state; its first mode); ``ValueError`` where it does not apply."""
+    found = cls.configuration(env_id)
+    if found is None:
+        raise ValueError(f"{cls.name} does not apply to {env_id}")
+    return found
 
 
 def suite_rollout(env_id: str, suite: str | Suite, env_kwargs: dict[str, Any], copies: int,
