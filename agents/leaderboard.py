@@ -142,7 +142,8 @@ def load_run(run: Path, env: Any = None) -> Any:
 
 
 def _seed_suffix(run: Path, n_seeds: int) -> str:
-    """An agent row's seed label: ``" (seed1 of 3)"``, ``" (seed0)"`` for a single run."""
+    """An agent row's seed label, the run's folder under its env's: ``" (seed1 of 3)"``,
+    ``" (skyhook_on_off/seed1 of 3)"`` in a group folder, ``" (seed0)"`` for a single run."""
     name = "/".join(run.relative_to(seeds.TRAINED_DIR).parts[2:])
     return f" ({name} of {n_seeds})" if n_seeds > 1 else f" ({name})" if name else ""
 

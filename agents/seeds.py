@@ -35,7 +35,9 @@ CONFIDENCE = 0.95
 
 
 #: Shipped agents: ``agents/trained/<algo>/<env>/<run>/``, run folders of ``suspension-bench
-#: train``, one per training seed (e.g. ``seed0`` … ``seed2``).
+#: train``, one per training seed (e.g. ``seed0`` … ``seed2``); a second agent of one kind on
+#: an env (a residual PPO on another base controller) sits one level down, in a group folder:
+#: ``agents/trained/<algo>/<env>/<group>/<run>/``.
 TRAINED_DIR = Path(__file__).resolve().parent / "trained"
 #: The kinds of shipped agent, folders of :data:`TRAINED_DIR`: the algorithms, and PPO
 #: residual on a reference controller (:mod:`agents.residual`).
@@ -62,13 +64,13 @@ def shipped_agents(env_id: str) -> list[ShippedAgent]:
     with different env arguments."""
     import yaml  # the rl extra: needed only when agents are shipped
 
-    env_dir, trained_dir = env_id.split("/")[1], TRAINED_DIR
-    by_algo: dict[str, list[Path]] = {}
-    for model in sorted(trained_dir.glob(f"*/{env_dir}/*/model.zip")):  # run folders only
-        by_algo.setdefault(model.parent.relative_to(trained_dir).parts[0], []).append(
-            model.parent)
+    trained_dir = TRAINED_DIR
+    by_folder: dict[Path, list[Path]] = {}  # an agent's seeds share the folder that holds them
+    for run in run_folders(env_id.split("/")[1]):
+        by_folder.setdefault(run.parent, []).append(run)
     agents = []
-    for algo, runs in by_algo.items():
+    for folder, runs in by_folder.items():
+        algo = folder.relative_to(trained_dir).parts[0]
         configs = [yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
                    for run in runs]
         kwargs = [scoring_env_kwargs(c["hyperparams"].get("env_kwargs")) for c in configs]
@@ -79,6 +81,20 @@ def shipped_agents(env_id: str) -> list[ShippedAgent]:
         agents.append(ShippedAgent(algo, (best, *(r for r in runs if r != best)), kwargs[0],
                                    agent_label(configs[runs.index(best)])))
     return agents
+
+
+def run_folders(env_dir: str = "*") -> list[Path]:
+    """Every shipped run folder (one holding a ``model.zip``) of the env folder ``env_dir``
+    (``"QuarterCar-v0"``; ``"*"``: every env) under :data:`TRAINED_DIR`, in or under a group
+    folder: by kind and env, a kind's own runs before its groups'."""
+    runs = {model.parent for pattern in (f"*/{env_dir}/*/model.zip", f"*/{env_dir}/*/*/model.zip")
+            for model in TRAINED_DIR.glob(pattern)}
+
+    def key(run: Path) -> tuple[str, ...]:
+        kind, env, *group, name = run.relative_to(TRAINED_DIR).parts
+        return (kind, env, *(group or [""]), name)
+
+    return sorted(runs, key=key)
 
 
 def agent_label(config: dict[str, Any]) -> str:

@@ -94,15 +94,18 @@ def leaderboard_rows(suite: str, agents: bool = True) -> list[dict[str, Any]]:
 
 
 def shipped_runs() -> list[Path]:
-    """Every shipped run folder, ``agents/trained/<algo>/<env>/<seed>``, sorted."""
+    """Every shipped run folder, ``agents/trained/<algo>/<env>/[<group>/]<seed>``, sorted."""
     from agents import seeds
 
-    return sorted(p.parent for p in seeds.TRAINED_DIR.glob("*/*/*/model.zip"))
+    return seeds.run_folders()
 
 
 def run_key(run: Path) -> str:
-    """``<algo>/<env>/<seed>``: a shipped run's name in ``shipped_agents_smoke.json``."""
-    return "/".join(run.parts[-3:])
+    """``<algo>/<env>/[<group>/]<seed>``: a shipped run's name in
+    ``shipped_agents_smoke.json``."""
+    from agents import seeds
+
+    return run.relative_to(seeds.TRAINED_DIR).as_posix()
 
 
 def shipped_agents_smoke() -> dict[str, dict[str, Any]]:

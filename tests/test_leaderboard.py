@@ -75,8 +75,9 @@ def test_semi_active_rows_never_inject_power_whatever_they_command(smoke_leaderb
     assert {r["env_id"] for r in rows} == set(SEMI_ACTIVE_IDS)
     agents = {k: m for k, m in shipped_agents_smoke.items()
               if f"suspension/{k.split('/')[1]}" in SEMI_ACTIVE_IDS}
-    # PPO, SAC and residual PPO, three seeds each
-    assert len(agents) == 3 * 3 * len(SEMI_ACTIVE_IDS)
+    # PPO, SAC and residual PPO, three seeds each, and Macpherson-v0's second residual PPO
+    # (on the on-off skyhook)
+    assert len(agents) == 3 * 3 * len(SEMI_ACTIVE_IDS) + 3
     assert all(m["passivity_violations"] == 0 for m in [*rows, *agents.values()])
     by_name = {r["controller"]: r for r in rows if r["env_id"] == "suspension/TractorCabin-v0"}
     assert by_name["lqr (state)"]["infeasible_commands"] > 0  # force mode: active commands

@@ -31,15 +31,22 @@ RESIDUAL_IDS = tuple(i for i in suspension_env.ENV_IDS
                      if i not in ("suspension/QuarterCar-v0", "suspension/FullCar-v0"))
 
 
+#: A second residual PPO, in a group folder (agents/seeds.py): on Macpherson-v0 the on-off
+#: skyhook reading the state, the one classical law there that keeps to the end-stop bar on
+#: the rougher roads (docs/generalisation.md).
+GROUPED_SHIPPED = {("ppo-residual", "Macpherson-v0", "skyhook_on_off", f"seed{seed}")
+                   for seed in range(3)}
+
+
 def test_a_ppo_a_sac_and_a_residual_agent_ship_for_every_env():
-    shipped = {tuple(run.parts[-3:]) for run in RUNS}
+    shipped = {run.relative_to(seeds.TRAINED_DIR).parts for run in RUNS}
     expected = {(algo, env_id.split("/")[1], f"seed{seed}") for algo in ("ppo", "sac")
                 for env_id in suspension_env.ENV_IDS if env_id not in PREVIEW_IDS
                 for seed in range(3)}
     residual = {("ppo-residual", env_id.split("/")[1], f"seed{seed}")
                 for env_id in RESIDUAL_IDS for seed in range(3)}
     # three training seeds each (docs/training.md); the preview cars: PREVIEW_SHIPPED
-    assert shipped == expected | PREVIEW_SHIPPED | residual
+    assert shipped == expected | PREVIEW_SHIPPED | residual | GROUPED_SHIPPED
 
 
 def test_the_shipped_folder_is_under_10_mb():
@@ -56,7 +63,7 @@ def test_shipped_agent_records_its_command_and_evaluates_to_its_pinned_figures(
     config = yaml.safe_load((run / "config.yml").read_text())
     env_id = config["env_id"]
     assert config["command"].startswith(f"suspension-bench train {config['algo']} {env_id}")
-    assert run.parts[-2] == env_id.split("/")[1]
+    assert run.relative_to(seeds.TRAINED_DIR).parts[1] == env_id.split("/")[1]
     pinned = json.loads(pinned_figures.path("shipped_agents_smoke").read_text())
     key = pinned_figures.run_key(run)
     moved = differences(pinned[key], shipped_agents_smoke[key], rel=pinned_figures.REL)

@@ -52,3 +52,21 @@ def test_shipping_refuses_a_bad_kind_and_a_shipped_run_without_force(run, tmp_pa
     with pytest.raises(OutputError):
         shipping.ship(run, "ppo", trained_dir=tmp_path)
     shipping.ship(run, "ppo", trained_dir=tmp_path, force=True)
+
+
+def test_a_group_folder_ships_a_second_agent_of_a_kind_beside_the_first(run, tmp_path,
+                                                                         monkeypatch):
+    """``group`` puts a run one level down (agents/seeds.py: a second residual PPO on another
+    base); the env's agents are then one per folder of seeds, each with its own label."""
+    from agents import seeds
+
+    first = shipping.ship(run, "ppo", trained_dir=tmp_path)
+    second = shipping.ship(run, "ppo", trained_dir=tmp_path, group="other_base")
+    assert second == tmp_path / "ppo" / "QuarterCar-v0" / "other_base" / "seed4"
+    monkeypatch.setattr(seeds, "TRAINED_DIR", tmp_path)
+    assert seeds.run_folders("QuarterCar-v0") == [first, second]
+    agents = seeds.shipped_agents(QC)
+    assert [(a.algo, a.runs) for a in agents] == [("ppo", (first,)), ("ppo", (second,))]
+    for bad in ("", "seed1", ".hidden", "a/b"):
+        with pytest.raises(ValueError, match="group must be a folder name"):
+            shipping.ship(run, "ppo", trained_dir=tmp_path, group=bad)

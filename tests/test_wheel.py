@@ -35,7 +35,10 @@ def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
                      "agents/trained/ppo/QuarterCar-v0/seed0/model.zip",
                      "agents/trained/sac/FullCar-v0/seed2/normalization.npz",
                      "agents/trained/sac/QuarterCar-v0/seed2/guard.yml",
-                     "agents/trained/sac/QuarterCar-v0/seed2/guard-rough.yml"):
+                     "agents/trained/sac/QuarterCar-v0/seed2/guard-rough.yml",
+                     # a second agent of a kind, in its group folder (agents/seeds.py)
+                     "agents/trained/ppo-residual/Macpherson-v0/skyhook_on_off/seed1/"
+                     "model.zip"):
         assert required in names, required
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     assert sum(n.startswith("agents/trained/") and n.endswith("/model.zip")
