@@ -15,11 +15,8 @@ parameters lie inside the training distribution of the agents trained with
 The reference hardware runs under the same shift, so admissibility is judged on the shifted
 roads too.
 
-Each verdict comes with how often the suite's own sample gives it (:func:`verdict_stability`):
-the share of paired bootstrap resamples of the scenarios — the same scenarios drawn for the
-agent, the classical controller and the end-stop reference — in which the verdict is the same.
-Below :data:`DECIDED_SHARE` the suite does not decide it: another draw of as many scenarios
-could turn it.
+Each verdict comes with how often the suite's own sample gives it
+(:func:`agents.ranking.verdict_stability`: paired bootstrap resamples of the scenarios).
 """
 
 from __future__ import annotations
@@ -29,21 +26,19 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 import suspension_env
-from agents import leaderboard, seeds
+from agents import leaderboard
+from agents.ranking import (
+    DECIDED_SHARE,
+    VERDICTS,
+    per_scenario,
+    verdict_codes,
+    verdict_stability,
+)
 from suspension_env import evaluation
 from suspension_env.results_io import claim_folder, write_text_atomic
 from suspension_env.shifts import SHIFTS, shifted
 from suspension_env.validation import check_choice
-
-#: The verdicts of :func:`verdict`, by code.
-VERDICTS = ("no worse", "worse", "inadmissible")
-#: The per-scenario metrics a row keeps for :func:`verdict_stability`.
-SCENARIO_METRICS = ("a_w", "endstop_contacts", "endstop_reference_contacts")
-#: A verdict given by at least this share of the resamples is decided by the suite.
-DECIDED_SHARE = 0.95
 
 
 def run(env_ids: Sequence[str], suite: str = "test", shifts: Sequence[str] = SHIFTS,
@@ -71,8 +66,7 @@ def run(env_ids: Sequence[str], suite: str = "test", shifts: Sequence[str] = SHI
         rows.append({"env_id": env_id, "shift": shift, "suite": chosen.name,
                      "controller": entry.name, "kind": entry.kind,
                      "scenarios": len(chosen.scenarios), **result.aggregate,
-                     "per_scenario": {key: [m[key] for m in result.per_scenario]
-                                      for key in SCENARIO_METRICS}})
+                     "per_scenario": per_scenario(result.per_scenario)})
     return _against_best_classical(rows)
 
 
@@ -117,42 +111,8 @@ def verdict(row: Mapping[str, Any]) -> str:
     """An agent row against its shift's best classical controller, by the leaderboard's rule:
     ``"no worse"`` (admissible as it is, or more so, and an a_w at most its), ``"inadmissible"``
     (the classical controller is admissible, the agent is not) or ``"worse"``."""
-    return VERDICTS[int(_verdict_codes(np.asarray(row["admissible"]),
-                                       np.asarray(row["best_classical_admissible"]),
-                                       np.asarray(row["a_w_over_best_classical"])))]
-
-
-def _verdict_codes(admissible: np.ndarray, classical_admissible: np.ndarray,
-                   ratio: np.ndarray) -> np.ndarray:
-    """:func:`verdict`'s rule on arrays: indices into :data:`VERDICTS`."""
-    return np.where(admissible != classical_admissible, np.where(admissible, 0, 2),
-                    np.where(ratio <= 1, 0, 1))
-
-
-def verdict_stability(agent: Mapping[str, Any], classical: Mapping[str, Any],
-                      reps: int = seeds.BOOTSTRAP_REPS, seed: int = seeds.BOOTSTRAP_SEED
-                      ) -> float:
-    """The share of ``reps`` paired bootstrap resamples of the suite's scenarios (drawn with
-    replacement, the same draw for both rows; NumPy's ``default_rng(seed)``) in which the
-    :func:`verdict` of ``agent`` against ``classical`` (two rows of one (env, shift), with
-    their ``per_scenario`` metrics) is its verdict on the whole suite: each resample's mean
-    a_w and summed contacts, its end-stop reference's contacts the bar of both."""
-    a, c = (
-        {key: np.asarray(row["per_scenario"][key], dtype=float) for key in SCENARIO_METRICS}
-        for row in (agent, classical))
-    n = len(a["a_w"])
-    if n == 0 or any(len(v) != n for row in (a, c) for v in row.values()):
-        raise ValueError("both rows need per_scenario metrics of the same scenarios")
-    draw = np.random.default_rng(seed).integers(0, n, size=(reps, n))
-
-    def admissible(m: dict[str, np.ndarray]) -> np.ndarray:
-        return m["endstop_contacts"][draw].sum(1) <= m["endstop_reference_contacts"][draw].sum(1)
-
-    codes = _verdict_codes(admissible(a), admissible(c),
-                           a["a_w"][draw].mean(1) / c["a_w"][draw].mean(1))
-    whole = VERDICTS.index(verdict({**agent, "best_classical_admissible": classical[
-        "admissible"], "a_w_over_best_classical": agent["a_w"] / classical["a_w"]}))
-    return float(np.mean(codes == whole))
+    return VERDICTS[int(verdict_codes(row["admissible"], row["best_classical_admissible"],
+                                      row["a_w_over_best_classical"]))]
 
 
 def markdown(rows: Sequence[Mapping[str, Any]]) -> str:

@@ -35,7 +35,15 @@ import numpy as np
 import baselines
 import suspension_env
 from agents import seeds
-from agents.ranking import is_admissible, rank_rows, scoring_env_kwargs
+from agents.ranking import (
+    DECIDED_SHARE,
+    compare,
+    is_admissible,
+    per_scenario,
+    rank_rows,
+    scoring_env_kwargs,
+    verdict_stability,
+)
 from suspension_env import evaluation
 from suspension_env.results_io import (
     check_writable,
@@ -212,7 +220,8 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
         rows.append({"env_id": env_id, "controller": entry.name, "kind": entry.kind,
                      "suite": suite, "scenarios": len(result.scenarios), **result.aggregate,
                      **contact_rate(result), **references[env_id],
-                     **seed_spread(env_id, suite, entry, result)})
+                     **seed_spread(env_id, suite, entry, result),
+                     "per_scenario": per_scenario(result.per_scenario)})
     return rank_rows(rows)
 
 
@@ -337,18 +346,27 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
 def best_of_markdown(rows: Sequence[dict[str, Any]]) -> str:
     """Per env, the best admissible classical controller and the best admissible agent of
     ranked ``rows`` (the README's summary): a_w (m/s²) and, for the agent, whether it rides no
-    worse than that controller; "—" where no row of a kind is admissible."""
-    out = ["| env | best classical controller | a_w | best agent | a_w | agent ≤ classical |",
-           "|---|---|---:|---|---:|---|"]
+    worse than that controller and whether the suite decides that
+    (:func:`agents.ranking.verdict_stability` at least
+    :data:`~agents.ranking.DECIDED_SHARE`, the share in brackets); "—" where no row of a kind
+    is admissible."""
+    out = ["| env | best classical controller | a_w | best agent | a_w | agent ≤ classical "
+           "| the suite decides it |", "|---|---|---:|---|---:|---|---|"]
     for env_id, env_rows in _by_env(list(rows)).items():
         best = {kind: next((r for r in env_rows if r["kind"] == kind and r["admissible"]), None)
                 for kind in ("baseline", "agent")}
         cells = [f"{r['controller']} | {r['a_w']:.3f}" if r else "— | —"
                  for r in best.values()]
         classical, agent = best["baseline"], best["agent"]
-        verdict = ("—" if agent is None else "yes" if classical is None
-                   else yes_no(agent["a_w"] <= classical["a_w"]))
-        out.append(f"| {env_id.split('/')[1]} | {cells[0]} | {cells[1]} | {verdict} |")
+        verdict, decided = "—", "—"
+        if agent is not None:
+            verdict = "yes" if classical is None else yes_no(compare(agent, classical)
+                                                             == "no worse")
+        if agent is not None and classical is not None:
+            share = verdict_stability(agent, classical)
+            decided = f"{yes_no(share >= DECIDED_SHARE)} ({100 * share:.0f} %)"
+        out.append(f"| {env_id.split('/')[1]} | {cells[0]} | {cells[1]} | {verdict} | "
+                   f"{decided} |")
     return "\n".join(out) + "\n"
 
 

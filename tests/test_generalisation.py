@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from agents import cli, generalisation, leaderboard
+from agents import cli, generalisation, leaderboard, ranking
 from suspension_env import evaluation, shifts
 
 ENV_ID = "suspension/QuarterCarSemiActive-v0"
@@ -71,7 +71,7 @@ def test_the_ratio_is_the_agent_over_the_best_ranked_baseline_of_the_same_shift(
     assert generalisation.verdict(best) in text.split("## Every agent")[0]
     # with how often the suite's own scenarios give that verdict
     classical = next(r for r in baselines if r["controller"] == best["best_classical"])
-    assert best["verdict_stability"] == generalisation.verdict_stability(best, classical)
+    assert best["verdict_stability"] == ranking.verdict_stability(best, classical)
     assert len(best["per_scenario"]["a_w"]) == best["scenarios"]
     assert np.mean(best["per_scenario"]["a_w"]) == pytest.approx(best["a_w"])
     assert "the suite decides it" in text.split("## Every agent")[0]
@@ -97,6 +97,7 @@ def _rows(agent, classical):
     for kind, data in (("agent", agent), ("baseline", classical)):
         a_w, contacts, reference = (list(map(float, x)) for x in zip(*data, strict=True))
         out.append({"kind": kind, "a_w": float(np.mean(a_w)),
+                    "endstop_contacts": sum(contacts), "endstop_reference_contacts": sum(reference),
                     "admissible": sum(contacts) <= sum(reference),
                     "per_scenario": {"a_w": a_w, "endstop_contacts": contacts,
                                      "endstop_reference_contacts": reference}})
@@ -121,16 +122,16 @@ def _exact_share(agent, classical):
 def test_the_verdicts_stability_is_the_share_of_scenario_resamples_that_give_it():
     # two scenarios: a tie on the whole suite ("no worse"), lost when scenario 1 is drawn twice
     agent, classical = [(1.0, 0, 0), (3.0, 0, 0)], [(2.0, 0, 0), (2.0, 0, 0)]
-    assert generalisation.verdict_stability(*_rows(agent, classical)) == pytest.approx(
+    assert ranking.verdict_stability(*_rows(agent, classical)) == pytest.approx(
         0.75, abs=0.03)
     # admissible at the bar: inadmissible whenever scenario 0 (a contact, none for the
     # reference) is drawn twice
     agent, classical = [(1.0, 1, 0), (1.0, 0, 1)], [(2.0, 0, 0), (2.0, 0, 1)]
-    assert generalisation.verdict_stability(*_rows(agent, classical)) == pytest.approx(
+    assert ranking.verdict_stability(*_rows(agent, classical)) == pytest.approx(
         0.75, abs=0.03)
     # better on every scenario, no contact: every resample agrees
     agent, classical = [(1.0, 0, 0), (1.5, 0, 2)], [(2.0, 0, 0), (2.5, 1, 2)]
-    assert generalisation.verdict_stability(*_rows(agent, classical)) == 1.0
+    assert ranking.verdict_stability(*_rows(agent, classical)) == 1.0
     # against the exact distribution of the draws, on seeded random scenarios
     rng = np.random.default_rng(3)
     for _ in range(3):
@@ -138,7 +139,7 @@ def test_the_verdicts_stability_is_the_share_of_scenario_resamples_that_give_it(
                  for _ in range(5)]
         classical = [(rng.uniform(0.5, 1.5), rng.integers(0, 3), r) for *_, r in agent]
         exact = _exact_share(agent, classical)
-        share = generalisation.verdict_stability(*_rows(agent, classical))
+        share = ranking.verdict_stability(*_rows(agent, classical))
         assert share == pytest.approx(exact, abs=4 * np.sqrt(exact * (1 - exact) / 5000) + 1e-9)
     with pytest.raises(ValueError, match="per_scenario metrics of the same scenarios"):
-        generalisation.verdict_stability(*_rows([(1.0, 0, 0)], [(1.0, 0, 0), (1.0, 0, 0)]))
+        ranking.verdict_stability(*_rows([(1.0, 0, 0)], [(1.0, 0, 0), (1.0, 0, 0)]))

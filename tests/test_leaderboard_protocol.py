@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from agents import leaderboard
+from agents import leaderboard, ranking
 from suspension_env import evaluation
 from suspension_env.rollout import make_env
 
@@ -174,11 +174,26 @@ def test_acceleration_figure_writes_a_png_when_a_record_lies_on_the_reference(tm
 
 def test_best_of_picks_the_best_admissible_of_each_kind_per_env():
     other = "suspension/FullCar-v0"
+
+    def scenarios(r: dict, a_w: list[float], contacts: list[int], bar: list[int]) -> dict:
+        """``r`` with its three scenarios' figures (the totals of ``row``'s)."""
+        return {**r, "per_scenario": {"a_w": a_w, "endstop_contacts": contacts,
+                                      "endstop_reference_contacts": bar}}
+
+    bar = [2, 2, 1]
     ranked = leaderboard.rank_rows([
-        row("cheat", 0.3, 7), row("fair", 0.9, 3), row("harsh", 1.2, 0),
-        {**row("PPO", 0.8, 1), "kind": "agent"}, {**row("SAC", 0.1, 9), "kind": "agent"},
+        row("cheat", 0.3, 7), scenarios(row("fair", 0.9, 3), [0.6, 0.9, 1.2], [1, 1, 1], bar),
+        row("harsh", 1.2, 0),
+        # better on two scenarios of three, worse on the third: resamples disagree
+        {**scenarios(row("PPO", 0.8, 1), [0.4, 0.6, 1.4], [0, 1, 0], bar), "kind": "agent"},
+        {**row("SAC", 0.1, 9), "kind": "agent"},
         row("lone", 0.5, 0, env_id=other), {**row("PPO", 0.2, 8, env_id=other), "kind": "agent"}])
     lines = leaderboard.best_of_markdown(ranked).splitlines()
-    assert lines[2] == "| QuarterCar-v0 | fair | 0.900 | PPO | 0.800 | yes |"
-    assert lines[3] == "| FullCar-v0 | lone | 0.500 | — | — | — |"  # the agent hits the stops
+    agent, classical = (next(r for r in ranked if r["controller"] == name)
+                        for name in ("PPO", "fair"))
+    share = ranking.verdict_stability(agent, classical)
+    assert 0.5 < share < 0.95
+    assert lines[2] == (f"| QuarterCar-v0 | fair | 0.900 | PPO | 0.800 | yes | "
+                        f"no ({100 * share:.0f} %) |")
+    assert lines[3] == "| FullCar-v0 | lone | 0.500 | — | — | — | — |"  # the agent hits the stops
     assert len(lines) == 4
