@@ -34,16 +34,8 @@ import numpy as np
 
 import baselines
 import suspension_env
-from agents import seeds
-from agents.ranking import (
-    DECIDED_SHARE,
-    compare,
-    is_admissible,
-    per_scenario,
-    rank_rows,
-    scoring_env_kwargs,
-    verdict_stability,
-)
+from agents import ranking, seeds
+from agents.ranking import is_admissible, rank_rows, scoring_env_kwargs
 from suspension_env import evaluation
 from suspension_env.results_io import (
     check_writable,
@@ -221,7 +213,7 @@ def run(env_ids: Sequence[str], suite: str = "test", names: Sequence[str] | None
                      "suite": suite, "scenarios": len(result.scenarios), **result.aggregate,
                      **contact_rate(result), **references[env_id],
                      **seed_spread(env_id, suite, entry, result),
-                     "per_scenario": per_scenario(result.per_scenario)})
+                     "per_scenario": ranking.per_scenario(result.per_scenario)})
     return rank_rows(rows)
 
 
@@ -269,10 +261,8 @@ def seed_spread(env_id: str, suite: str, entry: Entry,
 
 def _by_env(rows: Sequence[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
     """``rows`` grouped by env id, in order of first appearance."""
-    groups: dict[str, list[dict[str, Any]]] = {}
-    for r in rows:
-        groups.setdefault(r["env_id"], []).append(r)
-    return groups
+    return {env: [r for r in rows if r["env_id"] == env] for env in dict.fromkeys(
+        r["env_id"] for r in rows)}
 
 
 def _contacts(row: Mapping[str, Any]) -> str:
@@ -344,12 +334,9 @@ def summary_markdown(rows: Sequence[dict[str, Any]]) -> str:
 
 
 def best_of_markdown(rows: Sequence[dict[str, Any]]) -> str:
-    """Per env, the best admissible classical controller and the best admissible agent of
-    ranked ``rows`` (the README's summary): a_w (m/s²) and, for the agent, whether it rides no
-    worse than that controller and whether the suite decides that
-    (:func:`agents.ranking.verdict_stability` at least
-    :data:`~agents.ranking.DECIDED_SHARE`, the share in brackets); "—" where no row of a kind
-    is admissible."""
+    """Per env, the best admissible classical controller and agent of ranked ``rows`` (the
+    README's summary): a_w (m/s²), whether the agent rides no worse, whether the suite decides
+    that (:func:`agents.ranking.verdict_stability`); "—" where no row of a kind is admissible."""
     out = ["| env | best classical controller | a_w | best agent | a_w | agent ≤ classical "
            "| the suite decides it |", "|---|---|---:|---|---:|---|---|"]
     for env_id, env_rows in _by_env(list(rows)).items():
@@ -358,13 +345,12 @@ def best_of_markdown(rows: Sequence[dict[str, Any]]) -> str:
         cells = [f"{r['controller']} | {r['a_w']:.3f}" if r else "— | —"
                  for r in best.values()]
         classical, agent = best["baseline"], best["agent"]
-        verdict, decided = "—", "—"
-        if agent is not None:
-            verdict = "yes" if classical is None else yes_no(compare(agent, classical)
-                                                             == "no worse")
-        if agent is not None and classical is not None:
-            share = verdict_stability(agent, classical)
-            decided = f"{yes_no(share >= DECIDED_SHARE)} ({100 * share:.0f} %)"
+        verdict = ("—" if agent is None else "yes" if classical is None
+                   else yes_no(ranking.compare(agent, classical) == "no worse"))
+        share = None if agent is None or classical is None else ranking.verdict_stability(
+            agent, classical)
+        decided = "—" if share is None else (f"{yes_no(share >= ranking.DECIDED_SHARE)} "
+                                             f"({100 * share:.0f} %)")
         out.append(f"| {env_id.split('/')[1]} | {cells[0]} | {cells[1]} | {verdict} | "
                    f"{decided} |")
     return "\n".join(out) + "\n"
