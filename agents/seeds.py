@@ -64,18 +64,17 @@ def shipped_agents(env_id: str) -> list[ShippedAgent]:
     with different env arguments."""
     import yaml  # the rl extra: needed only when agents are shipped
 
-    trained_dir = TRAINED_DIR
     by_folder: dict[Path, list[Path]] = {}  # an agent's seeds share the folder that holds them
     for run in run_folders(env_id.split("/")[1]):
         by_folder.setdefault(run.parent, []).append(run)
     agents = []
     for folder, runs in by_folder.items():
-        algo = folder.relative_to(trained_dir).parts[0]
+        algo = folder.relative_to(TRAINED_DIR).parts[0]
         configs = [yaml.safe_load((run / "config.yml").read_text(encoding="utf-8"))
                    for run in runs]
         kwargs = [scoring_env_kwargs(c["hyperparams"].get("env_kwargs")) for c in configs]
         if len({repr(sorted(k.items())) for k in kwargs}) > 1:
-            raise ValueError(f"the {algo} runs of {env_id} under {trained_dir} were trained "
+            raise ValueError(f"the {algo} runs of {env_id} under {TRAINED_DIR} were trained "
                              "with different env_kwargs: one agent's seeds must share them")
         best = shipped_run(env_id, runs, kwargs[0]) if len(runs) > 1 else runs[0]
         agents.append(ShippedAgent(algo, (best, *(r for r in runs if r != best)), kwargs[0],

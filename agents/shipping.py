@@ -62,8 +62,8 @@ def ship(run_dir: Path, kind: str, trained_dir: Path = TRAINED_DIR,
     one."""
     check_choice("kind", kind, AGENT_KINDS)
     if group is not None and (not group or group.startswith(("seed", ".")) or "/" in group):
-        raise ValueError(f"group must be a folder name not starting with 'seed' or '.', "
-                         f"got {group!r}")
+        raise ValueError(f"group must be a folder name (no '/') not starting with 'seed' or "
+                         f"'.', got {group!r}")
     run = read_run(run_dir)
     check_run(run)
     if run.layout != "suspension-bench":
@@ -85,8 +85,7 @@ def ship(run_dir: Path, kind: str, trained_dir: Path = TRAINED_DIR,
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m agents.shipping", description=(
         "Ship finished runs under agents/trained/KIND/<env>/[GROUP/]seed<S>, their optimiser "
-        "states "
-        "reset (the policies unchanged), or slim the runs already shipped."))
+        "states reset (the policies unchanged), or slim the runs already shipped."))
     parser.add_argument("kind", nargs="?", choices=AGENT_KINDS)
     parser.add_argument("runs", nargs="*", type=Path)
     parser.add_argument("--force", action="store_true", help="replace a shipped run")
