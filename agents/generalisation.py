@@ -29,8 +29,8 @@ from typing import Any
 import suspension_env
 from agents import leaderboard
 from agents.ranking import (
-    DECIDED_SHARE,
     VERDICTS,
+    decided_label,
     per_scenario,
     verdict_codes,
     verdict_stability,
@@ -117,9 +117,9 @@ def verdict(row: Mapping[str, Any]) -> str:
 
 def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     """The best agent per (env, shift) against the best classical controller there, with the
-    :func:`verdict` and whether the suite decides it (:func:`verdict_stability` at least
-    :data:`DECIDED_SHARE`); then per env one line per (shift, agent): its a_w over the best
-    classical one's, and both controllers' admissibility under the shift."""
+    :func:`verdict` and whether the suite decides it (:func:`verdict_stability`,
+    :func:`~agents.ranking.decided_label`); then per env one line per (shift, agent): its a_w
+    over the best classical one's, and both controllers' admissibility under the shift."""
     header = ("| env | shift | agent | a_w (m/s²) | admissible | best classical | its a_w "
               "(m/s²) | admissible | agent / best classical |")
 
@@ -130,14 +130,11 @@ def markdown(rows: Sequence[Mapping[str, Any]]) -> str:
                 f"{leaderboard.yes_no(r['best_classical_admissible'])} | "
                 f"{r['a_w_over_best_classical']:.3f} |")
 
-    def decided(r: Mapping[str, Any]) -> str:
-        share = r["verdict_stability"]
-        return f"{leaderboard.yes_no(share >= DECIDED_SHARE)} ({100 * share:.0f} %)"
-
     out = ["## The best agent under each shift", "",
            header + " verdict | the suite decides it |",
            "|---|---|---|---:|---|---|---:|---|---:|---|---|",
-           *(f"{line(r)} {verdict(r)} | {decided(r)} |" for r in best_agents(rows)),
+           *(f"{line(r)} {verdict(r)} | {decided_label(r['verdict_stability'])} |"
+             for r in best_agents(rows)),
            "", "## Every agent", "", header, "|---|---|---|---:|---|---|---:|---|---:|",
            *(line(r) for r in rows if r["kind"] == "agent" and r["best_classical"] is not None)]
     return "\n".join(out) + "\n"

@@ -347,10 +347,8 @@ def best_of_markdown(rows: Sequence[dict[str, Any]]) -> str:
         classical, agent = best["baseline"], best["agent"]
         verdict = ("—" if agent is None else "yes" if classical is None
                    else yes_no(ranking.compare(agent, classical) == "no worse"))
-        share = None if agent is None or classical is None else ranking.verdict_stability(
-            agent, classical)
-        decided = "—" if share is None else (f"{yes_no(share >= ranking.DECIDED_SHARE)} "
-                                             f"({100 * share:.0f} %)")
+        decided = ("—" if agent is None or classical is None
+                   else ranking.decided_label(ranking.verdict_stability(agent, classical)))
         out.append(f"| {env_id.split('/')[1]} | {cells[0]} | {cells[1]} | {verdict} | "
                    f"{decided} |")
     return "\n".join(out) + "\n"

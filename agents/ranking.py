@@ -110,3 +110,9 @@ def verdict_stability(agent: Mapping[str, Any], classical: Mapping[str, Any],
     codes = verdict_codes(admissible(a), admissible(c),
                           a["a_w"][draw].mean(1) / c["a_w"][draw].mean(1))
     return float(np.mean(codes == VERDICTS.index(compare(agent, classical))))
+
+
+def decided_label(share: float) -> str:
+    """A :func:`verdict_stability` as the summaries print it: ``"yes (100 %)"`` from
+    :data:`DECIDED_SHARE`, else ``"no (63 %)"``."""
+    return f"{'yes' if share >= DECIDED_SHARE else 'no'} ({100 * share:.0f} %)"
