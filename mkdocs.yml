@@ -88,3 +88,4 @@ nav:
       - agents.training: api/training.md
       - agents.run_folder: api/run_folder.md
       - agents.residual: api/residual.md
+      - agents.shield: api/shield.md

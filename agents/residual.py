@@ -37,6 +37,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
 import baselines
+from agents.shield import ShieldSettings, ShieldVecEnv
 from baselines.base import Controller, spec_of
 from suspension_env.validation import check_choice
 
@@ -165,8 +166,10 @@ class ResidualVecEnv(VecEnvWrapper):
 
     def step_async(self, actions: np.ndarray) -> None:
         sent = combine(self._base_action, np.asarray(actions), self.settings.scale)
-        tell_base(self.base, self._base_action, sent)
         self.venv.step_async(sent)
+        # what the env received: after the guard, where the run is shielded
+        received = self.venv.sent if isinstance(self.venv, ShieldVecEnv) else None
+        tell_base(self.base, self._base_action, sent if received is None else received)
 
     def step_wait(self) -> VecEnvStepReturn:
         obs, rewards, dones, infos = self.venv.step_wait()
@@ -202,14 +205,27 @@ def training_contact_rate(env_id: str, controller: str, env_kwargs: Mapping[str,
 def load_policy(run_dir: Path | str, env: Any = None) -> Any:
     """A run folder's policy on ``env``: the trained agent
     (:meth:`agents.run_folder.TrainedAgent.load`), around its base controller built from
-    ``env`` when the run is residual (``ValueError`` if ``env`` is then missing)."""
+    ``env`` when the run is residual, inside its guard when it is shielded
+    (:func:`run_policy`; ``ValueError`` if ``env`` is then missing)."""
     from agents.run_folder import TrainedAgent  # torch, only when agents are ranked
 
     agent = TrainedAgent.load(run_dir)
-    settings = ResidualSettings.from_hyperparams(agent.config.get("hyperparams") or {})
-    if settings is None:
-        return agent
-    if env is None:
+    hp = agent.config.get("hyperparams") or {}
+    settings = ResidualSettings.from_hyperparams(hp)
+    if env is None and settings is not None:
         raise ValueError(f"run folder {run_dir} is residual on {settings.controller}: its "
                          "policy needs the env to build that controller from")
-    return settings.policy(agent, env)
+    if env is None and ShieldSettings.from_hyperparams(hp) is not None:
+        raise ValueError(f"run folder {run_dir} is shielded: its policy needs the env its "
+                         "guard reads")
+    return run_policy(agent, hp, env)
+
+
+def run_policy(agent: Any, hp: Mapping[str, Any], env: Any) -> Any:
+    """What a run with hyperparameters ``hp`` drives ``env`` with: ``agent``, around its base
+    controller when the run is residual, inside its guard when it is shielded
+    (:mod:`agents.shield`)."""
+    residual = ResidualSettings.from_hyperparams(hp)
+    policy = agent if residual is None else residual.policy(agent, env)
+    shield = ShieldSettings.from_hyperparams(hp)
+    return policy if shield is None else shield.policy(policy, env)

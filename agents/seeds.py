@@ -97,11 +97,13 @@ def run_folders(env_dir: str = "*") -> list[Path]:
 
 
 def agent_label(config: dict[str, Any]) -> str:
-    """A run's name on the leaderboard from its ``config.yml``: ``PPO``, or ``skyhook+PPO`` for
-    a residual run on skyhook (:mod:`agents.residual`)."""
-    residual = config["hyperparams"].get("residual")
-    algo = config["algo"].upper()
-    return algo if residual is None else f"{residual['controller']}+{algo}"
+    """A run's name on the leaderboard from its ``config.yml``: ``PPO``, ``skyhook+PPO`` for
+    a residual run on skyhook (:mod:`agents.residual`), ``+shield`` after it for a run trained
+    and scored through the end-stop guard (:mod:`agents.shield`)."""
+    hp = config["hyperparams"]
+    residual, algo = hp.get("residual"), config["algo"].upper()
+    label = algo if residual is None else f"{residual['controller']}+{algo}"
+    return label if hp.get("shield") is None else f"{label}+shield"
 
 
 def validation_key(run_dir: Path, reference_contacts: float) -> tuple[bool, float]:

@@ -34,7 +34,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecFrameStack, VecNormalize
 import suspension_env
 from agents.constrained import COST_LIMIT, LAGRANGIAN, Lagrangian, LagrangianSettings
 from agents.ranking import is_admissible, scoring_env_kwargs
-from agents.residual import RESIDUAL, ResidualSettings, ResidualVecEnv
+from agents.residual import RESIDUAL, ResidualSettings, ResidualVecEnv, run_policy
 from agents.run_folder import (
     ALGOS,
     ObservationNormalization,
@@ -42,6 +42,7 @@ from agents.run_folder import (
     algorithm_class,
     history_length,
 )
+from agents.shield import SHIELD, ShieldSettings, ShieldVecEnv
 from agents.vec_env import make_sb3_vec_env
 from suspension_env.evaluation import evaluate
 from suspension_env.results_io import (
@@ -55,7 +56,7 @@ from suspension_env.validation import check_choice
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 #: Keys of a hyperparameter entry that configure the run, not the algorithm's constructor.
 _RUN_KEYS = ("n_timesteps", "policy", "n_envs", "normalize", "env_wrapper", "env_kwargs",
-             COST_LIMIT, LAGRANGIAN, RESIDUAL)
+             COST_LIMIT, LAGRANGIAN, RESIDUAL, SHIELD)
 #: The one env wrapper a trained agent can rebuild around the env's own observations.
 #: How a constrained run uses its multiplier, written into its config.
 CONSTRAINT_METHOD = ("PID-Lagrangian (Stooke, Achiam & Abbeel, ICML 2020): reward "
@@ -76,8 +77,12 @@ def _vec_env(env_id: str, n_envs: int, seed: int, hp: dict[str, Any],
              lagrangian: Lagrangian | None = None) -> VecEnv:
     """The training env: ``n_envs`` rows of the batched env (row ``i`` seeded ``seed + i``),
     with its episode costs measured by ``lagrangian`` (innermost, so the penalty enters
-    before ``VecNormalize``: :mod:`agents.constrained`), wrapped as the YAML says."""
+    before ``VecNormalize``: :mod:`agents.constrained`), wrapped as the YAML says; a shielded
+    run's guard (:mod:`agents.shield`) sits under everything, on the env's own actions."""
     venv: VecEnv = make_sb3_vec_env(env_id, n_envs, seed, hp.get("env_kwargs"))
+    shield = ShieldSettings.from_hyperparams(hp)
+    if shield is not None:
+        venv = ShieldVecEnv(venv, shield)
     residual = ResidualSettings.from_hyperparams(hp)
     if residual is not None:
         venv = ResidualVecEnv(venv, residual)
@@ -153,6 +158,7 @@ def plan_run(algo: str, env_id: str, seed: int, out: Path, params: Sequence[str]
     residual = ResidualSettings.from_hyperparams(hp)
     if residual is not None:  # the env as the base controller drives it
         hp["env_kwargs"] = residual_env_kwargs(env_id, residual, hp.get("env_kwargs"))
+    ShieldSettings.from_hyperparams(hp)  # the guard, if any, is a valid one
     history_length(hp)  # the pipeline is one this project can score
     LagrangianSettings.from_hyperparams(hp)  # the constraint, if any, is a valid one
     return hp, overrides, final
@@ -307,7 +313,6 @@ class _SuiteEvaluation(BaseCallback):
         super().__init__(verbose)
         self.env_id, self.suite, self.hp, self.run_dir = env_id, suite, hp, run_dir
         self.every, self.report, self.lagrangian = every, report, lagrangian
-        self.residual = ResidualSettings.from_hyperparams(hp)
         self.curve: dict[str, list[float]] = {"timesteps": [], "a_w": [],
                                               "endstop_contacts": [], "rms_acc": [],
                                               "endstop_reference_contacts": []}
@@ -329,12 +334,10 @@ class _SuiteEvaluation(BaseCallback):
         # Scored synchronously: the statistics cannot move while the suite runs.
         normalization = None if norm is None else ObservationNormalization.from_vecnormalize(norm)
         agent = TrainedAgent(self.model, history_length(self.hp), normalization)
-        residual = self.residual
         # Scored as the leaderboard scores it: the suite's roads on the nominal vehicle.
         score = evaluate(None, self.env_id, self.suite,
                          env_kwargs=scoring_env_kwargs(self.hp.get("env_kwargs")),
-                         make_policy=lambda env: agent if residual is None
-                         else residual.policy(agent, env)).aggregate
+                         make_policy=lambda env: run_policy(agent, self.hp, env)).aggregate
         self.curve["timesteps"].append(float(self.num_timesteps))
         for key in self._scored:
             self.curve[key].append(score[key])

@@ -24,6 +24,7 @@ from agents.run_folder import (
     read_run,
     zoo_env_name,
 )
+from agents.shield import SHIELD
 from suspension_env.results_io import (
     OutputError,
     check_writable,
@@ -49,6 +50,9 @@ def export_run(run_dir: Path | str, logs: Path | str) -> Path:
     if hp.get(RESIDUAL) is not None:
         raise ValueError(f"{run.path} is a residual run (on {hp[RESIDUAL]['controller']}): "
                          "rl-baselines3-zoo cannot run its base controller")
+    if hp.get(SHIELD) is not None:
+        raise ValueError(f"{run.path} is a shielded run: rl-baselines3-zoo cannot run its "
+                         "end-stop guard")
     algo_dir = check_writable(logs, "--out", folder=True) / run.config["algo"]
     args = {"algo": run.config["algo"], "env": run.env_id, "seed": run.config["seed"],
             "env_kwargs": run.env_kwargs or None, "gym_packages": ["suspension_env"]}

@@ -443,6 +443,7 @@ class AdaptiveLQG(Controller):
         self.log_gd = self.log_gd + self.schedule_alpha * (log_gd - self.log_gd)
         self.x_pred = x @ self.A.T + np.outer(v_hat, self.B)
         self.v_prev = v_hat
+        self._own = (self.x_pred.copy(), v_hat.copy())
         self._x, self._f_passive, self._v_rel_hat = x, f_passive, v_rel
         self._action = f_des / self.force_scale_n
         return self._action[:, None]
@@ -456,9 +457,12 @@ class AdaptiveLQG(Controller):
 
     def commanded(self, action: Array) -> None:
         """Re-predict the rows whose sent action differs from this controller's own (an
-        end-stop guard overrode them) with that force, projected as in :meth:`act`."""
+        end-stop guard overrode them) with that force, projected as in :meth:`act`. The latest
+        call wins: a row sent its own action again is predicted as :meth:`act` did."""
         sent = np.clip(np.asarray(action, dtype=float)[:, 0], -1.0, 1.0)
         rows = sent != self._action
+        x_own, v_own = self._own
+        self.x_pred, self.v_prev = x_own.copy(), v_own.copy()
         if not rows.any():
             return
         f_hat, _, _ = cvd_project(sent[rows] * self.force_scale_n, self._v_rel_hat[rows])

@@ -481,14 +481,18 @@ class TractorLQG(Controller):
         self._u_prev = u
         self._x_prior = x_filter @ obs.Ad.T + u[:, None] * obs.Bd[:, 0]
         self._action = np.clip(action, -1.0, 1.0)  # as sent (predict clips)
+        self._own = (self._c_pre.copy(), self._u_prev.copy(), self._x_prior.copy())
         return action[:, None]
 
     def commanded(self, action: Array) -> None:
         """Re-predict the rows whose sent action differs from this controller's own (an
         end-stop guard overrode them) with the force that action implies: its coefficient
-        (damping mode) or eq (31) on its force (force mode) at the estimated stroke rate."""
+        (damping mode) or eq (31) on its force (force mode) at the estimated stroke rate. The
+        latest call wins: a row sent its own action again is predicted as :meth:`act` did."""
         sent = np.clip(np.asarray(action, dtype=float)[:, 0], -1.0, 1.0)
         rows = sent != self._action
+        c_own, u_own, x_own = self._own
+        self._c_pre, self._u_prev, self._x_prior = c_own.copy(), u_own.copy(), x_own.copy()
         if not rows.any():
             return
         v_hat = self._v_hat[rows]
@@ -499,7 +503,6 @@ class TractorLQG(Controller):
             f_des = sent[rows] * self.force_scale_n
             c, _, _ = semi_active_coefficient(f_des, v_hat, self._c_before[rows], self.damper)
             u = -c * v_hat if self.observer_input == "implied" else f_des
-        self._c_pre = self._c_pre.copy()
         self._c_pre[rows] = c
         self._u_prev[rows] = u
         self._x_prior[rows] = (self._x_filter[rows] @ self.observer.Ad.T

@@ -39,14 +39,16 @@ def test_leaderboard_writes_every_file_column_and_row(tmp_path):
     baselines_expected = {"passive", "LQRq (state)", "LQSOFq1", "LQSOFq2", "LQSOFq3",
                           "LQSOFq2+guard", "LQSOFq2+guard-rough"}
     assert {n for n, k in kinds.items() if k == "baseline"} == baselines_expected
-    # One row per shipped algorithm, the seed of three best on validation, and one with each
-    # tuned end-stop guard (guard.yml, guard-rough.yml beside the runs: agents/guarded.py).
+    # One row per shipped agent (PPO, SAC, the residual PPO on the passive car), the seed of
+    # three best on validation, and one with each tuned end-stop guard (guard.yml,
+    # guard-rough.yml beside the runs: agents/guarded.py).
     agents = sorted(n for n, k in kinds.items() if k == "agent")
-    assert [n.split()[0] for n in agents] == ["PPO", "PPO+guard", "PPO+guard-rough", "SAC",
-                                              "SAC+guard", "SAC+guard-rough"]
-    assert all(re.fullmatch(r"(PPO|SAC)(\+guard(-rough)?)? \(seed[012] of 3\)", n)
+    assert [n.split()[0] for n in agents] == [
+        "PPO", "PPO+guard", "PPO+guard-rough", "SAC", "SAC+guard", "SAC+guard-rough",
+        "passive+PPO", "passive+PPO+guard", "passive+PPO+guard-rough"]
+    assert all(re.fullmatch(r"(PPO|SAC|passive\+PPO)(\+guard(-rough)?)? \(seed[012] of 3\)", n)
                for n in agents), agents
-    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 14
+    assert kinds["test_leaderboard:half_force"] == "user" and len(kinds) == len(rows) == 17
     for r in rows:
         assert r["suite"] == "smoke" and r["scenarios"] == 1
         assert all(np.isfinite(r[c]) for c in leaderboard.COLUMNS)
@@ -75,9 +77,9 @@ def test_semi_active_rows_never_inject_power_whatever_they_command(smoke_leaderb
     assert {r["env_id"] for r in rows} == set(SEMI_ACTIVE_IDS)
     agents = {k: m for k, m in shipped_agents_smoke.items()
               if f"suspension/{k.split('/')[1]}" in SEMI_ACTIVE_IDS}
-    # PPO, SAC and residual PPO, three seeds each, and Macpherson-v0's second residual PPO
-    # (on the on-off skyhook)
-    assert len(agents) == 3 * 3 * len(SEMI_ACTIVE_IDS) + 3
+    # PPO, SAC and residual PPO, three seeds each, Macpherson-v0's second residual PPO (on the
+    # on-off skyhook) and the shielded residual PPO of the tractor and FullCarSemiActive-v0
+    assert len(agents) == 3 * 3 * len(SEMI_ACTIVE_IDS) + 3 + 2 * 3
     assert all(m["passivity_violations"] == 0 for m in [*rows, *agents.values()])
     by_name = {r["controller"]: r for r in rows if r["env_id"] == "suspension/TractorCabin-v0"}
     assert by_name["lqr (state)"]["infeasible_commands"] > 0  # force mode: active commands

@@ -103,21 +103,29 @@ def test_a_residual_run_takes_its_base_controllers_configuration(tmp_path):
                           ["residual:{controller: skyhook}"])
 
 
-def test_a_residual_run_folder_scores_as_training_recorded_and_is_named_for_its_base(
-        tmp_path, monkeypatch):
+def train_and_score(tmp_path, *params):
+    """A 512-step PPO run on QuarterCarSemiActive-v0 with ``params``, its config, the a_w
+    its training recorded for the kept policy on the smoke suite, and the run folder scored
+    there again by :func:`agents.residual.load_policy`."""
     cli.main(["train", "ppo", QCSA, "--timesteps", "512", "--n-envs", "2", "--seed", "1",
               "--out", str(tmp_path), "--no-progress", "--evaluations", "1",
-              "--selection-suite", "smoke", "--params", "residual:{controller: skyhook}"])
+              "--selection-suite", "smoke", "--params", *params])
     (run,) = (tmp_path / "ppo" / "QuarterCarSemiActive-v0").iterdir()
     config = yaml.safe_load((run / "config.yml").read_text())
-    assert config["hyperparams"]["residual"] == {"controller": "skyhook"}
-    assert "--params 'residual:{controller: skyhook}'" in config["command"]
     log = np.load(run / "evaluations.npz")
     kept = np.flatnonzero(log["timesteps"] == config["selected_at_timestep"])[0]
     kwargs = training.scoring_env_kwargs(config["hyperparams"]["env_kwargs"])
     result = evaluation.evaluate(None, QCSA, "smoke", env_kwargs=kwargs,
                                  make_policy=lambda env: residual.load_policy(run, env))
-    assert result.aggregate["a_w"] == log["a_w"][kept]
+    return run, config, log["a_w"][kept], result
+
+
+def test_a_residual_run_folder_scores_as_training_recorded_and_is_named_for_its_base(
+        tmp_path, monkeypatch):
+    run, config, recorded, result = train_and_score(tmp_path, "residual:{controller: skyhook}")
+    assert config["hyperparams"]["residual"] == {"controller": "skyhook"}
+    assert "--params 'residual:{controller: skyhook}'" in config["command"]
+    assert result.aggregate["a_w"] == recorded
     with pytest.raises(ValueError, match="residual on skyhook: its policy needs the env"):
         residual.load_policy(run)
     with pytest.raises(ValueError, match=r"residual run.*cannot run its base controller"):
@@ -134,7 +142,7 @@ def test_a_residual_run_folder_scores_as_training_recorded_and_is_named_for_its_
     assert entry.name == "skyhook+PPO (seed1)"
     again = evaluation.evaluate(None, QCSA, "smoke", env_kwargs=entry.env_kwargs,
                                 make_policy=entry.make_policy)
-    assert again.aggregate["a_w"] == log["a_w"][kept]
+    assert again.aggregate["a_w"] == recorded
 
 
 def test_the_bases_training_contact_rate_counts_the_episodes_costs():

@@ -25,17 +25,21 @@ PREVIEW_SHIPPED = {("ppo", "QuarterCarPreview-v0", "seed0")}
 PREVIEW_IDS = ("suspension/QuarterCarPreview-v0", "suspension/FullCarPreview-v0")
 
 
-#: The envs whose strongest classical controller a residual PPO corrects (agents/residual.py,
-#: docs/training.md): every env but the two active cars, where PPO and SAC already beat it.
-RESIDUAL_IDS = tuple(i for i in suspension_env.ENV_IDS
-                     if i not in ("suspension/QuarterCar-v0", "suspension/FullCar-v0"))
+#: The envs with a residual PPO (agents/residual.py, docs/training.md): every env but the full
+#: active car, where PPO and SAC already beat every classical law; on QuarterCar-v0 it corrects
+#: the passive car, the one classical controller within the end-stop bar on rougher roads.
+RESIDUAL_IDS = tuple(i for i in suspension_env.ENV_IDS if i != "suspension/FullCar-v0")
 
 
 #: A second residual PPO, in a group folder (agents/seeds.py): on Macpherson-v0 the on-off
 #: skyhook reading the state, the one classical law there that keeps to the end-stop bar on
-#: the rougher roads (docs/generalisation.md).
-GROUPED_SHIPPED = {("ppo-residual", "Macpherson-v0", "skyhook_on_off", f"seed{seed}")
-                   for seed in range(3)}
+#: the rougher roads (docs/generalisation.md); on the tractor and FullCarSemiActive-v0 the
+#: correction of LQG and skyhook trained and scored through the end-stop guard
+#: (agents/shield.py).
+GROUPED_SHIPPED = {("ppo-residual", env, group, f"seed{seed}") for seed in range(3)
+                   for env, group in (("Macpherson-v0", "skyhook_on_off"),
+                                      ("TractorCabin-v0", "shield"),
+                                      ("FullCarSemiActive-v0", "shield"))}
 
 
 def test_a_ppo_a_sac_and_a_residual_agent_ship_for_every_env():

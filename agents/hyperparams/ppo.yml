@@ -63,9 +63,11 @@
 # comfort got worse as λ rose (evaluations.npz).
 
 # Residual runs (agents/residual.py; agents/trained/ppo-residual/): these entries with
-# `--params "residual:{controller: NAME, scale: S}"`, 200k steps, and per env the cost limit
-# and comfort weighting each run's config.yml records (docs/training.md, "Residual agents",
-# has the table and the measurements behind it).
+# `--params "residual:{controller: NAME, scale: S}"`, 200k steps (QuarterCar-v0's on the
+# passive car 400k, on classes C-E), and per env the cost limit and comfort weighting each
+# run's config.yml records (docs/training.md, "Residual agents", has the table and the
+# measurements behind it). A shielded run (agents/shield.py) adds `shield: {horizon_s: T,
+# margin: M}`: trained and scored through the end-stop guard at that setting.
 
 # env_wrapper: the 4-step observation history is an env wrapper (not zoo's frame_stack), so
 # `python -m rl_zoo3.train -conf` this file builds the same pipeline as suspension-bench train:

@@ -12,87 +12,87 @@ grid:
   admissible: false
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 1.813595
+  mean_a_w: 1.807502
   endstop_contacts: 0
-  guard_share: 0.03269
+  guard_share: 0.032643
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 1.707687
+  mean_a_w: 1.708335
   endstop_contacts: 0
-  guard_share: 0.023786
+  guard_share: 0.02381
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 1.626708
+  mean_a_w: 1.627137
   endstop_contacts: 0
-  guard_share: 0.017548
+  guard_share: 0.01769
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 1.532859
+  mean_a_w: 1.532861
   endstop_contacts: 4
-  guard_share: 0.012571
+  guard_share: 0.012524
   admissible: false
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 1.917431
+  mean_a_w: 1.918668
   endstop_contacts: 0
-  guard_share: 0.022667
+  guard_share: 0.022429
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 1.825321
+  mean_a_w: 1.825304
   endstop_contacts: 0
-  guard_share: 0.017071
+  guard_share: 0.017214
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 1.734904
+  mean_a_w: 1.734976
   endstop_contacts: 0
-  guard_share: 0.012286
+  guard_share: 0.012262
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 1.643887
+  mean_a_w: 1.643878
   endstop_contacts: 0
   guard_share: 0.009476
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 2.000503
+  mean_a_w: 2.000456
   endstop_contacts: 0
   guard_share: 0.01869
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 1.91563
+  mean_a_w: 1.915662
   endstop_contacts: 0
-  guard_share: 0.014762
+  guard_share: 0.014905
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 1.83838
+  mean_a_w: 1.841481
   endstop_contacts: 0
-  guard_share: 0.011143
+  guard_share: 0.011095
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 1.752284
+  mean_a_w: 1.752292
   endstop_contacts: 0
   guard_share: 0.008
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 2.107975
+  mean_a_w: 2.107255
   endstop_contacts: 0
-  guard_share: 0.020119
+  guard_share: 0.020095
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 2.047901
+  mean_a_w: 2.048221
   endstop_contacts: 0
-  guard_share: 0.015714
+  guard_share: 0.015762
   admissible: true
 - horizon_s: 0.05
   margin: 0.8

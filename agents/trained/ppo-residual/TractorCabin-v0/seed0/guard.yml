@@ -1,6 +1,7 @@
 horizon_s: 0.01
 margin: 0.9
 tuned_on: validation
+shift: nominal
 rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
@@ -11,15 +12,15 @@ grid:
   admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.67653
+  mean_a_w: 0.677231
   endstop_contacts: 0
-  guard_share: 0.004452
+  guard_share: 0.004405
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.628748
+  mean_a_w: 0.628776
   endstop_contacts: 0
-  guard_share: 0.001357
+  guard_share: 0.001333
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
@@ -35,13 +36,13 @@ grid:
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.717253
+  mean_a_w: 0.716888
   endstop_contacts: 0
-  guard_share: 0.003667
+  guard_share: 0.003571
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.665282
+  mean_a_w: 0.665283
   endstop_contacts: 0
   guard_share: 0.001595
   admissible: true

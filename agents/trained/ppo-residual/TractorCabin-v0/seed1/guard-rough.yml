@@ -12,97 +12,97 @@ grid:
   admissible: false
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 1.784231
+  mean_a_w: 1.786258
   endstop_contacts: 0
-  guard_share: 0.036667
+  guard_share: 0.036548
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 1.689839
+  mean_a_w: 1.701965
   endstop_contacts: 0
-  guard_share: 0.025357
+  guard_share: 0.0265
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 1.606029
+  mean_a_w: 1.618228
   endstop_contacts: 0
-  guard_share: 0.019476
+  guard_share: 0.019619
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 1.530079
-  endstop_contacts: 8
-  guard_share: 0.013095
+  mean_a_w: 1.539891
+  endstop_contacts: 6
+  guard_share: 0.0145
   admissible: false
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 1.889913
+  mean_a_w: 1.890364
   endstop_contacts: 0
-  guard_share: 0.027476
+  guard_share: 0.028286
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 1.793354
+  mean_a_w: 1.788469
   endstop_contacts: 0
-  guard_share: 0.020024
+  guard_share: 0.019643
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 1.700422
+  mean_a_w: 1.706102
   endstop_contacts: 0
-  guard_share: 0.014
+  guard_share: 0.014143
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 1.636531
+  mean_a_w: 1.637704
   endstop_contacts: 0
-  guard_share: 0.010643
+  guard_share: 0.01081
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 1.953676
+  mean_a_w: 1.958235
   endstop_contacts: 0
-  guard_share: 0.024762
+  guard_share: 0.023976
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 1.867118
+  mean_a_w: 1.861608
   endstop_contacts: 0
-  guard_share: 0.017881
+  guard_share: 0.018143
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 1.779601
+  mean_a_w: 1.78029
   endstop_contacts: 0
-  guard_share: 0.013524
+  guard_share: 0.013476
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 1.711706
+  mean_a_w: 1.708986
   endstop_contacts: 0
-  guard_share: 0.010214
+  guard_share: 0.010262
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 2.062891
+  mean_a_w: 2.065419
   endstop_contacts: 0
-  guard_share: 0.030643
+  guard_share: 0.030238
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 1.980874
+  mean_a_w: 1.987637
   endstop_contacts: 0
-  guard_share: 0.021952
+  guard_share: 0.022048
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 1.913144
+  mean_a_w: 1.913112
   endstop_contacts: 0
-  guard_share: 0.016595
+  guard_share: 0.016214
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 1.831311
+  mean_a_w: 1.823756
   endstop_contacts: 0
-  guard_share: 0.012214
+  guard_share: 0.012238
   admissible: true

@@ -1,6 +1,7 @@
 horizon_s: 0.01
 margin: 0.9
 tuned_on: validation
+shift: nominal
 rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
@@ -11,13 +12,13 @@ grid:
   admissible: true
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 0.627487
+  mean_a_w: 0.628863
   endstop_contacts: 0
   guard_share: 0.005429
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 0.582863
+  mean_a_w: 0.582866
   endstop_contacts: 0
   guard_share: 0.001286
   admissible: true
@@ -35,13 +36,13 @@ grid:
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.683221
+  mean_a_w: 0.682893
   endstop_contacts: 0
-  guard_share: 0.004714
+  guard_share: 0.004643
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 0.612059
+  mean_a_w: 0.614
   endstop_contacts: 0
   guard_share: 0.001714
   admissible: true
@@ -59,9 +60,9 @@ grid:
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.745873
+  mean_a_w: 0.747116
   endstop_contacts: 0
-  guard_share: 0.005143
+  guard_share: 0.005167
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
@@ -83,15 +84,15 @@ grid:
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.822625
+  mean_a_w: 0.825453
   endstop_contacts: 0
-  guard_share: 0.00719
+  guard_share: 0.007214
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.774722
+  mean_a_w: 0.775089
   endstop_contacts: 0
-  guard_share: 0.004738
+  guard_share: 0.004714
   admissible: true
 - horizon_s: 0.05
   margin: 0.8

@@ -12,97 +12,97 @@ grid:
   admissible: false
 - horizon_s: 0.01
   margin: 0.6
-  mean_a_w: 1.82898
+  mean_a_w: 1.829679
   endstop_contacts: 0
-  guard_share: 0.036167
+  guard_share: 0.036286
   admissible: true
 - horizon_s: 0.01
   margin: 0.7
-  mean_a_w: 1.764578
+  mean_a_w: 1.764568
   endstop_contacts: 0
   guard_share: 0.02969
   admissible: true
 - horizon_s: 0.01
   margin: 0.8
-  mean_a_w: 1.681849
+  mean_a_w: 1.684366
   endstop_contacts: 0
-  guard_share: 0.021286
+  guard_share: 0.021381
   admissible: true
 - horizon_s: 0.01
   margin: 0.9
-  mean_a_w: 1.605479
+  mean_a_w: 1.605469
   endstop_contacts: 12
   guard_share: 0.016667
   admissible: false
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 1.921452
+  mean_a_w: 1.926592
   endstop_contacts: 0
-  guard_share: 0.026
+  guard_share: 0.026357
   admissible: true
 - horizon_s: 0.02
   margin: 0.7
-  mean_a_w: 1.853636
+  mean_a_w: 1.852966
   endstop_contacts: 0
-  guard_share: 0.019786
+  guard_share: 0.019762
   admissible: true
 - horizon_s: 0.02
   margin: 0.8
-  mean_a_w: 1.768156
+  mean_a_w: 1.76827
   endstop_contacts: 0
-  guard_share: 0.015238
+  guard_share: 0.015214
   admissible: true
 - horizon_s: 0.02
   margin: 0.9
-  mean_a_w: 1.718237
+  mean_a_w: 1.718234
   endstop_contacts: 0
-  guard_share: 0.01231
+  guard_share: 0.012286
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 1.995032
+  mean_a_w: 1.996011
   endstop_contacts: 0
-  guard_share: 0.021214
+  guard_share: 0.021119
   admissible: true
 - horizon_s: 0.03
   margin: 0.7
-  mean_a_w: 1.932149
+  mean_a_w: 1.934213
   endstop_contacts: 0
-  guard_share: 0.016571
+  guard_share: 0.016833
   admissible: true
 - horizon_s: 0.03
   margin: 0.8
-  mean_a_w: 1.851876
+  mean_a_w: 1.85537
   endstop_contacts: 0
-  guard_share: 0.012738
+  guard_share: 0.012929
   admissible: true
 - horizon_s: 0.03
   margin: 0.9
-  mean_a_w: 1.782487
+  mean_a_w: 1.782484
   endstop_contacts: 0
   guard_share: 0.009929
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 2.106452
+  mean_a_w: 2.106417
   endstop_contacts: 0
-  guard_share: 0.023405
+  guard_share: 0.023643
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 2.036468
+  mean_a_w: 2.034712
   endstop_contacts: 0
-  guard_share: 0.018095
+  guard_share: 0.017952
   admissible: true
 - horizon_s: 0.05
   margin: 0.8
-  mean_a_w: 1.981736
+  mean_a_w: 1.982603
   endstop_contacts: 0
-  guard_share: 0.013976
+  guard_share: 0.013929
   admissible: true
 - horizon_s: 0.05
   margin: 0.9
-  mean_a_w: 1.920289
+  mean_a_w: 1.920782
   endstop_contacts: 0
   guard_share: 0.011476
   admissible: true

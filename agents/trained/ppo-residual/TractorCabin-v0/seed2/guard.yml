@@ -1,6 +1,7 @@
 horizon_s: 0.01
 margin: 0.9
 tuned_on: validation
+shift: nominal
 rule: 'baselines.guard_tuning.choose: the lightest admissible setting'
 grid:
 - horizon_s: null
@@ -35,7 +36,7 @@ grid:
   admissible: true
 - horizon_s: 0.02
   margin: 0.6
-  mean_a_w: 0.737471
+  mean_a_w: 0.737472
   endstop_contacts: 0
   guard_share: 0.005095
   admissible: true
@@ -59,7 +60,7 @@ grid:
   admissible: true
 - horizon_s: 0.03
   margin: 0.6
-  mean_a_w: 0.787985
+  mean_a_w: 0.787967
   endstop_contacts: 0
   guard_share: 0.005119
   admissible: true
@@ -83,13 +84,13 @@ grid:
   admissible: true
 - horizon_s: 0.05
   margin: 0.6
-  mean_a_w: 0.875528
+  mean_a_w: 0.875522
   endstop_contacts: 0
   guard_share: 0.006381
   admissible: true
 - horizon_s: 0.05
   margin: 0.7
-  mean_a_w: 0.815693
+  mean_a_w: 0.815691
   endstop_contacts: 0
   guard_share: 0.004405
   admissible: true
