@@ -38,7 +38,8 @@ def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
                      "agents/trained/sac/QuarterCar-v0/seed2/guard-rough.yml",
                      # a second agent of a kind, in its group folder (agents/seeds.py)
                      "agents/trained/ppo-residual/Macpherson-v0/skyhook_on_off/seed1/"
-                     "model.zip"):
+                     "model.zip",
+                     "agents/trained/ppo-residual/TractorCabin-v0/shield/seed2/guard.yml"):
         assert required in names, required
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     assert sum(n.startswith("agents/trained/") and n.endswith("/model.zip")
@@ -54,10 +55,11 @@ def test_wheel_contents_and_a_leaderboard_from_a_fresh_venv(tmp_path):
          tmp_path / "rows.json", cwd=tmp_path)  # outside the repository
     rows = json.loads((tmp_path / "rows.json").read_text())
     agents = sorted(r["controller"].split()[0] for r in rows if r["kind"] == "agent")
-    # Each algorithm's row and its guarded rows (the guards tuned beside the run, guard.yml and
-    # guard-rough.yml).
+    # Each shipped agent's row (PPO, SAC, the residual PPO on the passive car) and its guarded
+    # rows (the guards tuned beside the run, guard.yml and guard-rough.yml).
     assert agents == ["PPO", "PPO+guard", "PPO+guard-rough", "SAC", "SAC+guard",
-                      "SAC+guard-rough"] and all(
+                      "SAC+guard-rough", "passive+PPO", "passive+PPO+guard",
+                      "passive+PPO+guard-rough"] and all(
         r["seeds"] == 3 for r in rows if r["kind"] == "agent")
     assert "passive" in {r["controller"] for r in rows}
     assert (out / "leaderboard.md").is_file()
