@@ -58,9 +58,6 @@ class ShieldSettings:
                              f"got {value!r}")
         return cls(float(value["horizon_s"]), float(value["margin"]))
 
-    def as_dict(self) -> dict[str, float]:
-        return {"horizon_s": self.horizon_s, "margin": self.margin}
-
     def policy(self, inner: Any, env: Any) -> GuardedPolicy:
         """``inner`` (a policy with SB3's ``predict``) run with this guard on ``env``."""
         return GuardedPolicy(inner, env, horizon_s=self.horizon_s, margin=self.margin)
@@ -78,7 +75,6 @@ class ShieldVecEnv(VecEnvWrapper):
 
     def __init__(self, venv: VecEnv, settings: ShieldSettings) -> None:
         super().__init__(venv)
-        self.settings = settings
         # the batched suspension env under the SB3 one (agents.vec_env.SuspensionSB3VecEnv)
         self.guard = EndStopGuard(getattr(venv.unwrapped, "venv", venv),
                                   horizon_s=settings.horizon_s, margin=settings.margin)
